@@ -1,0 +1,442 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: notebooks///ipynb,tools/notebooks/lectures///py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# *Generated from `tools/notebooks/lectures/05_rlfd_shaping_on_cartpole.py`. Course authors: edit that file, then run `python tools/notebooks/sync.py 05_rlfd_shaping_on_cartpole`; edits made only in this notebook are lost.*
+
+# %% [markdown]
+# # 05 · RLfD through shaping on Cart Pole
+#
+# Notebooks 02 to 04 built the pieces: Watkins's Q(λ) with tile coding (the RL baseline), potential-based shaping
+# and its fine print, and the demonstration potential $\Phi^D$. Section 5.1 of the paper puts them together: "For
+# the shaping component, σ = 0.2, and we both initialize and shape with the potential function." Figure 1 then
+# shows that, "given this demonstration [of 128 steps], RLfD (shaping) manages to learn much faster compared to
+# basic RL that only learns from the sparse reward signal."
+#
+# This notebook:
+#
+# 1. sets up Figure 1: ten 128-step demonstrations by the paper's kind of teacher;
+# 2. puts $\Phi^D$ into Q(λ): initialising by Q-value reuse, the shaped TD error, $\Phi^D(\text{terminal}) = 0$;
+# 3. runs RL against RLfD (shaping) live at a small scale, then reads the paper-scale results: the paper's recipe
+#    **plateaus below plain Q(λ)**;
+# 4. takes the recipe apart (initialise, shape, both; $a'$ taken or greedy; acting on $Q$ or on $Q + \Phi^D$) and
+#    finds why: with state-action potentials, shaping keeps the optimal policy only for an agent that acts on
+#    $Q + \Phi^D$, Wiewiora's **look-ahead advice**;
+# 5. lets you record a demonstration yourself and learn from it.
+#
+# The exercise of this stage, [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb), has you write the
+# Q-value reuse, the shaped TD target and the look-ahead action. Run time: under a minute (the first run also
+# trains the teacher, once).
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import Markdown, display
+
+from rlfd_teach.demos import record
+from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
+from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
+from rlfd_teach.experiments import Results, run_trials, t_interval
+from rlfd_teach.experiments.cartpole import make_agent
+from rlfd_teach.methods import rl, rlfd_shaping
+from rlfd_teach.plots import colour, plot_learning_curves, smooth
+from rlfd_teach.priors import DemoPotential
+from rlfd_teach.reproduce import shipped
+from rlfd_teach.reproduce.ablation import variants
+from rlfd_teach.reproduce.cartpole import FIGURE1_LENGTH, LOOK_AHEAD, Scale, cartpole_demonstrations
+from rlfd_teach.reproduce.cartpole_claims import figure1_claims
+from rlfd_teach.reproduce.claims import claims_markdown
+from rlfd_teach.tiles import active_tiles
+
+# %matplotlib inline
+# (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
+plt.rcParams.update({"figure.dpi": 90})
+np.set_printoptions(precision=4, suppress=True)
+LIVE = Scale(n_trials=10, n_episodes=300)  # the live runs; the paper's scale is Scale(): 100 trials × 1000 episodes
+
+
+def summary_row(label, averages, finals, finals_explore):
+    # One line of a results table: mean [95% CI] of the per-trial numbers, over trials.
+    cells = []
+    for values in (averages, finals, finals_explore):
+        mean, low, high = t_interval(np.asarray(values, dtype=float))
+        cells.append(f"{mean:6.1f} [{low:5.1f}, {high:5.1f}]")
+    return f"{label:34s} " + "   ".join(cells)
+
+
+TABLE_HEADER = (f"{'':34s} {'average over learning':>22s}   {'greedy final':>20s}   {'final with ε = 0.05':>20s}")
+
+# %% [markdown]
+# ## 1 · The set-up of Figure 1
+#
+# "We will use a range of different demonstrations, varying in length and demonstrator [...]. For each type, we
+# generated 10 distinct demonstrations, each of which is used in 10 distinct trials" (section 5). For Figure 1 the
+# type is "an expert demonstration of 128 steps" by "an RL agent that learned a near-optimal policy with the same
+# setup as the RL baseline agent. The demonstrations include 5% random moves" (footnote 3).
+#
+# `cartpole_demonstrations` records exactly the demonstrations `rlfd-teach reproduce cartpole-fig1` uses: its
+# teacher is a Q(λ) agent trained (once, then cached) until its greedy policy balances the whole 500 steps, and each
+# demonstration is 128 steps of that teacher with 5% random moves, from its own seed. With 10 trials, trial $i$
+# learns from demonstration $i$; at the paper's 100 trials, each demonstration serves 10 trials.
+
+# %%
+demonstrations = cartpole_demonstrations(FIGURE1_LENGTH, LIVE)
+teacher = train_cartpole_demonstrator(seed=LIVE.seed)
+print("teacher:", teacher.training)
+for k, demo in enumerate(demonstrations[:3]):
+    print(f"demonstration {k}: {len(demo)} steps in {demo.n_episodes} episode(s), "
+          f"{demo.actions.mean():.0%} pushes to the right, seed {demo.seed}")
+print("...")
+
+# %% [markdown]
+# ## 2 · $\Phi^D$ inside Q(λ)
+#
+# The potential enters the learner in the two ways of section 3.
+#
+# **Initialising**, "$Q_0(s, a) = \Phi^D(s, a)$", which "allows the agent to immediately use the bias in action
+# selection". With tile coding there is no table to fill in; the paper points to "the Q-value reuse technique
+# [Taylor et al., 2007]", and the library realises it as a fixed offset on top of the linear values:
+#
+# $$Q(s, a) = \theta^\top \phi(s, a) + \Phi^D(s, a), \qquad \theta_0 = 0 \;\Rightarrow\; Q_0 = \Phi^D .$$
+#
+# **Shaping**, $F^D(s, a, s', a') = \gamma\,\Phi^D(s', a') - \Phi^D(s, a)$ added to the reward, "This rewards the
+# agent for taking actions that were demonstrated in a similar state." With Watkins's Q(λ) the TD error becomes
+#
+# $$\delta = r + \underbrace{\gamma\,\Phi^D(s', a') - \Phi^D(s, a)}_{F^D} + \gamma \max_b Q(s', b) - Q(s, a),$$
+#
+# with $Q(s', \cdot) = 0$ and $\Phi^D(s', \cdot) = 0$ when the pole has fallen ($s'$ terminal; notebook 03 showed
+# why the potential of a terminal state must be 0). Q(λ) is off-policy, so the paper leaves open which $a'$ enters
+# $F^D$: the library uses the action the agent actually takes next (`next_action="taken"`, the default) and offers
+# the greedy one (`"greedy"`). The learner's kernel, `rlfd_teach.learners.linear.cartpole_q_lambda`, has exactly
+# these lines:
+#
+# ```
+# δ ← R + γ max_a Q(S', a) − Q(S, A)          (Q(S', ·) = 0 when S' is terminal)
+# δ ← δ + γ b(S', A') − b(S, A)               (only when shaping; b(terminal, ·) = 0)
+# ```
+#
+# How large is this bias, compared with what the agent has to learn? With $\gamma = 1$ and a reward of 0 per step
+# and −1 on failure, $Q^*(s, a)$ is the negative probability of eventually failing, so $Q^* \in [-1, 0]$, and it
+# is close to 0 in every state from which the pole can still be saved. The teacher's own learned values on its
+# demonstrated states, next to $\Phi^D$ built from the same demonstration:
+
+# %%
+demo = demonstrations[0]
+demo_states = CARTPOLE.normalise(demo.states)
+potential = DemoPotential(demo_states, demo.actions, sigma=PAPER.sigma, n_actions=2)
+phi_d = potential.values(demo_states)
+teacher_q = np.array([teacher.weights[:, active_tiles(teacher.coder, s)].sum(axis=1) for s in demo_states])
+
+def median_gap(values):
+    return np.median(np.abs(values[:, 1] - values[:, 0]))
+
+for name, values in (("teacher's Q(s, ·)", teacher_q), ("Φᴰ(s, ·)", phi_d)):
+    print(f"{name:18s} values in [{values.min():+.2e}, {values.max():+.2e}], "
+          f"|gap between the actions|: median {median_gap(values):.1e}")
+print(f"\nthe advice's gap is {median_gap(phi_d) / median_gap(teacher_q):.0f} times the teacher's own gap "
+      "between the two actions")
+
+
+# %% [markdown]
+# A teacher that never drops the pole has learned values that are all but 0, with differences between the two
+# pushes in the sixth decimal: in Cart Pole, once the pole is up, *no single push matters much*. $\Phi^D$ is of
+# order 1 and its gap between the actions is hundreds of times larger. Whatever $\Phi^D$ does to the action values
+# will dominate them. Keep that in mind for section 4.
+#
+# ## 3 · RL against RLfD (shaping), live
+#
+# Ten trials of 300 episodes each, with the paper's parameters: plain Q(λ), and Q(λ) initialised and shaped with
+# $\Phi^D$ (σ = 0.2, $a'$ the action taken next, acting greedily on $Q$). This is
+# `rlfd-teach reproduce cartpole-fig1 --trials 10 --episodes 300` in miniature. After learning, each trial's final
+# policy is measured twice, over 10 episodes without learning: greedily (ε = 0) and with the learner's own ε = 0.05
+# random moves.
+
+# %%
+def live(method):
+    return run_trials(CARTPOLE, method, n_trials=LIVE.n_trials, n_episodes=LIVE.n_episodes, seed=LIVE.seed,
+                      demonstrations=demonstrations, progress=False)
+
+
+live_results = {"RL": live(rl()), "RLfD (shaping)": live(rlfd_shaping(PAPER.sigma))}
+fig, ax = plt.subplots(figsize=(7, 3.8))
+plot_learning_curves(live_results, ax,
+                     title=f"live: {LIVE.n_trials} trials, 95% CI (curves smoothed over 10 episodes)")
+plt.show()
+
+# %%
+print(TABLE_HEADER)
+for label, results in live_results.items():
+    print(summary_row(label, results.curves.mean(axis=1), results.final, results.final_explore))
+first, last = (slice(0, 50), slice(-50, None))
+for label, results in live_results.items():
+    print(f"{label:16s} first 50 episodes: {results.curves[:, first].mean():5.1f} steps;  "
+          f"last 50: {results.curves[:, last].mean():5.1f}")
+
+# %% [markdown]
+# Shaping gives a head start: in the first 50 episodes the demonstration is worth about 150 steps per
+# episode. But by the last 50 episodes plain RL has caught up and gone past it, and the columns on the right say
+# something odd: the shaped agents' final *greedy* policies balance (almost) the whole 500 steps, yet the same
+# policies with 5% random moves, the way the agent behaves while it learns, last only about 400. RL's final policy
+# barely notices the random moves. Ten trials of 300 episodes are a small sample; the paper's scale settles it.
+#
+# ## 4 · The paper's scale: the claim does not hold
+#
+# The package ships the results of `rlfd-teach reproduce cartpole-fig1` at the paper's scale (100 trials, 10
+# demonstrations × 10 trials, 1000 episodes, 95% Student-t intervals) as mean curves with their bands and every
+# trial's average and final performance; `shipped.load` reads them. To regenerate them (takes a while; trials are
+# cached, so a rerun is instant):
+#
+# ```bash
+# rlfd-teach reproduce cartpole-fig1            # writes results/cartpole-fig1/: figure, curves, CSVs, summary.md
+# rlfd-teach reproduce cartpole-fig1 --ship     # ... and replaces the copy these notebooks read
+# ```
+
+# %%
+figure1 = shipped.load("cartpole-fig1")
+print("scale:", figure1["meta"]["scale"])
+
+
+def plot_shipped(ax, data, label, window=10, **style):
+    # A shipped mean curve and its 95% band, both smoothed over `window` episodes for readability.
+    mean = smooth(data[f"{label}/mean_curve"], window)
+    episodes = np.arange(1, mean.size + 1)
+    (line,) = ax.plot(episodes, mean, label=label, color=style.pop("color", colour(label)), lw=1.5, **style)
+    ax.fill_between(episodes, smooth(data[f"{label}/ci_low"], window), smooth(data[f"{label}/ci_high"], window),
+                    color=line.get_color(), alpha=0.2, lw=0)
+
+
+fig, ax = plt.subplots(figsize=(7.5, 4))
+for label in ("RL", "RLfD (shaping)"):
+    plot_shipped(ax, figure1, label)
+ax.set(xlabel="episode", ylabel="steps balanced", ylim=(0, 510),
+       title=f"Figure 1: {figure1['meta']['scale']['n_trials']} trials, 95% CI (smoothed over 10 episodes)")
+ax.legend(frameon=False, loc="lower right")
+ax.grid(alpha=0.3)
+plt.show()
+
+# %%
+print(TABLE_HEADER)
+for label in ("RL", "RLfD (shaping)"):
+    print(summary_row(label, figure1[f"{label}/average"], figure1[f"{label}/final"],
+                      figure1[f"{label}/final_explore"]))
+
+
+def as_results(data, label):
+    # A method's shipped per-trial numbers as Results, each trial's curve replaced by its average over episodes.
+    return Results(curves=data[f"{label}/average"].astype(float)[:, np.newaxis],
+                   final=data[f"{label}/final"].astype(float), final_explore=data[f"{label}/final_explore"])
+
+
+figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
+claim_1 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 1]
+display(Markdown(claims_markdown("Figure 1, claim 1, as the paper describes RLfD (shaping)", claim_1)))
+
+# %% [markdown]
+# At the paper's scale the head start is still there, but after about a hundred episodes the paper's recipe
+# **plateaus below plain Q(λ)**: averaged over the 1000 episodes it balances about 80 steps per episode *fewer*
+# than RL, and the claim fails by the criterion fixed before the run (`rlfd_teach/reproduce/claims.py`; the
+# `summary.md` of the reproduction states it). The two right-hand columns repeat the live observation with 100
+# trials: a greedy policy that balances 500 steps out of 500 but falls far sooner with the 5% exploratory moves.
+# `docs/reproduction.md` discusses everything the paper leaves open; the next section shows the cause.
+#
+# ## 5 · Taking the recipe apart
+#
+# **The theory** (notebook 03, section 5). Learning from $R + F$ with a state-action potential converges, whatever
+# $Q_0$, to
+#
+# $$Q_F^* = Q^* - \Phi, \qquad\text{so}\qquad \arg\max_a Q^*(s, a) = \arg\max_a \big[Q^*_F(s, a) + \Phi(s, a)\big]
+#   \neq \arg\max_a Q^*_F(s, a) \text{ in general.}$$
+#
+# Wiewiora et al. (2003) keep the optimal policy by having the agent **act on $Q + \Phi$**, "look-ahead advice". An
+# agent that acts on its shaped $Q$ alone, as the paper's description implies, follows $\arg\max_a (Q^* - \Phi)$:
+# it is pushed *away* from the demonstrated actions by exactly the advice that was meant to pull it towards them.
+# Wiewiora (2003) also showed that initialising with $\Phi$ is the same algorithm as shaping with look-ahead
+# advice, given the same experiences. And section 2 showed that in Cart Pole the bias is hundreds of times larger
+# than the differences between the true values, so the learned values cannot win against it until the pole is
+# near the edge of failure, where $Q^*$ finally differs between the actions. The result: a policy that balances,
+# but lives near the edge, where an exploratory push is fatal.
+#
+# **The experiment.** The library's `Method` has one flag per choice: `initialise`, `shape`, `next_action`
+# (`"taken"` or `"greedy"`) and `look_ahead`. The ablation `rlfd-teach reproduce cartpole-ablation` runs eight
+# combinations; here are five of them live, same seeds and demonstrations as above:
+
+# %%
+ablation = variants()
+for label in ("init", "shape, a' taken", "init + shape, a' taken (paper)", "init + shape + look-ahead",
+              "shape + look-ahead"):
+    method = ablation[label]
+    print(f"{label:32s} initialise={method.initialise!s:5s}  shape={method.shape!s:5s}  "
+          f"next_action={method.next_action!r:8s}  look_ahead={method.look_ahead}")
+
+# %%
+live_ablation = {"RL": live_results["RL"], "init + shape, a' taken (paper)": live_results["RLfD (shaping)"]}
+for label in ("init", "shape, a' taken", "init + shape + look-ahead", "shape + look-ahead"):
+    live_ablation[label] = live(ablation[label])
+
+print(TABLE_HEADER)
+for label, results in live_ablation.items():
+    print(summary_row(label, results.curves.mean(axis=1), results.final, results.final_explore))
+same = np.array_equal(live_ablation["init"].curves, live_ablation["shape + look-ahead"].curves)
+print(f"\ninitialising only and shaping with look-ahead advice give identical episodes in every trial: {same}")
+
+# %% [markdown]
+# Three findings, each visible already at this small scale:
+#
+# * **Initialising is shaping with look-ahead advice.** The two rows are identical, episode for episode, as
+#   Wiewiora's equivalence predicts: in the Q-value reuse form both compute the same TD error at every step, and
+#   the agent acts on the same values.
+# * **Shaping without look-ahead is the problem.** Shaping alone, acting on $Q$, is the worst of all: it starts
+#   with no bias in action selection ($Q_0 = 0$) and learns values biased against the demonstrated actions. Adding
+#   initialisation (the paper's recipe) hides part of the damage early on, which is the head start of section 3.
+# * **With look-ahead advice, initialising and shaping works**: it learns as fast as initialising alone, far faster
+#   than the paper's recipe, and its final policy keeps balancing under the exploratory moves. (With look-ahead,
+#   initialising *and* shaping amounts to initialising with $2\Phi^D$.)
+#
+# Why the greedy policy of the paper's recipe is fragile, seen directly: train one agent of each kind on the same
+# demonstration and ask, in 1000 states of the teacher's own (fresh) episodes, whether the action the agent would
+# choose greedily is the one the teacher chooses. The paper's agent chooses on $Q$, the look-ahead agent on
+# $Q + \Phi^D$:
+
+# %%
+fresh = record(CARTPOLE, teacher, n_steps=1000, random_move_prob=0.0, seed=99)  # the teacher's own choices
+fresh_states = CARTPOLE.normalise(fresh.states)
+advice = potential.values(fresh_states)
+print(f"argmax Φᴰ alone (the nearest demonstrated sample) agrees with the teacher in "
+      f"{np.mean(advice.argmax(axis=1) == fresh.actions):.0%} of the states")
+for label in ("init + shape, a' taken (paper)", "init + shape + look-ahead"):
+    method = ablation[label]
+    agent = make_agent(method, demo, PAPER)
+    agent.episodes(LIVE.n_episodes, seed=3)  # learn, as one trial does
+    q = np.array([agent.weights[:, active_tiles(agent.coder, s)].sum(axis=1) for s in fresh_states]) + advice
+    acting = q + advice if method.look_ahead else q
+    agreement = np.mean(acting.argmax(axis=1) == fresh.actions)
+    print(f"{label:32s} chooses as the teacher in {agreement:.0%} of the states")
+
+# %% [markdown]
+# After learning, the paper's agent (acting on $Q \approx Q^* - \Phi^D$) chooses the teacher's action in about half
+# of the teacher's states, no better than a coin: the advice it was given has been subtracted from its values. The
+# look-ahead agent (acting on $Q + \Phi^D \approx Q^*$) agrees with the teacher much more often. Both balance when
+# nothing disturbs them, because in Cart Pole many policies do; only one of them keeps the pole in the middle where
+# a random push does no harm.
+#
+# **At the paper's scale**, all eight variants (100 trials each, from `rlfd-teach reproduce cartpole-ablation`):
+
+# %%
+ablation_results = shipped.load("cartpole-ablation")
+print(TABLE_HEADER)
+for label in ablation:
+    print(summary_row(label, ablation_results[f"{label}/average"], ablation_results[f"{label}/final"],
+                      ablation_results[f"{label}/final_explore"]))
+
+fig, ax = plt.subplots(figsize=(8, 4.2))
+styles = {"RL": dict(color=colour("RL")), "init + shape, a' taken (paper)": dict(color=colour("RLfD (shaping)")),
+          "shape, a' taken": dict(color="C1"), "init": dict(color="C2", ls=":"),
+          "init + shape + look-ahead": dict(color=colour("RLfD (shaping, look-ahead)"), ls="--")}
+for label, style in styles.items():
+    plot_shipped(ax, ablation_results, label, **style)
+ax.set(xlabel="episode", ylabel="steps balanced", ylim=(0, 510),
+       title=f"how Φᴰ enters Q(λ): {ablation_results['meta']['scale']['n_trials']} trials, 95% CI "
+             "(smoothed over 10 episodes)")
+ax.legend(frameon=False, fontsize=8, loc="lower right")
+ax.grid(alpha=0.3)
+plt.show()
+
+# %% [markdown]
+# The full ablation says the same with 100 trials and 1000 episodes, and a little more:
+#
+# * initialising alone, shaping with look-ahead, and both with look-ahead all reach about 493 steps per episode
+#   over learning, against RL's 464: **with look-ahead advice, RLfD (shaping) does learn faster than RL**, and its
+#   shortfall from the 500-step cap shrinks from 36 to 7 steps per episode;
+# * which $a'$ enters $F^D$ (taken or greedy) matters little; whether the agent acts on $Q + \Phi^D$ matters a lot.
+#
+# Figure 1's first claim once more, with the same fixed criterion, now with the look-ahead variant (the
+# reproduction of Figure 1 runs it alongside the paper's methods) standing for RLfD (shaping):
+
+# %%
+figure1_results[LOOK_AHEAD] = as_results(figure1, LOOK_AHEAD)
+claim_1 = [claim for claim in figure1_claims(figure1_results, LOOK_AHEAD) if claim.number == 1]
+display(Markdown(claims_markdown("Figure 1, claim 1, with look-ahead advice", claim_1)))
+
+# %% [markdown]
+# Significantly faster, but not *much* faster by the 10% margin fixed for "much": RL already averages 93% of the
+# cap, because $Q_0 = 0$ is the largest value any state can have under a reward of 0 per step and −1 on failure.
+# The baseline is optimistically initialised, and optimism is systematic exploration.
+#
+# The paper's default stays the library's default (`rlfd_shaping(0.2)`): the paper does not say that it acted on
+# $Q + \Phi$, and we cannot show that it did. Look-ahead advice is one flag away:
+# `rlfd_shaping(0.2, next_action="greedy", look_ahead=True)`, which is the "RLfD (shaping, look-ahead)" curve of
+# the reproduced Figure 1.
+#
+# ## 6 · Your own demonstration
+#
+# Do you demonstrate better than the paper's teacher? Record yourself: press the buttons (or click the text box and
+# type `a` for left, `d` for right), one push per step, and start a new episode when the pole falls. A few dozen
+# steps are enough; "show Φᴰ" draws the potential your demonstration induces. The recorder needs a live kernel: run
+# the cell.
+
+# %% tags=["nbval-ignore-output"]
+from rlfd_teach.widgets import demonstration_recorder
+
+recorder = demonstration_recorder(seed=0)
+recorder.widget
+
+# %% [markdown]
+# The next cell learns from your recording: 10 trials of 300 episodes of the paper's recipe and of the look-ahead
+# variant, against the RL curve of section 3. Every trial uses your one demonstration. If you have not recorded at
+# least 10 steps, it uses the teacher's first demonstration instead, so the cell always runs.
+
+# %%
+if recorder.state.n_steps < 10:
+    print(f"{recorder.state.n_steps} steps recorded: learning from the teacher's first demonstration instead")
+    mine = demonstrations[0]
+else:
+    mine = recorder.demonstration()
+    print(f"learning from your {len(mine)}-step demonstration ({mine.n_episodes} episode(s))")
+
+yours = {"RL": live_results["RL"]}
+for label, method in (("RLfD (shaping)", rlfd_shaping(PAPER.sigma)),
+                      ("RLfD (shaping, look-ahead)", ablation["init + shape + look-ahead"])):
+    yours[label] = run_trials(CARTPOLE, method, n_trials=LIVE.n_trials, n_episodes=LIVE.n_episodes,
+                              seed=LIVE.seed, demonstrations=mine, progress=False)
+fig, ax = plt.subplots(figsize=(7, 3.8))
+plot_learning_curves(yours, ax, title=f"learning from one {len(mine)}-step demonstration, {LIVE.n_trials} trials")
+plt.show()
+
+# %% [markdown]
+# A demonstration you made in a minute is usually a poor one: you react late and push too much. Look at how far
+# that hurts each learner. (We tried the extreme, 60 steps of random pushes: over 300 episodes the paper's recipe
+# averaged 286 steps per episode and the look-ahead variant 376, against RL's 424, yet the look-ahead agent's final
+# greedy policy balanced 499 of 500.) A poor demonstration slows the start down, but with look-ahead advice it
+# cannot change what the agent converges to: the advice decides where the agent looks first, the reward decides
+# what it learns.
+#
+# ## What you should now understand
+#
+# * The paper's RLfD (shaping) is Q(λ) with $\Phi^D$ as initial values, realised by Q-value reuse
+#   $Q = \theta^\top\phi + \Phi^D$ with $\theta_0 = 0$, and as shaping reward
+#   $F^D = \gamma\Phi^D(s', a') - \Phi^D(s, a)$ in the TD error, with $\Phi^D(\text{terminal}) = 0$.
+# * With a 128-step demonstration it starts faster than RL, but at the paper's scale the recipe plateaus below
+#   plain Q(λ): Figure 1's claim does not hold as the paper describes the method.
+# * The cause is policy invariance with state-action potentials: shaped values converge to $Q^* - \Phi^D$, so an
+#   agent acting on $Q$ is pushed away from the demonstrated actions; in Cart Pole, where $Q^* \approx 0$, the bias
+#   dominates and the greedy policy balances but is fragile to exploratory moves.
+# * Acting on $Q + \Phi^D$ (look-ahead advice) removes the plateau; initialising alone is the same algorithm as
+#   shaping with look-ahead. With it, RLfD (shaping) learns faster than RL, though not by much, since RL with
+#   $Q_0 = 0$ is already optimistic.
+#
+# **Now:** write the Q-value reuse, the shaped TD target and the look-ahead action yourself in
+# [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb).
+# **Next:** [06 · C4.5 decision trees](06_c45_decision_trees.ipynb) builds the classifier that the paper's LfD and
+# HAT baselines use; [07 · HAT](07_hat.ipynb) completes Figure 1 with them.

@@ -1,0 +1,299 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: notebooks///ipynb,tools/notebooks/lectures///py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# *Generated from `tools/notebooks/lectures/08_how_much_demonstration.py`. Course authors: edit that file, then run `python tools/notebooks/sync.py 08_how_much_demonstration`; edits made only in this notebook are lost.*
+
+# %% [markdown]
+# # 08 · How much demonstration is enough?
+#
+# "To evaluate the effect of demonstration length on speed of learning and policy quality, we experimented with
+# demonstrations ranging from just a single step, to demonstrations of 4096 steps" (section 5.1). Figure 2 of the
+# paper plots, against the length on a log scale, (a) each learner's average performance over its 1000 learning
+# episodes, "indicative of the speed of learning", and (b) the final performance of each method's policy. The
+# paper reads it as follows: RLfD (shaping) "needs many fewer demonstrated samples to quickly learn good policies
+# than RLfD (HAT), which requires more samples in order to derive a meaningful classifier"; "LfD on its own manages
+# to build near-optimal policies only with the longest of demonstrations"; and "for the longest demonstrations,
+# RLfD (shaping) is outperformed by RLfD (HAT) and LfD", which it explains by "the difference between using the
+# demonstrations globally or locally".
+#
+# This notebook:
+#
+# 1. looks at what demonstrations of 1 to 4096 steps contain, read locally (each sample in its neighbourhood, as
+#    $\Phi^D$ does) and globally (one classifier for everything, as C4.5 does);
+# 2. runs a small Figure 2 live;
+# 3. reads the paper-scale Figure 2 shipped with the package and tests the paper's four claims about it, for the
+#    paper's RLfD (shaping) and for the look-ahead variant of notebook 05;
+# 4. discusses local against global use of demonstrations (section 6), and leaves you a dashboard to explore.
+#
+# The exercise, [exercises/08_how_much_demonstration](../exercises/08_how_much_demonstration.ipynb), has you write
+# the statistics behind the claims. Run time: under a minute.
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import Markdown, display
+
+from rlfd_teach.c45 import C45Classifier
+from rlfd_teach.demos import record
+from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
+from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
+from rlfd_teach.experiments import Results, run_trials, t_interval
+from rlfd_teach.methods import lfd, rlfd_hat, rlfd_shaping
+from rlfd_teach.plots import plot_against_length
+from rlfd_teach.priors import DemoPotential
+from rlfd_teach.reproduce import shipped
+from rlfd_teach.reproduce.cartpole import LOOK_AHEAD, Scale, cartpole_demonstrations, look_ahead_method
+from rlfd_teach.reproduce.cartpole_claims import figure2_claims
+from rlfd_teach.reproduce.claims import claims_markdown
+
+# %matplotlib inline
+# (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
+plt.rcParams.update({"figure.dpi": 90})
+LIVE = Scale(n_trials=5, n_episodes=100)  # the paper's scale is Scale(): 100 trials × 1000 episodes per point
+LIVE_LENGTHS = (1, 2, 4, 16, 128, 1024, 4096)
+
+# %% [markdown]
+# ## 1 · What a demonstration of $n$ steps contains
+#
+# The demonstrations are the paper's kind, recorded as `rlfd-teach reproduce cartpole-fig2` records them: $n$
+# steps of the near-optimal RL teacher with 5% random moves. For five demonstrations of each length: does it show
+# both actions at all? How much does $\Phi^D$ prefer one action over the other, in the median state of 2000 states
+# of the teacher's new episodes? How large a tree does C4.5 grow from it? And how often, in those states, does each
+# reading of the demonstration choose what the teacher chooses: the **local** reading, the action of the nearest
+# demonstrated sample (which is $\arg\max_a \Phi^D(s, a)$, for any σ; notebook 04), and the **global** reading,
+# the C4.5 tree's prediction (the LfD policy and HAT's suggestion; notebook 06 measures the tree as a policy)?
+
+# %%
+teacher = train_cartpole_demonstrator(seed=LIVE.seed)
+fresh = record(CARTPOLE, teacher, n_steps=2000, random_move_prob=0.0, seed=99)
+fresh_states = CARTPOLE.normalise(fresh.states)
+demonstrations = {length: cartpole_demonstrations(length, LIVE) for length in LIVE_LENGTHS}
+
+print(f"{'length':>6s} {'both actions':>13s} {'|Φᴰ gap|':>9s} {'tree leaves':>12s} {'local agrees':>13s} "
+      f"{'global agrees':>14s}")
+for length, demos in demonstrations.items():
+    both, gap, leaves, local, global_ = [], [], [], [], []
+    for demo in demos:
+        states = CARTPOLE.normalise(demo.states)
+        advice = DemoPotential(states, demo.actions, PAPER.sigma, n_actions=2).values(fresh_states)
+        tree = C45Classifier().fit(states, demo.actions)
+        both.append(len(np.unique(demo.actions)) == 2)
+        gap.append(np.median(np.abs(advice[:, 1] - advice[:, 0])))
+        leaves.append(tree.n_leaves_)
+        local.append(np.mean(advice.argmax(axis=1) == fresh.actions))
+        global_.append(np.mean(tree.predict(fresh_states) == fresh.actions))
+    print(f"{length:6d} {sum(both):9d} of {len(demos)} {np.mean(gap):9.4f} {np.mean(leaves):12.1f} "
+          f"{np.mean(local):13.0%} {np.mean(global_):14.0%}")
+
+# %% [markdown]
+# * **One step shows one action**, and both readings then say "always push that way": 50%, a coin. $\Phi^D$ of the
+#   demonstrated action is then close to 1 everywhere the pole goes and that of the other action is 0, a gap of
+#   almost 1. Two steps show both actions only sometimes; from four steps on every demonstration does, and the
+#   gap becomes tiny: both actions have a demonstrated sample nearby, and the preference is a slight tilt.
+# * **With a few samples the local reading is the better one.** Four samples already give the nearest-sample rule
+#   a real idea of the teacher's policy, while C4.5 refuses to split on so little evidence (its leaves need at
+#   least two cases, and pruning removes splits it cannot trust).
+# * **With many samples the global reading catches up and passes.** The tree grows with the evidence and, being a
+#   summary, is not thrown by the single inconsistent samples the 5% random moves leave behind; the nearest-sample
+#   rule repeats every one of them in its neighbourhood.
+#
+# Which of these matters for learning is what Figure 2 measures.
+#
+# ## 2 · Figure 2, small and live
+#
+# Five trials of 100 episodes for each learner and length (the paper: 100 trials of 1000 episodes, thirteen
+# lengths): RLfD (shaping) as the paper describes it, the look-ahead variant of notebook 05, RLfD (HAT), and the
+# LfD tree's policy (which does not learn; 20 episodes measure it). About 15 seconds:
+
+# %%
+live_methods = {"RLfD (shaping)": rlfd_shaping(PAPER.sigma), LOOK_AHEAD: look_ahead_method(),
+                "RLfD (HAT)": rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest), "LfD": lfd()}
+live_results = {label: [run_trials(CARTPOLE, method, n_trials=LIVE.n_trials,
+                                   n_episodes=LIVE.n_episodes if method.learn else 20, seed=LIVE.seed,
+                                   demonstrations=demonstrations[length], progress=False)
+                        for length in LIVE_LENGTHS]
+                for label, method in live_methods.items()}
+
+fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11.5, 4))
+plot_against_length(LIVE_LENGTHS, {k: v for k, v in live_results.items() if k != "LfD"}, ax_a, metric="average",
+                    title=f"(a) average over {LIVE.n_episodes} learning episodes")
+plot_against_length(LIVE_LENGTHS, live_results, ax_b, metric="final", title="(b) final performance")
+for ax in (ax_a, ax_b):
+    ax.set_ylim(0, 520)
+    ax.legend(frameon=False, fontsize=8)
+fig.suptitle(f"live: {LIVE.n_trials} trials per point, 95% CI")
+plt.show()
+
+# %%
+print(f"{'length':>36s}" + "".join(f"{length:>7d}" for length in LIVE_LENGTHS))
+for metric in ("average", "final"):
+    for label, per_length in live_results.items():
+        values = [r.curves.mean() if metric == "average" else r.final.mean() for r in per_length]
+        print(f"{label + ', ' + metric:36s}" + "".join(f"{value:7.0f}" for value in values))
+
+# %% [markdown]
+# Even at this scale the shape of Figure 2 appears. RLfD (shaping) learns well from four samples, where HAT and
+# LfD, with trees of one or two leaves, get nowhere; HAT and LfD need hundreds to thousands of samples. At 4096
+# steps LfD and HAT are near-optimal, and the paper's RLfD (shaping) falls behind them. Two things the paper does
+# not show: with **one** sample the paper's RLfD (shaping) ends with the worst policy of the three learners, and
+# the look-ahead variant does not fall behind at the longest demonstrations. Section 4 comes back to both. First,
+# the paper's scale.
+#
+# ## 3 · The paper's scale
+#
+# The package ships `rlfd-teach reproduce cartpole-fig2` at the paper's scale: 13 lengths × 4 learners × 100
+# trials of 1000 episodes, plus RL, about 5000 trials. For each learner and length it keeps every trial's average
+# and final performance. To regenerate (this one takes hours on two cores; trials are cached, so an interrupted
+# run resumes where it stopped):
+#
+# ```bash
+# rlfd-teach reproduce cartpole-fig2          # results/cartpole-fig2/: figure, curves, CSVs, summary.md
+# rlfd-teach reproduce cartpole-fig2 --ship   # ... and replaces the copy these notebooks read
+# ```
+#
+# Each trial's average over its learning episodes is all Figure 2(a) needs, so the shipped per-trial numbers can
+# stand in for the learning curves: a `Results` whose "curve" is that one average gives the same means, intervals
+# and claims as the full curves would.
+
+# %%
+figure2 = shipped.load("cartpole-fig2")
+lengths = [int(length) for length in figure2["lengths"]]
+print("scale:", figure2["meta"]["scale"], "| lengths:", lengths)
+
+
+def per_length_results(data, label):
+    # Shipped per-trial summaries as one Results per length (each trial's curve replaced by its average).
+    return [Results(curves=average.astype(float)[:, np.newaxis], final=final.astype(float))
+            for average, final in zip(data[f"{label}/average"], data[f"{label}/final"])]
+
+
+learners = ("RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)", "LfD")
+paper_scale = {label: per_length_results(figure2, label) for label in learners}
+
+fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11.5, 4.2))
+plot_against_length(lengths, {k: v for k, v in paper_scale.items() if k != "LfD"}, ax_a, metric="average",
+                    title="(a) average performance over learning")
+plot_against_length(lengths, paper_scale, ax_b, metric="final", title="(b) final performance")
+for ax, rl_values in ((ax_a, figure2["RL/average"]), (ax_b, figure2["RL/final"])):
+    mean, low, high = t_interval(rl_values.astype(float))
+    ax.axhline(mean, color="#4c4c4c", ls=":", lw=1.4, label="RL")
+    ax.axhspan(low, high, color="#4c4c4c", alpha=0.1, lw=0)
+    ax.set_ylim(0, 520)
+    ax.legend(frameon=False, fontsize=8)
+fig.suptitle(f"Figure 2: {figure2['meta']['scale']['n_trials']} trials per point, 95% CI")
+plt.show()
+
+# %% [markdown]
+# The paper's claims about Figure 2, each tested with the criterion fixed before any paper-scale run
+# (`rlfd_teach/reproduce/cartpole_claims.py`, the same at every scale): once with the paper's RLfD (shaping) and
+# once with the look-ahead variant standing for "RLfD (shaping)".
+
+# %%
+readings = {"RLfD (shaping)": "RLfD (shaping) as the paper describes it",
+            LOOK_AHEAD: "RLfD (shaping) with look-ahead advice"}
+for shaping, reading in readings.items():
+    claims = figure2_claims(lengths, paper_scale, shaping)
+    display(Markdown(claims_markdown(f"Figure 2's claims: {reading}", claims)))
+
+# %% [markdown]
+# What the paper's scale says (`docs/reproduction.md` tabulates every point):
+#
+# * **Claim 3 does not hold for the paper's RLfD (shaping).** Its average performance over learning plateaus between
+#   about 340 and 395 steps whatever the length (notebook 05's fragile policy), so it never reaches the "learning
+#   quickly" level, 90% of the best average, which HAT reaches at 256 steps. **With look-ahead advice it holds**:
+#   RLfD (shaping) learns quickly from 4 demonstrated steps, 64 times fewer than HAT needs.
+# * **Claim 4 holds**: LfD's final policy is near-optimal only at 2048 and 4096 steps.
+# * **Claim 5 holds** for both readings: from 4 demonstrated steps on, RLfD (shaping)'s final policy is
+#   near-optimal, with 512 times fewer samples than LfD needs. The paper's "two samples" is almost right: a
+#   two-step demonstration sometimes shows only one action (section 1), and the final policies of the 2-step
+#   trials average 206 steps (the paper's reading) and 413 (look-ahead).
+# * **Claim 6 holds only in part** for the paper's RLfD (shaping): at 4096 steps HAT's final policy is better by
+#   four steps, significantly, LfD's not significantly. **Against the look-ahead variant it does not hold**:
+#   neither HAT nor LfD is better at 4096 steps.
+#
+# ## 4 · Local and global use of demonstrations
+#
+# Section 6 of the paper: "RLfD (shaping) appeared to be better at exploiting the limited and inconsistent
+# information provided by the demonstrations, by using each demonstrated sample locally. When enough
+# demonstrations are available on the other hand, summarizing them in a global way can be more beneficial." The
+# paper explains HAT's and LfD's lead at 4096 steps by "C4.5 smoothing out the inconsistencies present in the
+# demonstrations (5% random moves), while RLfD (shaping) uses each sample individually, and comparatively suffers
+# from the accumulation of inconsistent data in longer demonstrations", as Sammut et al. (2002) saw C4.5 "clean up"
+# the corrections of human pilots.
+#
+# Section 1 supports part of that story: the global reading does overtake the local one as demonstrations grow.
+# The learners' results add two observations.
+#
+# **One sample.** A one-step demonstration shows one action $a^d$, so $\Phi^D(s, a^d) > 0$ everywhere and
+# $\Phi^D(s, a) = 0$ for the other action: the advice is "always push the same way", and with σ = 0.2 its size is
+# close to 1 in the whole region the pole visits. An agent that acts on its shaped $Q \approx Q^* - \Phi^D$ is
+# pushed towards the *other* action everywhere, the one that was never demonstrated, and in Cart Pole pushing the
+# same way all the time drops the pole in about ten steps, whichever way it is. At the paper's scale its final
+# policy, after 1000 episodes, balances 9 steps. Acting on $Q + \Phi^D$ instead, the look-ahead agent starts out
+# pushing the demonstrated way, which is just as bad, but its values are not biased against the truth, and it
+# learns: its final policies average 369 steps. HAT with a one-step demonstration gives the same advice (its tree
+# has a single leaf: "always push the demonstrated way") and only initialises, the policy-invariant form; it
+# recovers too, to 239. All three stay far below plain RL's 464 steps per episode over learning: one-sided advice
+# is bad advice however it is used, but only the paper's reading never gets over it.
+#
+# **The longest demonstrations.** The look-ahead variant uses every sample just as locally as the paper's RLfD
+# (shaping), the same $\Phi^D$ with the same random moves in it, yet it does not fall behind HAT or LfD at 4096
+# steps. So the accumulation of inconsistent samples cannot be the whole reason the paper's learner falls behind
+# there. What the look-ahead variant does not share is notebook 05's mechanism: an agent acting on its shaped
+# values $Q \approx Q^* - \Phi^D$ leans, wherever the true values of the two pushes are nearly equal, towards the
+# action *opposite* to the nearest demonstrated sample's. A plausible reason for the small shortfall at 4096 steps
+# is that this lean is more often wrong the better the demonstration: the nearest-sample rule agrees with the
+# teacher more often as the demonstration grows (section 1), so its opposite disagrees more often.
+#
+# What remains of section 6's argument is the part section 1 showed directly: with enough samples the global
+# summary catches up with the local reading and passes it, and by itself the tree becomes a near-optimal policy
+# (LfD, from 2048 steps on). But the RLfD methods do not execute the demonstration's policy; they learn from the
+# reward and use the demonstration as a bias. For them the local bias is better than the global one at every
+# length up to 1024 steps and level with it beyond, provided the agent acts on $Q + \Phi^D$.
+#
+# ## 5 · Explore
+#
+# The dashboard runs the paper's four methods on Cart Pole for a demonstration length, a demonstrator and a σ you
+# choose (a few trials, a few hundred episodes; runs are cached, so repeating one is instant), and draws the
+# learning curves with 95% bands: Figure 1 at any point of Figure 2's x axis. Try a 2-step and a 4096-step
+# demonstration, or the hand-coded controller as the teacher. It needs a live kernel: run the cell.
+
+# %% tags=["nbval-ignore-output"]
+from rlfd_teach.widgets import learning_curve_dashboard
+
+dashboard = learning_curve_dashboard()
+dashboard.widget
+
+# %% [markdown]
+# ## What you should now understand
+#
+# * Figure 2 plots each method's average performance over learning (speed) and final performance against the
+#   demonstration length, 1 to 4096 steps, log scale, with 95% intervals over 100 trials per point.
+# * A demonstration can be read locally (each sample in its neighbourhood: $\Phi^D$, the nearest-sample rule) or
+#   globally (one classifier: the C4.5 tree of LfD and HAT). Local reading works from a handful of samples; the
+#   global one needs hundreds or thousands, and then summarises better, smoothing out the random moves.
+# * At the paper's scale, RLfD (shaping) reaches near-optimal final policies from 4 demonstrated steps, where HAT
+#   needs 256 and LfD 2048. As the paper describes it, RLfD (shaping) does not learn quickly at any length, collapses
+#   with a one-step demonstration and falls slightly behind HAT at 4096 steps; with look-ahead advice it learns
+#   quickly from 4 steps, recovers from one-step demonstrations, and is level with HAT and LfD at 4096 steps, so
+#   the accumulation of inconsistent samples is not what costs the paper's learner there.
+# * Every claim is a test with a criterion fixed in advance: a smallest length that reaches a threshold, a
+#   one-sided Welch test at α = 0.05, a near-optimal level of 95% of the cap.
+#
+# **Now:** compute the average performance with its interval, the smallest sufficient length and the Welch test
+# yourself in [exercises/08_how_much_demonstration](../exercises/08_how_much_demonstration.ipynb).
+# **Next:** [09 · Mario](09_mario.ipynb) moves to the paper's second domain (section 5.2), where demonstrators
+# differ in kind: a suboptimal RL agent, a hand-coded agent, a human, a near-optimal RL agent.

@@ -1,0 +1,452 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: notebooks///ipynb,tools/notebooks/lectures///py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# *Generated from `tools/notebooks/lectures/10_beyond_the_paper.py`. Course authors: edit that file, then run `python tools/notebooks/sync.py 10_beyond_the_paper`; edits made only in this notebook are lost.*
+
+# %% [markdown]
+# # 10 · Beyond the paper
+#
+# The paper ends with a discussion of its own method (section 6): RLfD (shaping) "appeared to be better at
+# exploiting the limited and inconsistent information provided by the demonstrations, by using each demonstrated
+# sample locally", but it is "not yet an off-the-shelf solution, but rather one requiring some tuning": Σ, "the
+# scaling of the potential function (always 1 in our experiments)", and whether to "shape, initialize or both" are
+# free choices, and computing $\Phi^D$ naively is slow. It proposes k-d trees, discarding similar samples, and
+# "ensemble techniques [...] learning in parallel with multiple differently configured shapings and
+# initializations [Brys et al., 2014; Harutyunyan et al., 2015]"; section 7 adds "combining multiple shapings
+# [...] to combine demonstrations from multiple teachers".
+#
+# This last notebook tries each of those ideas at a small scale, live, with 95% confidence intervals over 10
+# trials (wide intervals: these are experiments to start from, not verdicts):
+#
+# 1. your own demonstrations, in Cart Pole and in MiniMario, and how consistent they are;
+# 2. inconsistent and suboptimal demonstrators: local ($\Phi^D$) against global (C4.5) use of a demonstration;
+# 3. computing $\Phi^D$ fast: the k-d tree, and discarding similar samples;
+# 4. the free parameters: the scale of $\Phi^D$ and σ;
+# 5. shaping, initialising, or both, and look-ahead advice;
+# 6. a small ensemble of potentials;
+# 7. dynamic potentials, and a reading list.
+#
+# Run time: under a minute (MiniMario's compiled learner does 300 episodes in a fraction of a second).
+
+# %%
+import time
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from rlfd_teach.demos import hand_coded_cartpole, record
+from rlfd_teach.demos.mario_demonstrators import demonstrations, paper_demonstrators, play_run
+from rlfd_teach.domains.cartpole import CARTPOLE
+from rlfd_teach.domains.mario.params import MARIO, PAPER
+from rlfd_teach.experiments import run_trials, t_interval
+from rlfd_teach.experiments.mario import MarioAgent, prior_table
+from rlfd_teach.methods import lfd, rl, rlfd_shaping
+from rlfd_teach.plots import colour, smooth
+from rlfd_teach.priors import DemoPotential
+
+# %matplotlib inline
+plt.rcParams.update({"figure.dpi": 80})
+LEVEL = PAPER.level()
+N_TRIALS, N_EPISODES, SEED = 10, 300, 2015
+PAPER_SHAPING = rlfd_shaping(PAPER.sigma, initialise=True, shape=False)  # Mario: initialise only (section 5.2)
+
+
+def ci_text(values):
+    # "mean [low, high]": the mean over trials with its 95% Student-t interval
+    mean, low, high = t_interval(np.asarray(values, dtype=float))
+    return f"{mean:7.1f} [{low:7.1f}, {high:7.1f}]"
+
+
+def mario_trials(method, tables, n_trials=N_TRIALS, n_episodes=N_EPISODES, seed=SEED):
+    # Trial i: tabular Q(λ) on MiniMario with the prior table tables[i % len(tables)] as b(s, a)
+    # (Q₀ = b when the method initialises). Returns each trial's points per episode, and its greedy final points.
+    curves, finals = np.empty((n_trials, n_episodes)), np.empty(n_trials)
+    for i, trial in enumerate(np.random.SeedSequence(seed).spawn(n_trials)):
+        learn_seed, eval_seed = (int(s) for s in trial.generate_state(2))
+        table = tables[i % len(tables)]
+        agent = MarioAgent(method, PAPER, prior=table, q=table.copy() if method.initialise else np.zeros_like(table))
+        curves[i] = agent.episodes(n_episodes, learn_seed)[0]
+        finals[i] = agent.episodes(1, eval_seed, learn=False, epsilon=0.0)[0].mean()  # the game is deterministic
+    return curves, finals
+
+
+def row(label, curves, finals):
+    return f"{label:40s} {ci_text(curves.mean(axis=1))}   {ci_text(finals)}"
+
+
+HEADER = f"{'':40s} {'average over learning':>25s}   {'greedy final':>25s}"
+
+# %% [markdown]
+# ## 1 · Your own demonstrations
+#
+# The paper's human demonstrator is its most interesting one: "Humans are very different from the student agent in
+# internal representation and capabilities [...] resulting in very inconsistent demonstrations." The course has two
+# recorders; both need a live kernel (run the cells), and both give a `Demonstration` that every learner of the
+# course accepts:
+#
+# * **Cart Pole**, `rlfd_teach.widgets.demonstration_recorder()`: one push per step (buttons, or keys `a` / `d`),
+#   as in notebook 05;
+# * **MiniMario**, `rlfd_teach.widgets.mario_player()`: 12 action buttons, one tick (or a few) per press, as in
+#   notebook 09.
+
+# %% tags=["nbval-ignore-output"]
+from rlfd_teach.widgets import demonstration_recorder
+
+recorder = demonstration_recorder(seed=0)
+recorder.widget
+
+# %% tags=["nbval-ignore-output"]
+from rlfd_teach.widgets import mario_player
+
+player = mario_player()
+player.widget
+
+
+# %% [markdown]
+# **How consistent is a demonstration?** One simple measure: for each demonstrated sample, find the *nearest other*
+# sample (in the normalised state space $\Phi^D$ uses) and ask whether it shows the same action. A consistent
+# teacher acts alike in alike states; a teacher who hesitates, corrects and overreacts does not. Your recordings
+# next to Cart Pole's hand-coded controller with 0%, 5% (the paper's footnote 3) and 30% random moves, and to one
+# run of two MiniMario demonstrators (a recording with fewer than 20 steps is skipped):
+
+# %%
+def consistency(states, actions):
+    # The share of samples whose nearest other sample shows the same action (leave-one-out 1-NN agreement).
+    distances = ((states[:, np.newaxis, :] - states[np.newaxis, :, :]) ** 2).sum(axis=2)
+    np.fill_diagonal(distances, np.inf)
+    return float(np.mean(actions[distances.argmin(axis=1)] == actions))
+
+
+mario_teachers = paper_demonstrators(PAPER)
+teachers = {f"Cart Pole, hand-coded, {p:.0%} random moves": (CARTPOLE, record(
+    CARTPOLE, hand_coded_cartpole, n_steps=256, random_move_prob=p, seed=0)) for p in (0.0, 0.05, 0.3)}
+if recorder.state.n_steps >= 20:
+    teachers["Cart Pole, your recording"] = (CARTPOLE, recorder.demonstration())
+for label in ("near-optimal RL", "simulated human"):
+    teachers[f"MiniMario, {label}, one run"] = (MARIO, play_run(mario_teachers[label], LEVEL, seed=0).demonstration)
+if player.state.n_steps >= 20:
+    teachers["MiniMario, your recording"] = (MARIO, player.demonstration())
+for label, (domain, demo) in teachers.items():
+    print(f"{label:46s} {len(demo):4d} steps, consistency {consistency(domain.normalise(demo.states), demo.actions):.0%}")
+
+# %% [markdown]
+# Random moves lower the consistency roughly in proportion (a random push agrees with its neighbour half of the
+# time). In MiniMario a run revisits its abstract states, so the nearest other sample is often the *same* state,
+# and the measure asks whether the teacher chose the same action there again: the simulated human, which keeps
+# each decision for a reaction time and draws its margins anew, is the less consistent. A first human recording
+# usually lands well below the controllers: people push in bursts and correct late.
+#
+# ## 2 · Inconsistent and suboptimal demonstrators
+#
+# Section 5.1 explains Figure 2(b) by "C4.5 smoothing out the inconsistencies present in the demonstrations (5%
+# random moves), while RLfD (shaping) uses each sample individually", "the difference between using the
+# demonstrations globally or locally"; section 6 concludes that shaping exploits "limited and inconsistent
+# information" better, while "when enough demonstrations are available [...] summarizing them in a global way can
+# be more beneficial". In MiniMario we can make a good teacher inconsistent on purpose: the near-optimal RL agent
+# of notebook 09, whose every action is replaced by a random one with probability $p$. Ten single-run
+# demonstrations per $p$; LfD executes the C4.5 tree of each, RLfD (shaping) initialises with $\Phi^D$ (σ = 0.5):
+
+# %%
+near_optimal, suboptimal = mario_teachers["near-optimal RL"], mario_teachers["suboptimal RL"]
+lines = [f"{'random moves p':>14s} {'teacher points':>26s} {'LfD final':>26s} {'shaping, average':>26s}"]
+noisy = {}
+for p in (0.0, 0.05, 0.25, 0.5):
+    runs = [play_run(near_optimal, LEVEL, seed=int(s), random_move_prob=p)
+            for s in np.random.SeedSequence([SEED, 1]).generate_state(10)]
+    demos = [r.demonstration for r in runs]
+    lfd_results = run_trials(MARIO, lfd(), n_trials=N_TRIALS, n_episodes=1, seed=SEED, demonstrations=demos,
+                             progress=False)
+    noisy[p] = mario_trials(PAPER_SHAPING, [prior_table(PAPER_SHAPING, d) for d in demos])
+    lines.append(f"{p:14.2f} {ci_text([r.points for r in runs]):>26s} {ci_text(lfd_results.final):>26s} "
+                 f"{ci_text(noisy[p][0].mean(axis=1)):>26s}")
+rl_curves, rl_finals = mario_trials(rl(), [np.zeros((MARIO.n_states, MARIO.n_actions))])
+lines.append(f"{'RL, no demonstration':>14s} {'':26s} {'':26s} {ci_text(rl_curves.mean(axis=1)):>26s}")
+print("\n".join(lines))
+
+# %% [markdown]
+# The tree imitates, and imitation from a single run is brittle. Even the clean near-optimal run (with $p = 0$
+# the ten runs are one and the same: the greedy teacher and the game are deterministic) gives a tree that scores a
+# small fraction of the teacher's points. One run visits only about a hundred abstract states; the tree must
+# generalise to all others, and one wrong action in a state the agent keeps returning to (in front of a pipe)
+# ruins the episode. With more random moves the tree copies them and falls further. RLfD (shaping) learns from
+# the game's points and uses the demonstration only as its starting bias: it gains most from the clean teacher
+# (about a third more points per episode than RL over these 300 episodes) and degrades gracefully, still at or
+# above RL when half of the teacher's actions are random. This is the paper's argument for using demonstrations
+# as a heuristic rather than as the policy.
+#
+# ## 3 · Computing $\Phi^D$ fast
+#
+# "Instead of calculating the Gaussian for each demonstrated state-action pair, one can store the demonstrations in
+# a k-d tree and quickly find the closest demonstration" (section 6). The Gaussian is monotone in the distance, so
+#
+# $$\Phi^D(s, a) = \max_{(s^d, a)} e^{-\lVert s - s^d\rVert^2 / 2\sigma} = e^{-\min_{(s^d, a)} \lVert s - s^d\rVert^2 / 2\sigma}:$$
+#
+# one nearest-neighbour query among the samples of action $a$ gives $\Phi^D$ *exactly*. The library's
+# `DemoPotential` has both: `values(states)` computes every Gaussian with NumPy, `table(states)` searches one k-d
+# tree per action (`rlfd_teach.priors.kdtree`), as the learners' kernels do at every step. On a 4096-step Cart Pole demonstration and 20,000 query states (the timings depend on your machine):
+
+# %% tags=["nbval-ignore-output"]
+long_demo = record(CARTPOLE, hand_coded_cartpole, n_steps=4096, random_move_prob=0.05, seed=1)
+demo_states, demo_actions = CARTPOLE.normalise(long_demo.states), long_demo.actions
+queries = np.random.default_rng(0).random((20_000, 4))
+potential = DemoPotential(demo_states, demo_actions, sigma=0.2, n_actions=2)
+potential.table(queries[:10])  # compile the k-d search once
+
+started = time.perf_counter()
+by_formula = potential.values(queries)  # every Gaussian, then the max (NumPy)
+formula_seconds = time.perf_counter() - started
+started = time.perf_counter()
+by_tree = potential.table(queries)  # one nearest-neighbour search per action (the learners' kernel)
+tree_seconds = time.perf_counter() - started
+print(f"largest difference: {np.abs(by_formula - by_tree).max():.1e}")
+print(f"the formula: {formula_seconds:.2f} s; the k-d trees: {tree_seconds:.3f} s "
+      f"({formula_seconds / tree_seconds:.0f} times faster)")
+
+
+# %% [markdown]
+# **Discarding similar samples** ("samples that are too similar can be discarded from the demonstrations to reduce
+# computation times"). Keep a sample only if no kept sample *of the same action* lies within a radius $r$. What
+# does that cost? If a discarded $s^d$ lies within $r$ of a kept $s^k$, the triangle inequality gives
+# $\lVert s - s^k\rVert \le \lVert s - s^d\rVert + r$ for every $s$, so $\Phi^D$ can only fall, and only by what
+# moving a Gaussian's centre by $r$ costs. Two cases:
+#
+# * in MiniMario the abstract states are discrete and a run revisits them, so many samples are *exact* duplicates
+#   ($r = 0$), and discarding them changes nothing at all: a max is not changed by repeating an element;
+# * in Cart Pole the states are continuous; the table shows, for growing $r$, the samples kept and the largest and
+#   mean change of $\Phi^D$ over the 20,000 query states.
+
+# %%
+def thin(states, actions, radius):
+    # Greedy thinning: keep a sample unless a kept sample of the same action is within `radius` of it.
+    kept = []
+    for i in range(len(states)):
+        same = [k for k in kept if actions[k] == actions[i]]
+        if not same or np.min(((states[same] - states[i]) ** 2).sum(axis=1)) > radius**2:
+            kept.append(i)
+    return np.array(kept)
+
+
+mario_demo = play_run(suboptimal, LEVEL, seed=0).demonstration
+unique = thin(MARIO.normalise(mario_demo.states), mario_demo.actions, 0.0)
+full_table = DemoPotential(MARIO.normalise(mario_demo.states), mario_demo.actions, 0.5, 12).table(
+    MARIO.state_vectors())
+thinned_table = DemoPotential(MARIO.normalise(mario_demo.states[unique]), mario_demo.actions[unique], 0.5,
+                              12).table(MARIO.state_vectors())
+lines = [f"MiniMario: {len(mario_demo)} samples, {len(unique)} distinct; the Q₀ tables are identical: "
+         f"{np.array_equal(full_table, thinned_table)}\n",
+         f"{'r':>6s} {'samples kept':>13s} {'max |ΔΦᴰ|':>10s} {'mean |ΔΦᴰ|':>11s}"]
+for radius in (0.01, 0.02, 0.05, 0.1):
+    kept = thin(demo_states, demo_actions, radius)
+    change = np.abs(DemoPotential(demo_states[kept], demo_actions[kept], 0.2, 2).table(queries) - by_tree)
+    lines.append(f"{radius:6.2f} {len(kept):6d} of {len(demo_states)} {change.max():10.4f} {change.mean():11.5f}")
+print("\n".join(lines))
+
+# %% [markdown]
+# A radius of a few hundredths of the normalised range discards most of a long demonstration and moves $\Phi^D$ by
+# far less than the differences between the actions' potentials: with σ = 0.2 the Gaussians are wide compared to
+# $r$. The k-d tree makes the potential cheap anyway; thinning matters where memory or the tree's construction
+# does (very long or many demonstrations).
+#
+# ## 4 · The scale of $\Phi$ and σ
+#
+# "Σ and the scaling of the potential function (always 1 in our experiments) are free parameters that impact how
+# much effect the technique has on learning." Scaling is the simplest: $Q_0 = k\,\Phi^D$. In MiniMario the
+# Q-values the learner must find are in the tens (γ = 0.9, up to 8 points per tick), so with $k = 1$ the prior only
+# breaks ties. The same 10 single-run demonstrations of the suboptimal RL agent as Figure 3, the paper's learner
+# initialised with $k\,\Phi^D$ for several $k$, then with several σ:
+
+# %%
+figure3_demos = [r.demonstration for r in demonstrations(suboptimal, LEVEL, 10, seed=SEED)]
+base_tables = [prior_table(PAPER_SHAPING, d) for d in figure3_demos]
+lines = [HEADER, row("RL", rl_curves, rl_finals)]
+by_scale = {}
+for k in (1, 10, 30, 100):
+    by_scale[k] = mario_trials(PAPER_SHAPING, [k * table for table in base_tables])
+    lines.append(row(f"Q₀ = {k} Φᴰ (σ = 0.5)" + (", the paper" if k == 1 else ""), *by_scale[k]))
+by_sigma = {}
+for sigma in (0.02, 0.1, 0.5, 2.0):
+    method = rlfd_shaping(sigma, initialise=True, shape=False)
+    by_sigma[sigma] = mario_trials(method, [prior_table(method, d) for d in figure3_demos])
+    lines.append(row(f"Q₀ = Φᴰ, σ = {sigma}", *by_sigma[sigma]))
+print("\n".join(lines))
+
+# %%
+fig, (ax_k, ax_s) = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
+for ax, runs, name in ((ax_k, by_scale, "k"), (ax_s, by_sigma, "σ")):
+    for i, (value, (curves, _)) in enumerate(runs.items()):
+        mean, low, high = t_interval(smooth(curves, 20))
+        (line,) = ax.plot(np.arange(1, N_EPISODES + 1), mean, color=plt.cm.viridis(i / len(runs)),
+                          label=f"{name} = {value}")
+        ax.fill_between(np.arange(1, N_EPISODES + 1), low, high, color=line.get_color(), alpha=0.15, lw=0)
+    ax.plot(np.arange(1, N_EPISODES + 1), smooth(rl_curves, 20).mean(axis=0), color=colour("RL"), ls="--",
+            label="RL")
+    ax.set(xlabel="episode", title=f"Q₀ = Φᴰ with other {name}: 10 trials, 95% CI")
+    ax.legend(frameon=False, fontsize=8)
+    ax.grid(alpha=0.3)
+ax_k.set_ylabel("points (smoothed over 20 episodes)")
+plt.show()
+
+# %% [markdown]
+# Scaling $\Phi^D$ up makes the demonstration *count*. With $k = 10$ or 30 the learner gains more than with the
+# paper's $k = 1$ (the intervals overlap at 10 trials); with $k = 100$ it follows the teacher at first and then
+# collapses far *below* RL. Its initial values are now larger than any value the learner can find, and they come
+# down only as fast as α = 0.01 lets them: meanwhile the agent is drawn to whatever it has tried least, much like
+# an optimistically initialised learner, and the suboptimal teacher's mistakes take many episodes to unlearn. The best $k$ depends on the size of the task's values, which is why the paper calls the scale a
+# free parameter. σ matters less here: from 0.1 to 2 the averages lie within each other's intervals, and only the
+# narrowest σ = 0.02, which gives advice almost only in the states the teacher visited, loses most of the gain.
+#
+# ## 5 · Shaping, initialising, or both
+#
+# "In Cart Pole, both initializing and shaping proved to be the best alternative, while in Mario, this proved less
+# effective than only initializing (results not included)." Notebook 05 found the reason for Cart Pole's trouble:
+# with state-action potentials, shaping leaves the optimal policy unchanged only for an agent that acts on
+# $Q + \Phi$ (Wiewiora et al.'s **look-ahead advice**), and initialising alone is the same algorithm as shaping with
+# look-ahead advice, given the same experiences. Here are the combinations on MiniMario, with the paper's σ and
+# scale and the same demonstrations; the library's `rlfd_shaping` has one flag per choice:
+
+# %%
+variants = {
+    "initialise (the paper's Mario recipe)": PAPER_SHAPING,
+    "shape": rlfd_shaping(0.5, initialise=False, shape=True),
+    "initialise + shape": rlfd_shaping(0.5, initialise=True, shape=True),
+    "shape + look-ahead (a' greedy)": rlfd_shaping(0.5, initialise=False, shape=True, next_action="greedy",
+                                                  look_ahead=True),
+    "initialise + shape + look-ahead": rlfd_shaping(0.5, initialise=True, shape=True, next_action="greedy",
+                                                   look_ahead=True),
+}
+by_variant = {label: mario_trials(method, base_tables) for label, method in variants.items()}
+print(HEADER)
+print(row("RL", rl_curves, rl_finals))
+for label, (curves, finals) in by_variant.items():
+    print(row(label, curves, finals))
+init, look = by_variant["initialise (the paper's Mario recipe)"][0], by_variant["shape + look-ahead (a' greedy)"][0]
+print(f"\ninitialising and shaping with look-ahead advice: identical episodes in "
+      f"{np.mean(np.all(init == look, axis=1)):.0%} of the trials, "
+      f"largest difference in an episode's points {np.abs(init - look).max():.0f}")
+
+
+# %% [markdown]
+# Three observations, at this small scale:
+#
+# * **Shaping alone gains nothing over RL**, and both ways of initialising gain about 200 points per episode: as
+#   in Cart Pole (notebook 05), what helps is the bias in *action selection* at the start.
+# * **Initialising and shaping is not worse than initialising only** here (it is slightly above, within the
+#   intervals). The paper's remark that in Mario both "proved less effective than only initializing" does not show
+#   on MiniMario: with $\Phi^D \in [0, 1]$ and rewards of several points per tick, the shaping reward
+#   $F = \gamma\Phi^D(s', a') - \Phi^D(s, a)$ is small next to the game's, so it can neither help nor hurt much.
+#   In Cart Pole, whose reward is 0 on every step, $F$ was the loudest signal.
+# * **Initialising is shaping with look-ahead advice**: with $a'$ the greedy action, the two agents compute the
+#   same TD errors and make the same choices, so their episodes are identical in every trial, Wiewiora's
+#   equivalence "given the same experiences". The paper's choice for Mario, initialising only, is the safe one: it
+#   needs no look-ahead to keep the optimal policy.
+#
+# ## 6 · An ensemble of potentials
+#
+# The paper's proposal for "avoiding parameter tuning" is an ensemble: "learning in parallel with multiple
+# differently configured shapings and initializations" (Brys et al. 2014: several Q-functions learned off-policy
+# from the same experience, each with its own shaping, their greedy actions combined by voting). A cheaper cousin
+# combines the *advice* rather than the learners: three potentials with σ = 0.02, 0.5 and 2.0, and a prior that gives
+# each action the share of members that prefer it,
+#
+# $$b(s, a) = \frac{1}{3} \sum_{m = 1}^{3} [a = \arg\max_{a'} \Phi^D_{\sigma_m}(s, a')]\quad\text{(a majority vote)},$$
+#
+# used to initialise Q; and, for comparison, the plain mean of the three potentials. Neither is Brys et al.'s
+# ensemble, only the smallest experiments in its spirit:
+
+# %%
+def vote_table(demo, sigmas=(0.02, 0.5, 2.0)):
+    votes = np.zeros((MARIO.n_states, MARIO.n_actions))
+    for sigma in sigmas:
+        member = prior_table(rlfd_shaping(sigma, initialise=True, shape=False), demo)
+        votes[np.arange(MARIO.n_states), member.argmax(axis=1)] += 1.0 / len(sigmas)
+    return votes
+
+
+def mean_table(demo, sigmas=(0.02, 0.5, 2.0)):
+    return np.mean([prior_table(rlfd_shaping(sigma, initialise=True, shape=False), demo) for sigma in sigmas],
+                   axis=0)
+
+
+ensemble = mario_trials(PAPER_SHAPING, [vote_table(d) for d in figure3_demos])
+averaged = mario_trials(PAPER_SHAPING, [mean_table(d) for d in figure3_demos])
+print(HEADER)
+print(row("RL", rl_curves, rl_finals))
+for sigma in (0.02, 0.5, 2.0):
+    print(row(f"one member: Q₀ = Φᴰ, σ = {sigma}", *by_sigma[sigma]))
+print(row("the vote of the three", *ensemble))
+print(row("the mean of the three potentials", *averaged))
+
+# %% [markdown]
+# **Neither cheap ensemble beats its best member.** The vote does worse than every member, and worse than RL: like
+# HAT's prior ($B = 1$ for one action, 0 for the others, which also starts below RL in Figure 3), it keeps only
+# each member's favourite action and discards the ranking of the other actions that $\Phi^D$ gives. The mean of
+# the three potentials keeps that ranking and lands between its members, below the paper's σ = 0.5. Averaging
+# advice is not what Brys et al. propose: their members *learn* side by side, each with its own shaping, and only
+# their decisions are combined, so that a badly configured member is outvoted once its own values show it. That
+# is a different learner (several Q-tables updated from every step), and a good project to start from here.
+# Combining demonstrations of *several teachers* (section 7 of the paper) fits the same mould: one member per
+# teacher.
+#
+# ## 7 · Dynamic potentials, and where to read on
+#
+# A potential need not stay fixed. Devlin and Kudenko (2012) showed that a potential that changes during learning,
+# $F = \gamma\,\Phi(s', t') - \Phi(s, t)$ with $t$ the time of each visit, still leaves the Nash equilibria (and,
+# for one agent, the optimal policy) unchanged, though the equivalence with initialisation is lost. That opens
+# potentials that *learn*: Harutyunyan et al. (2015) learn, alongside the agent, the potential whose shaping
+# reward expresses an arbitrary advice signal, for instance a demonstration's "do what the teacher did here". A
+# demonstration's influence could also simply fade as the agent's own estimates grow reliable.
+#
+# **Reading list**
+#
+# * T. Brys, A. Harutyunyan, H. B. Suay, S. Chernova, M. E. Taylor, A. Nowé. *Reinforcement Learning from
+#   Demonstration through Shaping.* IJCAI 2015. The paper of this course.
+# * A. Y. Ng, D. Harada, S. Russell. *Policy invariance under reward transformations: theory and application to
+#   reward shaping.* ICML 1999. Potential-based shaping (notebook 03).
+# * E. Wiewiora, G. Cottrell, C. Elkan. *Principled methods for advising reinforcement learning agents.* ICML 2003.
+#   State-action potentials, look-ahead advice; E. Wiewiora, *Potential-based shaping and Q-value initialization are
+#   equivalent*, JAIR 19, 2003.
+# * M. E. Taylor, H. B. Suay, S. Chernova. *Integrating reinforcement learning with human demonstrations of varying
+#   ability.* AAMAS 2011. HAT (notebook 07).
+# * S. Devlin, D. Kudenko. *Dynamic potential-based reward shaping.* AAMAS 2012.
+# * T. Brys, A. Nowé, D. Kudenko, M. E. Taylor. *Combining multiple correlated reward and shaping signals by
+#   measuring confidence.* AAAI 2014; T. Brys, A. Harutyunyan, P. Vrancx, M. E. Taylor, D. Kudenko, A. Nowé,
+#   *Multi-objectivization of reinforcement learning problems by reward shaping*, IJCNN 2014. Ensembles of shapings.
+# * A. Harutyunyan, T. Brys, P. Vrancx, A. Nowé. *Off-policy reward shaping with ensembles.* arXiv:1502.03248,
+#   2015. Several shapings learned off-policy in parallel, combined by voting.
+# * A. Harutyunyan, S. Devlin, P. Vrancx, A. Nowé. *Expressing arbitrary reward functions as potential-based
+#   advice.* AAAI 2015. A dynamic potential learned alongside the agent.
+# * B. D. Argall, S. Chernova, M. Veloso, B. Browning. *A survey of robot learning from demonstration.* Robotics and
+#   Autonomous Systems 57, 2009.
+# * T. Hester et al. *Deep Q-learning from demonstrations.* AAAI 2018; A. Nair et al., *Overcoming exploration in
+#   reinforcement learning with demonstrations*, ICRA 2018. Demonstrations in deep RL, a few years later.
+# * R. S. Sutton, A. G. Barto. *Reinforcement Learning: An Introduction*, 2nd ed., 2018. Q(λ), tile coding.
+#
+# ## What you should now understand
+#
+# * Demonstrations differ in *consistency* as much as in quality; a global summary (C4.5) copies a teacher's
+#   mistakes, while a local potential used as a bias is corrected by the reward.
+# * $\Phi^D$ is a nearest-neighbour query in disguise: a k-d tree computes it exactly and fast, and discarding
+#   exact duplicates changes nothing, near duplicates very little.
+# * The scale of $\Phi^D$ must be read against the size of the task's values, σ against the spacing of its states;
+#   in MiniMario the paper's scale 1 is a gentle tie-breaker.
+# * Shaping with state-action potentials needs look-ahead advice to keep the optimal policy; initialising alone
+#   does not, which makes it the safe choice when the Q-function is a table.
+# * Ensembles and dynamic potentials are the paper's and its successors' answers to "this requires tuning"; a
+#   cheap ensemble of *advice* (a vote, a mean) is not one of *learners*, and did not beat its best member here.
+#
+# This is the last notebook of the course. The paper's figures can be regenerated at full scale with
+# `rlfd-teach reproduce` (see [00 · Welcome](00_welcome.ipynb) and `docs/reproduction.md`); every experiment above
+# is a few lines to change and rerun at 100 trials.
