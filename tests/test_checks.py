@@ -6,8 +6,10 @@ with its own inputs' types, and each "likely mistake" must both be detectable
 (differ from the reference on its check's inputs) and produce its hint.
 """
 
+import copy
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,6 +21,14 @@ from rlfd_teach.checks import Check, Task, Tolerance
 from rlfd_teach.checks.compare import WRONG_VALUE, format_pair, format_value
 from rlfd_teach.checks.wire import Unreadable, WireError, call_cases, decode, encode, read_outcomes
 from rlfd_teach.priors import DemoPotential
+
+
+@pytest.fixture(autouse=True)
+def progress_file(tmp_path, monkeypatch):
+    """``check.<task>(...)`` records its result: keep it out of the user's data folder."""
+    path = tmp_path / "progress.json"
+    monkeypatch.setenv("RLFD_TEACH_PROGRESS", str(path))
+    return path
 
 
 def correct_similarity(s, s_d, sigma):
@@ -116,10 +126,52 @@ def test_sigma_as_standard_deviation_gets_the_papers_hint():
     report = check.gaussian_similarity.run(lambda s, s_d, sigma: correct_similarity(s, s_d, sigma**2))
     variance_check = next(c for c in report.checks if "variance" in c.name)
     explanation = variance_check.diagnosis.explanation
-    # distance 1 with σ = 0.5: the paper's g is exp(−1/(2·0.5)) = 0.3679, the mistake gives exp(−2) = 0.1353
-    assert "at distance 1 with σ = 0.5 is 0.1353 but should be 0.3679" in explanation
+    # distance 1 with σ = 0.2: the paper's g is exp(−1/(2·0.2)) = 0.08208, the mistake gives exp(−12.5) = 3.727e-06
+    assert "at distance 1 with σ = 0.2 is 3.727e-06 but should be 0.08208" in explanation
     assert "σ the variance, not the standard deviation" in explanation
     assert 0 < report.fraction < 1  # identical states still pass: partial credit
+
+
+def test_an_unsquared_norm_fails_the_variance_check_with_its_own_hint():
+    report = check.gaussian_similarity.run(lambda s, s_d, sigma: float(np.exp(-np.linalg.norm(s - s_d) / (2 * sigma))))
+    variance_check = next(c for c in report.checks if "variance" in c.name)
+    assert not variance_check.passed, "at distance 1 only, ‖s − sᵈ‖ = ‖s − sᵈ‖²: the check must try other distances"
+    assert "the exponent holds the *squared* distance" in variance_check.diagnosis.explanation
+    assert "standard deviation" not in variance_check.diagnosis.explanation
+
+
+def test_a_sum_instead_of_the_max_is_reported_as_such_and_only_as_such():
+    def summed(s, a, demo_states, demo_actions, sigma):
+        return sum(correct_similarity(s, d, sigma) for d in demo_states[demo_actions == a])
+
+    report = check.demo_potential.run(summed)
+    failed = [c for c in report.checks if not c.passed]
+    assert next(c for c in report.checks if c.name == "only samples with the same action count").passed
+    assert failed and all("the max over the same-action samples, not their sum" in c.diagnosis.explanation
+                          for c in failed), report.text()
+
+
+def test_forgetting_minus_q_gets_its_own_hint_never_the_other_entries_one():
+    def forgets(q, state, action, reward, next_state, next_is_terminal, alpha, gamma):
+        q = np.array(q, dtype=float)
+        target = reward + (0.0 if next_is_terminal else gamma * q[next_state].max())
+        q[state, action] += alpha * target  # δ without − Q(s, a)
+        return q
+
+    report = check.q_learning_update.run(forgets)
+    failed = [c for c in report.checks if not c.passed]
+    assert failed and all("δ subtracts the current estimate" in c.diagnosis.explanation for c in failed), report.text()
+    assert "entries other than Q(s, a) changed" not in report.text()
+
+
+def test_changing_other_entries_is_said_only_when_it_happened():
+    def also_clears_the_next_row(q, state, action, reward, next_state, next_is_terminal, alpha, gamma):
+        q = check.q_learning_update.reference(q, state, action, reward, next_state, next_is_terminal, alpha, gamma)
+        q[next_state] = 0.0
+        return q
+
+    first = check.q_learning_update.run(also_clears_the_next_row).checks[0]
+    assert "entries other than Q(s, a) changed" in first.diagnosis.explanation
 
 
 def test_ignoring_the_action_is_diagnosed():
@@ -244,3 +296,124 @@ def test_every_likely_mistake_is_caught_and_explained(task):
             assert not result.passed, f"{task.name}: {checked.name!r} does not catch {mistake.hint!r}"
             assert mistake.hint in result.diagnosis.explanation or any(
                 other.hint in result.diagnosis.explanation for other in checked.mistakes), result.diagnosis
+
+
+def _likely_mistakes(task):
+    """Every Mistake of the task, each once, in the order its checks list them."""
+    found = {}
+    for checked in task.checks:
+        for mistake in checked.mistakes:
+            found.setdefault(id(mistake), mistake)
+    return list(found.values())
+
+
+def _first_wrong(task, prepared, index, answer):
+    """The input of check ``index`` that a diagnosis is about (its first wrong one), and the answer there."""
+    checked = task.checks[index]
+    for case, (case_index, args) in enumerate(prepared.cases):
+        if case_index == index:
+            received = answer(*copy.deepcopy(args))
+            if not checked.tolerance.matches(prepared.expected[case], received):
+                return case, args, received
+    raise AssertionError(f"{task.name}: check {checked.name!r} failed without a wrong input")
+
+
+@pytest.mark.parametrize("task", TASKS, ids=lambda task: task.name)
+def test_every_hint_shown_is_true_for_the_answer_that_triggered_it(task):
+    """Submit each likely mistake of the task to every check, and an answer of the wrong shape: wherever a
+    diagnosis names a mistake, the answer is that mistake's output on the diagnosed input; wherever it states a
+    symptom, the answer shows it.  (A check's plain ``hint`` is advice and may always be said.)"""
+    prepared = task.prepare()
+    answers = [mistake.variant for mistake in _likely_mistakes(task)]
+    answers.append(lambda *args: np.append(np.ravel(np.asarray(task.reference(*args), dtype=float)), 0.0))
+    mistakes = _likely_mistakes(task)
+    for answer in answers:
+        report = task.run(answer)
+        for index, result in enumerate(report.checks):
+            if result.passed or result.diagnosis is None:
+                continue
+            case, args, received = _first_wrong(task, prepared, index, answer)
+            explanation = result.diagnosis.explanation
+            for hint in {mistake.hint for mistake in mistakes}:
+                if explanation.endswith(f": {hint}"):  # how a diagnosis names a mistake (several may share a hint)
+                    assert any(task.checks[index].tolerance.matches(mistake.variant(*copy.deepcopy(args)), received)
+                               for mistake in mistakes if mistake.hint == hint), (
+                        f"{task.name}, {result.name!r}: says {hint!r} of an answer that is not that mistake")
+            for symptom in task.checks[index].symptoms:
+                if explanation.endswith(f"; {symptom.hint}"):
+                    assert symptom.test(received, prepared.expected[case], *args), (
+                        f"{task.name}, {result.name!r}: says {symptom.hint!r} of an answer without that symptom")
+
+
+@pytest.mark.parametrize("task", [t for t in TASKS if any(c.symptoms for c in t.checks)], ids=lambda t: t.name)
+def test_a_correct_answer_shows_no_symptom(task):
+    prepared = task.prepare()
+    for case, (index, args) in enumerate(prepared.cases):
+        for symptom in task.checks[index].symptoms:
+            assert not symptom.test(prepared.expected[case], prepared.expected[case], *args), symptom.hint
+
+
+# -- the catalogue of tasks and a student's progress ---------------------------------------------------------
+
+def test_all_tasks_is_a_readable_table_of_every_task():
+    catalogue = check.all_tasks()
+    text = repr(catalogue)
+    lines = text.splitlines()
+    assert len(lines) == 2 + len(catalogue) and len(text) < 8000
+    assert lines[0].split() == ["exercise", "task", "returns", "checks"]
+    assert "04_demo_potential" in next(line for line in lines if "check.gaussian_similarity(s, s_d, sigma)" in line)
+    assert catalogue._repr_html_().count("<tr>") == 1 + len(catalogue)
+    assert catalogue["demo_potential"] is check.demo_potential  # still the mapping the grader reads
+
+
+def test_each_task_belongs_to_the_exercise_whose_check_cells_call_it():
+    import re
+
+    import nbformat
+
+    solutions = Path(__file__).resolve().parents[1] / "solutions"
+    called = {}
+    for path in sorted(solutions.glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.metadata.get("nbgrader", {}).get("grade"):
+                called.update({name: path.stem for name in re.findall(r"check\.(\w+)\(", cell.source)})
+    assert called == check.all_tasks().exercises
+
+
+def test_progress_shows_the_last_result_of_each_task(progress_file):
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)  # fails on terminal transitions
+    check.gaussian_similarity(correct_similarity)
+    first = check.progress()
+    row = next(row for row in first.rows if row.label == "04_demo_potential")
+    assert (row.passed, row.total) == (1, 3)
+    assert "✓ gaussian_similarity" in row.detail and "✗ shaping_reward" in row.detail
+    assert "· demo_potential" in row.detail
+    check.shaping_reward(correct_shaping)  # the last run counts
+    row = next(row for row in check.progress().rows if row.label == "04_demo_potential")
+    assert row.passed == 2 and row.bar(width=3) == "██░"
+    assert "Your progress: 2 of 30 tasks pass" in repr(check.progress())
+    assert json.loads(progress_file.read_text())["tasks"]["shaping_reward"]["status"] == "passed"
+
+
+def test_progress_survives_an_unreadable_or_unwritable_file(progress_file, capsys):
+    progress_file.write_text("{ not json")
+    assert check.progress().rows[0].passed == 0
+    blocked = progress_file.parent / "a-file"
+    blocked.write_text("")
+    from rlfd_teach.checks.progress import record
+
+    assert record(check.shaping_reward.run(correct_shaping), blocked / "progress.json") is False
+    check.shaping_reward(correct_shaping)  # the check itself always shows its result
+    assert capsys.readouterr().out.startswith("✓ shaping_reward")
+
+
+def test_gradebook_progress_counts_students_with_all_points(tmp_path):
+    gradebook = tmp_path / "gradebook.csv"
+    gradebook.write_text("student,status,gaussian_similarity,demo_potential,total,detail\n"
+                         "ada,graded,2,3,5,\nbob,graded,2,1.5,3.5,\ncyd,timeout,,,0,killed\n")
+    table = check.gradebook_progress(gradebook, {"gaussian_similarity": 2, "demo_potential": 3})
+    assert [(row.label, row.passed, row.total) for row in table.rows] == [
+        ("gaussian_similarity", 2, 3), ("demo_potential", 1, 3)]
+    assert "mean 1.50 of 3 points" in table.rows[1].detail and "3 students" in table.text()
+    with pytest.raises(ValueError, match="has no column shaping_reward"):
+        check.gradebook_progress(gradebook, {"shaping_reward": 2})

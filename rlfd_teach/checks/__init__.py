@@ -11,7 +11,8 @@ In an exercise notebook::
 
 compares your function with the library's reference on seeded random inputs and
 edge cases, and shows a green pass or, for the first input where it differs,
-the input, the expected and the received value, and a hint.
+the input, the expected and the received value, and a hint.  ``check.progress()``
+shows which tasks of which exercise pass so far; ``check.all_tasks()`` lists them all.
 
 Every task defined in a module of :mod:`rlfd_teach.checks.tasks` is available as
 an attribute of this package.  To write a task, see :class:`Task`.
@@ -20,12 +21,13 @@ an attribute of this package.  To write a task, see :class:`Task`.
 from __future__ import annotations
 
 from .compare import Tolerance
+from .progress import gradebook_progress, progress
 from .registry import all_tasks, get_task
 from .report import TaskReport
-from .task import PUBLIC_SEED, Check, Mistake, PreparedTask, Task
+from .task import PUBLIC_SEED, Check, Mistake, PreparedTask, Symptom, Task
 
-__all__ = ["Check", "Mistake", "PUBLIC_SEED", "PreparedTask", "Task", "TaskReport", "Tolerance", "all_tasks",
-           "get_task"]
+__all__ = ["Check", "Mistake", "PUBLIC_SEED", "PreparedTask", "Symptom", "Task", "TaskReport", "Tolerance",
+           "all_tasks", "get_task", "gradebook_progress", "progress"]
 
 
 def __getattr__(name: str) -> Task:

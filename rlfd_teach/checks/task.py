@@ -16,7 +16,7 @@ Example: the first task of stage 04 (see ``rlfd_teach/checks/tasks/demo_potentia
         quantity="similarity",
         where=lambda s, s_d, sigma: f"at distance {np.linalg.norm(s - s_d):.3g} with σ = {sigma:g}",
         checks=(
-            Check("σ is the variance of Σ = σI", unit_distance_pairs,
+            Check("σ is the variance of Σ = σI", several_distances,
                   mistakes=(Mistake(lambda s, s_d, sigma: similarity_by_the_library(s, s_d, sigma**2),
                                     "Σ = σI makes σ the variance, not the standard deviation"),)),
             Check("random normalised states", random_pairs, tolerance=Tolerance(rtol=1e-6)),
@@ -62,6 +62,38 @@ class Mistake:
 
 
 @dataclass(frozen=True)
+class Symptom:
+    """A fact about a wrong answer, and the hint it deserves: said only when ``test`` holds for the answer.
+
+    A check's plain ``hint`` is advice, said whenever no mistake matches; a hint that states something
+    about the student's output ("other entries of the table changed", "the table has too few
+    columns") is a symptom, so that it is said only when it is true of that output.
+
+    Parameters
+    ----------
+    test : callable
+        ``test(received, expected, *args) -> bool``: whether the received answer shows the symptom
+        (``args`` are the check's input); an exception counts as False.
+    hint : str
+        What the symptom means and how to fix it, in one sentence.
+    """
+
+    test: Callable[..., bool]
+    hint: str
+
+    def shown_by(self, received, expected, args: tuple) -> bool:
+        try:
+            return bool(self.test(received, expected, *args))
+        except Exception:  # a symptom test must not turn a diagnosis into a crash (a str where an array was due)
+            return False
+
+
+def different_shape(received, expected, *args) -> bool:
+    """The :class:`Symptom` test of an answer whose shape is not the reference's."""
+    return np.shape(received) != np.shape(expected)
+
+
+@dataclass(frozen=True)
 class Check:
     """One property of the answer, tested on a list of inputs.
 
@@ -77,7 +109,10 @@ class Check:
     tolerance : Tolerance
         How close to the reference counts as equal.
     hint : str
-        Said when the check fails and no mistake matches.
+        Advice said when the check fails and neither a mistake nor a symptom matches; it must be true
+        whatever the wrong answer was (a statement about the answer belongs in ``symptoms``).
+    symptoms : sequence of Symptom
+        Facts about a wrong answer, tried in order after the mistakes.
     weight : float
         Share of the task's points (relative to the other checks).
     """
@@ -88,6 +123,7 @@ class Check:
     tolerance: Tolerance = field(default_factory=Tolerance)
     hint: str = ""
     weight: float = 1.0
+    symptoms: Sequence[Symptom] = ()
 
 
 @dataclass(frozen=True)
@@ -135,8 +171,13 @@ class Task:
         return prepared.evaluate(call_cases(function, prepared.encoded_cases))
 
     def __call__(self, function, seed: int | None = None) -> None:
-        """Check ``function`` and show the result: a green pass, or what is wrong and why."""
-        self.run(function, seed).show()
+        """Check ``function``, show the result (a green pass, or what is wrong and why) and record it for
+        ``check.progress()``."""
+        from .progress import record  # progress reads the registry, which imports this module
+
+        report = self.run(function, seed)
+        report.show()
+        record(report)
 
 
 class PreparedTask:
@@ -217,13 +258,19 @@ class PreparedTask:
         if problem is None:
             return None
         if problem != WRONG_VALUE:
-            return _sentence(f"`{task.function_name}` {where} {problem}", check.hint)
+            return _sentence(f"`{task.function_name}` {where} {problem}", self._fallback(case, check, outcome))
         expected, received = format_pair(self.expected[case], outcome)
         found = f"your {task.quantity} {where} is {received} but should be {expected}"
         for mistake, variant in zip(check.mistakes, self.variants[case]):
             if check.tolerance.matches(variant, outcome):
                 return f"{found}: {mistake.hint}"
-        return _sentence(found, check.hint)
+        return _sentence(found, self._fallback(case, check, outcome))
+
+    def _fallback(self, case: int, check: Check, outcome) -> str:
+        """The hint of the first symptom the answer shows, else the check's advice."""
+        args = self.cases[case][1]
+        shown = (symptom.hint for symptom in check.symptoms if symptom.shown_by(outcome, self.expected[case], args))
+        return next(shown, check.hint)
 
 
 def _sentence(statement: str, hint: str) -> str:

@@ -19,7 +19,10 @@ from ...c45.criteria import added_errors, estimated_errors, gain, gain_ratio as 
 from ...c45.grow import grow_tree as library_grow_tree
 from ...c45.splits import (admissible_cuts, best_split, branch_class_weights, continuous_split, make_search_space,
                            minimum_split_weight, reported_threshold)
-from ..task import Check, Mistake, Task
+from ..task import Check, Mistake, Symptom, Task, different_shape
+
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "06_c45_decision_trees"
 
 # -- Quinlan's golf data -----------------------------------------------------------------------------------------------
 
@@ -479,8 +482,9 @@ def grow_tree_by_the_library(X, y, rows):
 
 _SWAPPED = Mistake(lambda X, y, rows: np.array(_node_rows(_library_tree(X, y, rows), swap_branches=True)),
                    "after a test comes its ≤ subtree (the cases with x ≤ t), then its > subtree")
-_TREE_HINT = ("a tree of another size: make a leaf exactly when choose_split returns None, send a case left when "
-              "X[row, feature] ≤ threshold, and grow both sides from their own rows")
+_TREE_HINT = ("make a leaf exactly when choose_split returns None, send a case left when X[row, feature] ≤ "
+              "threshold, and grow both sides from their own rows")
+_OTHER_SIZE = Symptom(different_shape, f"a tree of another size: {_TREE_HINT}")
 
 
 def _concept_data(rng, n, n_features, n_classes):
@@ -520,8 +524,9 @@ grow_tree = Task(
     quantity="tree",
     where=_where_tree,
     checks=(
-        Check("small trees, all cases", small_trees, mistakes=(_SWAPPED,), hint=_TREE_HINT),
-        Check("grown from a subset of rows", subsets_of_rows, mistakes=(_SWAPPED,), hint=_TREE_HINT),
+        Check("small trees, all cases", small_trees, mistakes=(_SWAPPED,), symptoms=(_OTHER_SIZE,), hint=_TREE_HINT),
+        Check("grown from a subset of rows", subsets_of_rows, mistakes=(_SWAPPED,), symptoms=(_OTHER_SIZE,),
+              hint=_TREE_HINT),
     ),
 )
 

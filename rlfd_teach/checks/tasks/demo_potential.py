@@ -13,6 +13,9 @@ from ...priors import DemoPotential
 from ...priors import shaping_reward as library_shaping_reward
 from ..task import Check, Mistake, Task
 
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "04_demo_potential"
+
 SIGMA_IS_A_VARIANCE = ("Σ = σI makes σ the variance, not the standard deviation: "
                        "g = exp(−‖s − sᵈ‖² / (2σ)), with σ, not σ², under the square")
 
@@ -34,13 +37,16 @@ def identical_states(rng):
     return [(state, state.copy(), round(rng.uniform(0.05, 1.0), 2)) for state in (rng.random(n) for n in (1, 2, 4))]
 
 
-def unit_distance_pairs(rng):
-    """s and sᵈ one apart along one axis, with the paper's σ (0.2, 0.5) and a large one."""
+def several_distances(rng):
+    """s and sᵈ at distances 1, 0.4, 0.3 and 1.2 in a random direction, with Cart Pole's σ = 0.2 and a large one.
+
+    At distance 1 alone ‖s − sᵈ‖ = ‖s − sᵈ‖², so an un-squared norm would pass; the pairs are chosen so that
+    every mistake below gives its own value (σ = 0.5 would make σ² = σ/2, distance 0.5 make d/2 = d²).
+    """
     pairs = []
-    for n, sigma in ((1, 0.5), (2, 0.2), (4, 2.0)):
-        s, s_d = np.zeros(n), np.zeros(n)
-        s_d[rng.integers(n)] = 1.0
-        pairs.append((s, s_d, sigma))
+    for n, distance, sigma in ((1, 1.0, 0.2), (2, 0.4, 0.2), (4, 0.3, 2.0), (4, 1.2, 0.2)):
+        direction = rng.uniform(0.5, 1.0, n)  # positive, so both states stay in [0, 1]
+        pairs.append((np.zeros(n), distance * direction / np.linalg.norm(direction), sigma))
     return pairs
 
 
@@ -54,6 +60,10 @@ _NO_HALF = Mistake(lambda s, s_d, sigma: similarity_by_the_library(s, s_d, sigma
                    "the exponent is −½ (s − sᵈ)ᵀ Σ⁻¹ (s − sᵈ): divide ‖s − sᵈ‖² by 2σ, not by σ")
 _POSITIVE_EXPONENT = Mistake(lambda s, s_d, sigma: 1.0 / similarity_by_the_library(s, s_d, sigma),
                              "the exponent is negative: similarity must fall as the states move apart")
+_UNSQUARED_NORM = Mistake(lambda s, s_d, sigma: similarity_by_the_library(s, s_d, sigma * np.linalg.norm(s - s_d))
+                          if np.any(s != s_d) else 1.0,
+                          "the exponent holds the *squared* distance: g = exp(−‖s − sᵈ‖² / (2σ)), "
+                          "e.g. np.sum((s - s_d) ** 2), not np.linalg.norm(s - s_d)")
 _NORMALISED = Mistake(lambda s, s_d, sigma: (similarity_by_the_library(s, s_d, sigma)
                                              * (2 * np.pi * sigma) ** (-len(s) / 2)),
                       "the paper's Gaussian is not normalised: drop the factor (2πσ)^(−n/2), so that g = 1 at s = sᵈ")
@@ -66,10 +76,10 @@ gaussian_similarity = Task(
     where=lambda s, s_d, sigma: f"at distance {np.linalg.norm(s - s_d):.3g} with σ = {sigma:g}",
     checks=(
         Check("identical states have similarity 1", identical_states, mistakes=(_NORMALISED,)),
-        Check("σ is the variance of Σ = σI (states one apart)", unit_distance_pairs,
-              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
+        Check("σ is the variance of Σ = σI (states at several distances)", several_distances,
+              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
         Check("random normalised states in [0, 1]⁴", random_state_pairs,
-              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
+              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
     ),
 )
 
@@ -91,11 +101,15 @@ def demonstrated_pairs(rng):
 
 
 def other_action_pairs(rng):
-    """A demonstrated state queried with the other action, all of whose samples lie far away."""
+    """A demonstrated state queried with the other action, whose one sample lies far away.
+
+    With a single sample of the queried action, its max, sum and mean agree, so only a potential that
+    counts the other action's samples fails here (a sum instead of the max is the next check's).
+    """
     cases = []
     for _ in range(3):
-        states = np.vstack([rng.uniform(0.0, 0.2, (4, 2)), rng.uniform(0.8, 1.0, (4, 2))])
-        actions = np.array([0, 0, 0, 0, 1, 1, 1, 1])
+        states = np.vstack([rng.uniform(0.0, 0.2, (4, 2)), rng.uniform(0.8, 1.0, (1, 2))])
+        actions = np.array([0, 0, 0, 0, 1])
         cases.append((states[rng.integers(4)].copy(), 1, states, actions, 0.05))
     return cases
 
@@ -161,7 +175,8 @@ demo_potential = Task(
     where=_where_potential,
     checks=(
         Check("a demonstrated pair has potential 1", demonstrated_pairs, mistakes=(_SUM, _MEAN)),
-        Check("only samples with the same action count", other_action_pairs, mistakes=(_IGNORES_ACTION,)),
+        Check("only samples with the same action count", other_action_pairs,
+              mistakes=(_IGNORES_ACTION, _POTENTIAL_SIGMA)),
         Check("Φᴰ is the max over same-action samples", between_same_action_samples,
               mistakes=(_SUM, _MEAN, _IGNORES_ACTION, _POTENTIAL_SIGMA)),
         Check("an action never demonstrated has potential 0", never_demonstrated_action,

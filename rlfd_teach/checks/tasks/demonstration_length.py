@@ -20,6 +20,9 @@ from ...reproduce.claims import smallest_length, welch_greater
 from ..task import Check, Mistake, Task
 from .hat import normal_interval, population_std_interval, z_196_interval
 
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "08_how_much_demonstration"
+
 FIGURE2_LENGTHS = [2**k for k in range(13)]  # 1, 2, 4, ..., 4096
 
 # -- average_performance -------------------------------------------------------------------------------------

@@ -17,7 +17,10 @@ from ...demos import Demonstration
 from ...experiments import t_interval
 from ...methods import rlfd_hat
 from ...priors import DemoPotential, build_prior
-from ..task import Check, Mistake, Task
+from ..task import Check, Mistake, Symptom, Task, different_shape
+
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "07_hat"
 
 # -- hat_prior --------------------------------------------------------------------------------------------
 
@@ -108,8 +111,9 @@ hat_prior = Task(
         Check("the paper's B = 1, C = 0", paper_setting, mistakes=(_SWAPPED, _B_EVERYWHERE, _NEAREST)),
         Check("other B and C", other_bonuses, mistakes=(_SWAPPED, _C_IGNORED, _ADDED, _B_EVERYWHERE)),
         Check("one column per action, also for an action never demonstrated", never_demonstrated_action,
-              hint="the table has n_actions columns even when the demonstration never shows the last action: "
-                   "compare np.arange(n_actions) with the suggestion, not the tree's classes_"),
+              symptoms=(Symptom(different_shape, "the table has n_actions columns even when the demonstration "
+                                "never shows the last action: compare np.arange(n_actions) with the suggestion, "
+                                "not the tree's classes_"),)),
         Check("the tree's suggestion, not the nearest sample's", next_to_random_moves, mistakes=(_NEAREST,)),
     ),
 )

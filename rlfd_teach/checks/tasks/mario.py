@@ -22,7 +22,10 @@ from ...domains.mario.engine import N_ACTIONS
 from ...domains.mario.params import normalise
 from ...methods import rlfd_shaping
 from ...priors import build_prior
-from ..task import Check, Mistake, Task
+from ..task import Check, Mistake, Symptom, Task, different_shape
+
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "09_mario"
 
 # -- inputs: abstract states ------------------------------------------------------------------------------------
 
@@ -235,7 +238,8 @@ mario_initial_q = Task(
     checks=(
         Check("a demonstrated state has Q₀ = 1 for its action", demonstrated_queries,
               mistakes=(_IGNORES_ACTION,),
-              hint="return one row per queried state and one column per action: shape (len(query_features), 12)"),
+              symptoms=(Symptom(different_shape, "return one row per queried state and one column per action: "
+                                                 "shape (len(query_features), 12)"),)),
         Check("the paper's σ = 0.5", papers_sigma, mistakes=(_SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
         Check("other σ", other_sigmas, mistakes=(_SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
     ),

@@ -16,7 +16,10 @@ from ...domains.gridworld import build_mdp, evaluate_policy, greedy_actions, mak
 from ...learners.tabular import TabularParams
 from ...learners.tabular import q_learning_update as library_q_learning_update
 from ..compare import Tolerance
-from ..task import Check, Mistake, Task
+from ..task import Check, Mistake, Symptom, Task
+
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "01_mdps_and_q_learning"
 
 # -- epsilon_greedy_policy ---------------------------------------------------------------------------------------------
 
@@ -147,9 +150,31 @@ _MAX_OVER_THIS_STATE = Mistake(
     lambda q, s, a, r, s_next, terminal, alpha, gamma: q_learning_by_the_library(q, s, a, r, s, terminal, alpha,
                                                                                  gamma),
     "the target bootstraps from the *next* state: max_a′ Q(s′, a′), not max_a Q(s, a)")
+def _forgets_the_estimate(q, state, action, reward, next_state, next_is_terminal, alpha, gamma):
+    """Q(s, a) + α (r + γ max_a′ Q(s′, a′)): δ without its − Q(s, a)."""
+    moved = q_learning_by_the_library(q, state, action, reward, next_state, next_is_terminal, alpha, gamma)
+    moved[state, action] += alpha * np.asarray(q, dtype=np.float64)[state, action]
+    return moved
+
+
+def _other_entries_changed(received, expected, q, state, action, *args):
+    """Whether the received table differs from Q outside the entry (s, a)."""
+    received, q = np.asarray(received, dtype=np.float64), np.asarray(q, dtype=np.float64)
+    others = np.ones(q.shape, dtype=bool)
+    others[state, action] = False
+    return received.shape == q.shape and not np.allclose(received[others], q[others])
+
+
+_FORGETS_THE_ESTIMATE = Mistake(
+    _forgets_the_estimate,
+    "δ subtracts the current estimate: δ = r + γ max_a′ Q(s′, a′) − Q(s, a); without − Q(s, a) the entry grows "
+    "by α Q(s, a) too much at every step")
+_OTHER_ENTRIES = Symptom(_other_entries_changed,
+                         "entries other than Q(s, a) changed: only the entry Q(s, a) is updated, every other entry "
+                         "of the table stays as it was (update a copy of q, or q itself, at [state, action] only)")
 _WRONG_SIGN = Mistake(_moved_back, "δ is target − estimate, δ = r + γ max_a′ Q(s′, a′) − Q(s, a), and Q(s, a) "
                                    "moves towards the target: Q(s, a) + α δ")
-_UPDATE_MISTAKES = (_NO_STEP_SIZE, _NO_DISCOUNT, _MAX_OVER_THIS_STATE, _WRONG_SIGN)
+_UPDATE_MISTAKES = (_NO_STEP_SIZE, _NO_DISCOUNT, _MAX_OVER_THIS_STATE, _WRONG_SIGN, _FORGETS_THE_ESTIMATE)
 
 
 def _transition(rng, n_states=4, n_actions=2, terminal=False):
@@ -191,11 +216,12 @@ q_learning_update = Task(
     where=_where_update,
     checks=(
         Check("Q(s, a) ← Q(s, a) + α δ for a non-terminal s′", non_terminal_steps, mistakes=_UPDATE_MISTAKES,
-              hint="only the entry Q(s, a) changes; every other entry of the table stays as it was"),
+              symptoms=(_OTHER_ENTRIES,)),
         Check("no bootstrapping from a terminal s′", terminal_steps,
-              mistakes=(_BOOTSTRAPS_FROM_TERMINAL, _NO_STEP_SIZE, _WRONG_SIGN)),
-        Check("s′ = s: the target uses Q before the update", self_loops, mistakes=(_NO_STEP_SIZE, _NO_DISCOUNT,
-                                                                                    _WRONG_SIGN)),
+              mistakes=(_BOOTSTRAPS_FROM_TERMINAL, _NO_STEP_SIZE, _WRONG_SIGN, _FORGETS_THE_ESTIMATE),
+              symptoms=(_OTHER_ENTRIES,)),
+        Check("s′ = s: the target uses Q before the update", self_loops,
+              mistakes=(_NO_STEP_SIZE, _NO_DISCOUNT, _WRONG_SIGN, _FORGETS_THE_ESTIMATE), symptoms=(_OTHER_ENTRIES,)),
     ),
 )
 

@@ -18,6 +18,9 @@ from ...learners.tabular import TabularParams, td_error
 from ...methods import PriorUse
 from ..task import Check, Mistake, Task
 
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "05_rlfd_shaping"
+
 # -- q_value_reuse ------------------------------------------------------------------------------------
 
 

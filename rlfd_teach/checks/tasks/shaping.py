@@ -13,7 +13,10 @@ import numpy as np
 from ...domains.gridworld import build_mdp, value_iteration
 from ...priors import shaping_reward
 from ..compare import Tolerance
-from ..task import Check, Mistake, Task
+from ..task import Check, Mistake, Symptom, Task, different_shape
+
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "03_reward_shaping"
 
 # -- shaped_rewards ----------------------------------------------------------------------------------------------------
 
@@ -166,7 +169,8 @@ episode_shaping_rewards = Task(
     checks=(
         Check("F_t = γΦ(s_{t+1}, a_{t+1}) − Φ(s_t, a_t), Φ(s_T, ·) = 0", random_episodes,
               mistakes=(_EPISODE_TERMINAL, *_EPISODE_MISTAKES),
-              hint="return one shaping reward per transition: T numbers for an episode of T + 1 states"),
+              symptoms=(Symptom(different_shape, "return one shaping reward per transition: T numbers for an "
+                                                 "episode of T + 1 states"),)),
     ),
 )
 

@@ -19,6 +19,9 @@ from ...tiles import asymmetric_offsets as library_asymmetric_offsets
 from ..compare import Tolerance
 from ..task import Check, Mistake, Task
 
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "02_tile_coding_and_q_lambda"
+
 # -- asymmetric_offsets ------------------------------------------------------------------------------------------------
 
 
