@@ -1,0 +1,46 @@
+"""docs/instructors.md states which tasks are graded and their points: the solutions' nbgrader metadata says so too."""
+
+import re
+from pathlib import Path
+
+import nbformat
+
+ROOT = Path(__file__).resolve().parents[1]
+GUIDE = ROOT / "docs" / "instructors.md"
+
+
+def graded_tasks_in_the_solutions() -> list[tuple[str, str, float]]:
+    """(exercise, task, points) of every test cell of every solution notebook, in notebook order."""
+    found = []
+    for path in sorted((ROOT / "solutions").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            info = cell.metadata.get("nbgrader", {})
+            if info.get("grade"):
+                [task] = set(re.findall(r"check\.(\w+)\(", cell.source))
+                found.append((path.stem, task, float(info["points"])))
+    return found
+
+
+def graded_tasks_in_the_guide() -> list[tuple[str, str, float]]:
+    section = GUIDE.read_text(encoding="utf-8").split("## Graded tasks and their points", 1)[1].split("\n## ", 1)[0]
+    rows = [line.strip("|").split("|") for line in section.splitlines() if re.match(r"\| \d\d_", line)]
+    return [(exercise.strip(), task.strip(), float(points)) for exercise, task, points in rows]
+
+
+def test_the_guides_table_of_graded_tasks_is_the_solutions_metadata():
+    assert graded_tasks_in_the_guide() == graded_tasks_in_the_solutions()
+
+
+def test_the_guide_plans_every_lecture_and_exercise():
+    plan = GUIDE.read_text(encoding="utf-8").split("## A plan by week", 1)[1].split("\n## ", 1)[0]
+    for folder in ("notebooks", "exercises"):
+        for path in (ROOT / folder).glob("*.ipynb"):
+            assert f"`{path.stem}`" in plan, f"{folder}/{path.name} is in no week of the plan"
+
+
+def test_the_glossary_defines_the_courses_terms_and_links_the_paper():
+    glossary = (ROOT / "docs" / "glossary.md").read_text(encoding="utf-8")
+    for term in ("**Φᴰ", "**Q-value reuse**", "**Look-ahead advice**", "**B and C", "**Potential-based shaping**",
+                 "**HAT", "**σ**"):
+        assert term in glossary, term
+    assert "https://www.ijcai.org/Abstract/15/472" in glossary
