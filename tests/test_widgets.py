@@ -2,7 +2,6 @@
 
 import base64
 import doctest
-import time
 
 import numpy as np
 import pytest
@@ -137,14 +136,12 @@ def test_figures_reach_the_output_as_one_png():
     assert shown["data"]["text/plain"] == "a cart again"
 
 
-def test_the_landscape_redraws_well_under_a_second():
+def test_the_landscape_of_the_longest_demonstration_is_drawn():
+    # how fast it redraws is a speed target: it belongs in `rlfd-teach bench`, not in a timed unit test
     explorer_ = explorer.SigmaExplorer(HAND_CODED, learning_curve=False)
-    timings = []
-    for sigma in (0.2, 0.05, 0.2):
-        started = time.perf_counter()
-        explorer_.update_landscape(sigma, 4096)
-        timings.append(time.perf_counter() - started)
-    assert min(timings) < 1.0, timings
+    explorer_.update_landscape(0.05, 4096)
+    assert explorer_.landscape.outputs[0]["data"]["text/plain"] == (
+        "Φᴰ landscape on (θ, θ̇), σ = 0.05, 4096 demonstrated steps")
 
 
 # --- quick learning curves -------------------------------------------------------------------------
@@ -158,10 +155,8 @@ def test_quick_curves_are_rl_and_shaping_on_the_drawn_demonstration_and_are_cach
     np.testing.assert_array_equal(first["RLfD (shaping)"].curves, direct.curves)
     np.testing.assert_array_equal(first["RL"].curves, run_trials(CARTPOLE, rl(), 2, 15, seed=0, progress=False,
                                                                  cache=False).curves)
-    started = time.perf_counter()
     again = widgets.quick_learning_curves(0.2, 16, HAND_CODED, seed=0, n_trials=2, n_episodes=15)
-    assert time.perf_counter() - started < 0.05
-    assert again["RLfD (shaping)"] is first["RLfD (shaping)"]
+    assert again["RLfD (shaping)"] is first["RLfD (shaping)"]  # the memo: no trial runs again
     other_sigma = widgets.quick_learning_curves(0.5, 16, HAND_CODED, seed=0, n_trials=2, n_episodes=15)
     assert other_sigma["RL"] is first["RL"]  # RL depends on neither σ nor the demonstration
     assert other_sigma["RLfD (shaping)"] is not first["RLfD (shaping)"]
@@ -283,7 +278,68 @@ def test_the_dashboard_carries_the_css_classes():
     for attribute, css_class in classes.items():
         assert css_class in getattr(board, attribute)._dom_classes, attribute
     assert [box._dom_classes for box in board.method_boxes.values()] == [
-        ("rlfd-method-rl",), ("rlfd-method-rlfd-shaping",), ("rlfd-method-rlfd-hat",), ("rlfd-method-lfd",)]
+        ("rlfd-method-rl",), ("rlfd-method-rlfd-shaping",), ("rlfd-method-rlfd-hat",), ("rlfd-method-lfd",),
+        ("rlfd-method-rlfd-shaping-look-ahead",)]
+
+
+# --- look-ahead advice: the course's main finding, in both dashboards ---------------------------------
+
+
+def test_the_dashboard_offers_look_ahead_advice_unticked_at_first(fresh_results):
+    board = widgets.learning_curve_dashboard()
+    assert not board.method_boxes["RLfD (shaping, look-ahead)"].value
+    for label, box in board.method_boxes.items():
+        box.value = label in ("RLfD (shaping)", "RLfD (shaping, look-ahead)")
+    board.demonstrator.value, board.length.value, board.trials.value, board.episodes.value = HAND_CODED, 16, 2, 100
+    results = board.run()
+    assert results["RLfD (shaping, look-ahead)"].config["method"] == rlfd_shaping(0.2, look_ahead=True)
+    assert results["RLfD (shaping)"].config["method"] == rlfd_shaping(0.2)
+    assert [line.get_label() for line in board.figure.axes[0].get_lines()] == list(results)
+
+
+def test_quick_curves_add_look_ahead_advice_when_asked(fresh_results):
+    plain = widgets.quick_learning_curves(0.2, 16, HAND_CODED, seed=0, n_trials=2, n_episodes=15)
+    advised = widgets.quick_learning_curves(0.2, 16, HAND_CODED, seed=0, n_trials=2, n_episodes=15, look_ahead=True)
+    assert list(advised) == ["RL", "RLfD (shaping)", "RLfD (shaping, look-ahead)"]
+    assert advised["RLfD (shaping)"] is plain["RLfD (shaping)"]
+    demo = demonstrations.demonstration(HAND_CODED, 16, seed=0)
+    direct = run_trials(CARTPOLE, rlfd_shaping(0.2, look_ahead=True), 2, 15, seed=0, demonstrations=demo,
+                        progress=False, cache=False)
+    np.testing.assert_array_equal(advised["RLfD (shaping, look-ahead)"].curves, direct.curves)
+
+
+def test_the_explorers_look_ahead_box_redraws_the_curves_with_the_advice(fresh_results):
+    explorer_ = widgets.sigma_explorer(HAND_CODED, n_trials=2, n_episodes=15)
+    assert "rlfd-look-ahead-toggle" in explorer_.look_ahead._dom_classes and not explorer_.look_ahead.value
+    explorer_.look_ahead.value = True
+    assert [line.get_label() for line in explorer_.curves_figure.axes[0].get_lines()] == [
+        "RL", "RLfD (shaping)", "RLfD (shaping, look-ahead)"]
+
+
+# --- a still picture of each widget, for the stored notebook ---------------------------------------
+
+
+def _png_size(image):
+    data = image.data
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")  # IHDR: width, height
+
+
+def test_the_static_picture_stacks_what_the_explorer_shows(fresh_results):
+    explorer_ = widgets.sigma_explorer(HAND_CODED, n_trials=2, n_episodes=15)
+    picture = widgets.static_picture(explorer_)
+    landscape_png = controls.figure_png(explorer_.landscape_figure)
+    curves_png = controls.figure_png(explorer_.curves_figure)
+    widths, heights = zip(*(_png_size(type(picture)(data=png, format="png")) for png in (landscape_png, curves_png)))
+    assert _png_size(picture) == (max(widths), sum(heights))
+    assert widgets.static_picture(explorer_).data == picture.data  # the same state gives the same picture
+    explorer_.sigma.value = 0.5
+    assert widgets.static_picture(explorer_).data != picture.data
+
+
+def test_the_static_picture_of_a_dashboard_before_its_first_run_is_refused():
+    with pytest.raises(ValueError, match="shows no figure yet.*dashboard.run"):
+        widgets.static_picture(widgets.learning_curve_dashboard())
 
 
 def test_docstring_examples():

@@ -154,3 +154,12 @@ def test_docstring_examples():
     # the module by its import path: the package may re-export the function under the same name
     player_module = importlib.import_module("rlfd_teach.widgets.mario_player")
     assert doctest.testmod(player_module, optionflags=doctest.ELLIPSIS).failed == 0
+
+
+def test_the_static_picture_is_the_game_as_it_starts(tmp_path):
+    from rlfd_teach.widgets import controls, static_picture
+
+    player = mario_player(path=tmp_path / "mine.npz")
+    picture = static_picture(player)
+    assert picture.data[16:24] == controls.figure_png(player.figure)[16:24]  # PNG IHDR: the figure's size
+    assert picture.data == static_picture(mario_player(path=tmp_path / "other.npz")).data

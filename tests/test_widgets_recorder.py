@@ -206,21 +206,21 @@ def test_the_widget_carries_the_css_classes_the_browser_tests_use():
     assert recorder.left.description == "◀ push left" and recorder.right.description == "push right ▶"
 
 
-def test_a_move_is_fast():
-    import time
-
-    recorder = demonstration_recorder()
-    recorder.move(1)
-    timings = []
-    for action in (0, 1, 0):
-        started = time.perf_counter()
-        recorder.move(action)
-        timings.append(time.perf_counter() - started)
-    assert min(timings) < 0.5
-
-
 def test_docstring_examples():
     for module in (recorder_module, cartpole_drawing):
         result = doctest.testmod(module)
         assert result.failed == 0
     assert doctest.testmod(recorder_module).attempted > 0
+
+
+def test_the_static_picture_shows_the_cart_and_after_a_recording_its_potential(tmp_path):
+    from rlfd_teach.widgets import controls, static_picture
+
+    recorder = demonstration_recorder(path=tmp_path / "demo.npz")
+    first = static_picture(recorder)
+    assert first.data == static_picture(demonstration_recorder(path=tmp_path / "other.npz")).data  # the start state
+    size = (first.data[16:24], controls.figure_png(recorder.figure)[16:24])  # PNG IHDR: width and height
+    assert size[0] == size[1], "one figure: the picture is that figure"
+    recorder.move(1)
+    recorder.show_potential()
+    assert len(recorder.figures()) == 2 and static_picture(recorder).data != first.data

@@ -5,18 +5,21 @@ constructor                                what it shows
 =========================================  ==================================================================
 :func:`sigma_explorer`                     sliders for σ (Σ = σI, a variance) and the demonstration length;
                                            the Φᴰ landscape on the (θ, θ̇) slice with the demonstrated states,
-                                           and a quick learning curve of RLfD (shaping) against RL
+                                           and a quick learning curve of RLfD (shaping) against RL (and, with
+                                           its box ticked, shaping with look-ahead advice)
 :func:`demonstration_recorder`             play Cart Pole move by move (buttons, keys a / d), save the
                                            recording as a Demonstration, see its Φᴰ
 :func:`learning_curve_dashboard`           pick methods and a demonstration, run, see learning curves with
-                                           95% confidence bands (the paper's Figure 1 in miniature)
+                                           95% confidence bands (the paper's Figure 1 in miniature, and
+                                           shaping with look-ahead advice)
 :func:`mario_player`                       play MiniMario tick by tick (12 action buttons), record a human
                                            Demonstration and save it
 =========================================  ==================================================================
 
 Each returns an object with ``.widget`` (the ipywidgets container) that displays
-itself.  The widgets only wire controls to plain functions, which you can call (and
-we test) without a browser: :func:`potential_slice`, :func:`explorer_figure`,
+itself; :func:`static_picture` turns what it shows into a still PNG for the stored
+notebook (show it in the cell before the live widget).  The widgets only wire controls
+to plain functions, which you can call (and we test) without a browser: :func:`potential_slice`, :func:`explorer_figure`,
 :func:`quick_learning_curves`, :func:`recorder_start`, :func:`recorder_step`,
 :func:`recorder_demonstration`, :func:`save_recording`, :func:`run_learning_curves`,
 :func:`learning_curves_figure`.  Every control has a stable CSS class (``rlfd-sigma-slider``,
@@ -27,7 +30,7 @@ we test) without a browser: :func:`potential_slice`, :func:`explorer_figure`,
 """
 
 from .cartpole_drawing import cartpole_figure, draw_cartpole
-from .controls import DEFAULT_LENGTH, LENGTH_OPTIONS, SIGMA_OPTIONS
+from .controls import DEFAULT_LENGTH, LENGTH_OPTIONS, SIGMA_OPTIONS, static_picture
 from .curves import learning_curves_figure
 from .dashboard import LearningCurveDashboard, learning_curve_dashboard, run_learning_curves
 from .demonstrations import DEMONSTRATORS, demonstration
@@ -90,5 +93,6 @@ __all__ = [
     "save_recording",
     "sigma_explorer",
     "slice_states",
+    "static_picture",
     "typed_moves",
 ]

@@ -11,7 +11,9 @@ Two promises the browser tests rely on:
 
 Figures are rendered to PNG and placed into an ``ipywidgets.Output`` by setting its
 ``outputs`` in one assignment: no ``clear_output`` flicker, no dependence on which
-cell is running, and testable without a browser.
+cell is running, and testable without a browser.  :func:`static_picture` stacks the
+figures a dashboard shows into one still PNG: a stored notebook (or GitHub's rendering of
+it) keeps no widget, but it keeps that picture.
 """
 
 from __future__ import annotations
@@ -20,7 +22,9 @@ import base64
 import io
 
 import ipywidgets as widgets
-from IPython.display import display
+import matplotlib.image
+import numpy as np
+from IPython.display import Image, display
 from matplotlib.figure import Figure
 
 from ..domains.cartpole import PAPER
@@ -112,7 +116,7 @@ def show_figure(output: widgets.Output, figure: Figure, alt: str) -> None:
 
 
 class Dashboard:
-    """What every dashboard object offers: ``.widget`` (displayable) and self-display.
+    """What every dashboard object offers: ``.widget`` (displayable), self-display, and its figures.
 
     Subclasses build ``self.widget``; the callbacks they wire up are plain functions
     of this package, testable without a browser.
@@ -120,5 +124,37 @@ class Dashboard:
 
     widget: widgets.Widget
 
+    def figures(self) -> list[Figure]:
+        """The figures the dashboard shows now, top to bottom."""
+        return []
+
     def _ipython_display_(self):
         display(self.widget)
+
+
+def static_picture(dashboard: Dashboard) -> Image:
+    """What ``dashboard`` shows now -- its figures stacked top to bottom -- as one still PNG.
+
+    Show it in the cell before the live widget, so that a reader of the stored notebook
+    sees the widget's first state::
+
+        explorer = sigma_explorer()
+        display(static_picture(explorer))
+        explorer
+
+    Raises
+    ------
+    ValueError
+        When the dashboard shows no figure yet (the learning-curve dashboard before its
+        first run: call ``dashboard.run()`` first).
+    """
+    figures = [figure for figure in dashboard.figures() if figure is not None]
+    if not figures:
+        raise ValueError(f"the {type(dashboard).__name__} shows no figure yet, so there is nothing to picture; "
+                         "run it first (e.g. dashboard.run())")
+    images = [matplotlib.image.imread(io.BytesIO(figure_png(figure)), format="png") for figure in figures]
+    width = max(image.shape[1] for image in images)
+    rows = [np.pad(image, ((0, 0), (0, width - image.shape[1]), (0, 0)), constant_values=1.0) for image in images]
+    buffer = io.BytesIO()
+    matplotlib.image.imsave(buffer, np.vstack(rows), format="png")
+    return Image(data=buffer.getvalue(), format="png")

@@ -27,13 +27,17 @@ from . import controls
 from .curves import learning_curves_figure
 from .demonstrations import DEFAULT_DEMONSTRATOR, DEMONSTRATORS, demonstration
 
-#: The paper's four methods (section 5), by the labels of its figures; σ only matters for shaping.
+#: The paper's four methods (section 5), by the labels of its figures, and the course's main finding: shaping
+#: with look-ahead advice (acting on Q + Φᴰ, Wiewiora et al. 2003); σ only matters for shaping.
 METHODS = {
     "RL": lambda sigma: rl(),
     "RLfD (shaping)": lambda sigma: rlfd_shaping(sigma),
     "RLfD (HAT)": lambda sigma: rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest),
     "LfD": lambda sigma: lfd(),
+    "RLfD (shaping, look-ahead)": lambda sigma: rlfd_shaping(sigma, look_ahead=True),
 }
+#: The methods ticked when the dashboard opens: the paper's Figure 1.
+PAPER_METHODS = ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")
 MAX_DISTINCT_DEMONSTRATIONS = 10
 EPISODE_OPTIONS = (100, 200, 300, 500, 1000)
 DEFAULT_TRIALS, DEFAULT_EPISODES = 5, 300
@@ -129,7 +133,8 @@ class LearningCurveDashboard(controls.Dashboard):
         CSS class ``rlfd-dashboard``.
     method_boxes : dict of str to ipywidgets.Checkbox
         One per method, CSS class from :func:`method_css_class` (``rlfd-method-rl``,
-        ``rlfd-method-rlfd-shaping``, ``rlfd-method-rlfd-hat``, ``rlfd-method-lfd``).
+        ``rlfd-method-rlfd-shaping``, ``rlfd-method-rlfd-hat``, ``rlfd-method-lfd``,
+        ``rlfd-method-rlfd-shaping-look-ahead``); the paper's four are ticked at the start.
     demonstrator : ipywidgets.Dropdown
         ``rlfd-demonstrator-dropdown``.
     length, sigma : ipywidgets.SelectionSlider
@@ -153,7 +158,8 @@ class LearningCurveDashboard(controls.Dashboard):
         self.seed = check_int("seed", seed, 0)
         self.method_boxes = {}
         for label in METHODS:
-            box = widgets.Checkbox(value=True, description=label, indent=False, layout=widgets.Layout(width="auto"))
+            box = widgets.Checkbox(value=label in PAPER_METHODS, description=label, indent=False,
+                                   layout=widgets.Layout(width="auto"))
             box.add_class(method_css_class(label))
             self.method_boxes[label] = box
         self.demonstrator = widgets.Dropdown(options=[*DEMONSTRATORS, *self.recorded], value=DEFAULT_DEMONSTRATOR,
@@ -183,6 +189,9 @@ class LearningCurveDashboard(controls.Dashboard):
         self.widget.add_class("rlfd-dashboard")
         self.demonstrator.observe(self.on_demonstrator, names="value")
         self.run_button.on_click(lambda _: self.run())
+
+    def figures(self) -> list:
+        return [self.figure]
 
     def on_demonstrator(self, change=None) -> None:
         """A recorded demonstration has its own length: the length slider is off while it is chosen."""

@@ -7,7 +7,8 @@ Two sliders -- σ (a variance, section 3: Σ = σI) and the demonstration length
   (:func:`~rlfd_teach.widgets.landscape.explorer_figure`), redrawn at once;
 - a quick learning curve of RLfD (shaping, initialise and shape with Φᴰ) against RL,
   a few trials of a few hundred episodes, cached per (σ, length)
-  (:func:`quick_learning_curves`).
+  (:func:`quick_learning_curves`); the "look-ahead advice" box adds the same shaping with
+  the agent acting on Q + Φᴰ (Wiewiora et al.'s look-ahead advice), the course's main finding.
 
 >>> explorer = sigma_explorer()  # doctest: +SKIP
 """
@@ -39,8 +40,12 @@ def _quick_results(method: Method, demonstrator: str, length: int, seed: int, n_
     return run_trials(CARTPOLE, method, n_trials, n_episodes, seed=seed, demonstrations=demos, progress=False)
 
 
+LOOK_AHEAD_LABEL = "RLfD (shaping, look-ahead)"
+
+
 def quick_learning_curves(sigma: float, length: int, demonstrator: str = DEFAULT_DEMONSTRATOR, seed: int = 0,
-                          n_trials: int = QUICK_TRIALS, n_episodes: int = QUICK_EPISODES) -> dict[str, Results]:
+                          n_trials: int = QUICK_TRIALS, n_episodes: int = QUICK_EPISODES,
+                          look_ahead: bool = False) -> dict[str, Results]:
     """RL and RLfD (shaping with Φᴰ, Σ = σI) on Cart Pole, a few short trials; cached per argument.
 
     Every RLfD trial learns from the one demonstration the explorer draws,
@@ -58,17 +63,23 @@ def quick_learning_curves(sigma: float, length: int, demonstrator: str = DEFAULT
     seed : int >= 0
         Seeds the demonstration and the trials.
     n_trials, n_episodes : int >= 1
+    look_ahead : bool, default False
+        Also run RLfD (shaping) acting on Q(s, a) + Φᴰ(s, a), look-ahead advice (Wiewiora et al. 2003):
+        the form of shaping whose policy invariance holds for a state-action potential.
 
     Returns
     -------
     dict
-        ``{"RL": Results, "RLfD (shaping)": Results}``, ready for
+        ``{"RL": Results, "RLfD (shaping)": Results}`` (and ``"RLfD (shaping, look-ahead)"``), ready for
         :func:`rlfd_teach.plots.plot_learning_curves`.
     """
     check_choice("demonstrator", demonstrator, DEMONSTRATORS)
     args = (demonstrator, check_int("length", length, 1), check_int("seed", seed, 0),
             check_int("n_trials", n_trials, 1), check_int("n_episodes", n_episodes, 1))
-    return {"RL": _quick_results(rl(), *args), "RLfD (shaping)": _quick_results(rlfd_shaping(sigma), *args)}
+    curves = {"RL": _quick_results(rl(), *args), "RLfD (shaping)": _quick_results(rlfd_shaping(sigma), *args)}
+    if look_ahead:
+        curves[LOOK_AHEAD_LABEL] = _quick_results(rlfd_shaping(sigma, look_ahead=True), *args)
+    return curves
 
 
 class SigmaExplorer(controls.Dashboard):
@@ -84,6 +95,8 @@ class SigmaExplorer(controls.Dashboard):
     sigma_value, length_value : ipywidgets.Label
         What the kernel last received: ``rlfd-sigma-value`` ("σ = 0.2"),
         ``rlfd-length-value`` ("length = 128").
+    look_ahead : ipywidgets.Checkbox
+        ``rlfd-look-ahead-toggle``: also draw RLfD (shaping) with look-ahead advice.
     landscape, curves : ipywidgets.Output
         ``rlfd-landscape-output`` and ``rlfd-curves-output``.
     status : ipywidgets.Label
@@ -103,13 +116,17 @@ class SigmaExplorer(controls.Dashboard):
         self.resolution = check_int("resolution", resolution, 2)
         self.sigma = controls.sigma_slider()
         self.length = controls.length_slider()
+        self.look_ahead = widgets.Checkbox(value=False, description="look-ahead advice (act on Q + Φᴰ)",
+                                           indent=False, layout=widgets.Layout(width="auto"))
+        self.look_ahead.add_class("rlfd-look-ahead-toggle")
         self.sigma_value = controls.label("rlfd-sigma-value")
         self.length_value = controls.label("rlfd-length-value")
         self.landscape = controls.figure_output("rlfd-landscape-output")
         self.curves = controls.figure_output("rlfd-curves-output")
         self.status = controls.label("rlfd-status")
         self.landscape_figure = self.curves_figure = None
-        views = [self.landscape, self.status, self.curves] if self.learning_curve else [self.landscape]
+        views = [self.landscape, self.look_ahead, self.status, self.curves] if self.learning_curve \
+            else [self.landscape]
         self.widget = widgets.VBox([
             widgets.HBox([self.sigma, self.sigma_value]),
             widgets.HBox([self.length, self.length_value]),
@@ -118,7 +135,11 @@ class SigmaExplorer(controls.Dashboard):
         self.widget.add_class("rlfd-sigma-explorer")
         self.sigma.observe(self.on_change, names="value")
         self.length.observe(self.on_change, names="value")
+        self.look_ahead.observe(self.on_change, names="value")
         self.on_change()
+
+    def figures(self) -> list:
+        return [self.landscape_figure, self.curves_figure]
 
     def on_change(self, change=None) -> None:
         """Slider moved: echo the values received, redraw Φᴰ, then the learning curves."""
@@ -141,7 +162,8 @@ class SigmaExplorer(controls.Dashboard):
         self.status.value = (f"learning: {self.n_trials} trials × {self.n_episodes} episodes of RL and "
                              f"RLfD (shaping), σ = {sigma!r}, {length} steps ...")
         started = time.perf_counter()
-        results = quick_learning_curves(sigma, length, self.demonstrator, self.seed, self.n_trials, self.n_episodes)
+        results = quick_learning_curves(sigma, length, self.demonstrator, self.seed, self.n_trials, self.n_episodes,
+                                        look_ahead=self.look_ahead.value)
         title = f"{self.n_trials} trials, 95% CI; σ = {sigma!r}, {length}-step demonstration"
         self.curves_figure = learning_curves_figure(results, title)
         controls.show_figure(self.curves, self.curves_figure, f"learning curves of RL and RLfD (shaping), {title}")

@@ -261,6 +261,9 @@ class MarioPlayer(controls.Dashboard):
         self.save_button.on_click(lambda _: self.save())
         self.show()
 
+    def figures(self) -> list:
+        return [self.figure]
+
     def show(self) -> None:
         """Refresh the counts and the screen from :attr:`state`."""
         self.step_count.value = controls.step_count_text(self.state)

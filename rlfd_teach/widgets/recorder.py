@@ -298,6 +298,9 @@ class DemonstrationRecorder(controls.Dashboard):
         self.keys.observe(self.on_keys, names="value")
         self.show()
 
+    def figures(self) -> list:
+        return [self.figure, self.potential_figure]
+
     def show(self) -> None:
         """Refresh the step and episode counts and the drawing from :attr:`state`."""
         self.step_count.value = controls.step_count_text(self.state)
