@@ -268,11 +268,14 @@ def reported_threshold(split: Split, space: SearchSpace) -> Split:
 
     C4.5 (section 2.3) and J48 (``setSplitPoint``) search *all* training cases, not
     only those at the node, so the tree mentions only values that occur in the data.
+    The comparison is J48's plain ``value <= midpoint``, without tolerance: on
+    breast cancer the cut between 14.95 and 14.99 has the midpoint
+    14.969999999999999, so the threshold is 14.96 even though 14.97 is a training value.
     """
     if split.nominal:
         return split
     training_values = space.training_values[split.feature]
-    largest_below = np.searchsorted(training_values, split.threshold + SMALL, side="left") - 1
+    largest_below = np.searchsorted(training_values, split.threshold, side="right") - 1
     return Split(split.feature, float(training_values[largest_below]), None, split.gain, split.gain_ratio)
 
 
