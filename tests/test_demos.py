@@ -60,6 +60,17 @@ def test_demonstration_holds_read_only_copies_of_its_arrays():
         (dict(seed=-1), ValueError, ["seed"]),
         (dict(random_move_prob=1.5), ValueError, ["random_move_prob", "[0, 1]"]),
         (dict(domain=3), TypeError, ["domain", "string"]),
+        (dict(states=np.zeros((3, 0))), ValueError, ["states", "at least one column", "(3, 0)"]),
+        (dict(actions=[True, False, True]), TypeError, ["actions", "integer", "bool"]),
+        (dict(n_actions=True), TypeError, ["n_actions", "integer", "bool"]),
+        (dict(n_actions=2.0), TypeError, ["n_actions", "integer", "float"]),
+        (dict(seed=True), TypeError, ["seed", "integer", "bool"]),
+        (dict(seed=1.5), TypeError, ["seed", "integer"]),
+        (dict(random_move_prob=np.nan), ValueError, ["random_move_prob", "finite"]),
+        (dict(random_move_prob=True), TypeError, ["random_move_prob", "real number"]),
+        (dict(episode_starts=[0.0]), TypeError, ["episode_starts", "integer"]),
+        (dict(episode_starts=[False]), TypeError, ["episode_starts", "integer"]),
+        (dict(states="abc"), TypeError, ["states", "float64"]),
     ],
 )
 def test_bad_demonstrations_are_refused_with_a_message_naming_the_problem(overrides, error, words):
@@ -220,7 +231,7 @@ def test_another_format_version_or_kind_is_reported(tmp_path):
     arrays = {"states": demo.states, "actions": demo.actions, "episode_starts": demo.episode_starts}
     newer = tmp_path / "newer.npz"
     write_archive(newer, FILE_FORMAT, FORMAT_VERSION + 1, demo.metadata, arrays)
-    with pytest.raises(ArchiveError, match=rf"newer\.npz.*version {FORMAT_VERSION + 1}.*reads version {FORMAT_VERSION}"):
+    with pytest.raises(ArchiveError, match=rf"newer\.npz.*version {FORMAT_VERSION + 1} \(int\).*reads integer version {FORMAT_VERSION}"):
         Demonstration.load(newer)
     weights = tmp_path / "weights.npz"
     write_archive(weights, "rlfd_teach.Weights", 1, {}, {"w": np.zeros(2)})
@@ -230,6 +241,30 @@ def test_another_format_version_or_kind_is_reported(tmp_path):
     write_archive(incomplete, FILE_FORMAT, FORMAT_VERSION, demo.metadata, {"states": demo.states})
     with pytest.raises(ArchiveError, match=r"incomplete\.npz.*missing the arrays \['actions', 'episode_starts'\]"):
         Demonstration.load(incomplete)
+
+
+@pytest.mark.parametrize("stored, shown", [('"1"', "'1' \\(str\\)"), ("true", "true \\(bool\\)"),
+                                            ("1.0", "1.0 \\(float\\)"), ("null", "null \\(NoneType\\)")])
+def test_only_the_integer_version_loads_and_the_message_says_what_was_stored(tmp_path, stored, shown):
+    path = tmp_path / "odd.npz"
+    small_demo().save(path)
+    with np.load(path) as contents:
+        arrays = {name: contents[name] for name in contents.files}
+    header = json.loads(str(arrays["header"]))
+    text = json.dumps(header).replace(f'"version": {FORMAT_VERSION}', f'"version": {stored}')
+    np.savez(path, **{**arrays, "header": np.array(text)})
+    expected = shown.replace("'1'", '"1"')
+    with pytest.raises(ArchiveError, match=rf"odd\.npz: stored .* version {expected}; this rlfd-teach reads integer "
+                                           rf"version {FORMAT_VERSION}"):
+        Demonstration.load(path)
+
+
+def test_saving_into_a_missing_folder_names_the_path_given(tmp_path):
+    path = tmp_path / "no such folder" / "demo.npz"
+    with pytest.raises(FileNotFoundError) as raised:
+        small_demo().save(path)
+    assert str(path) in str(raised.value) and ".tmp" not in str(raised.value)
+    assert not path.parent.exists()
 
 
 def test_a_file_holding_an_invalid_demonstration_is_reported(tmp_path):

@@ -12,7 +12,8 @@ import pytest
 
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.c45.flat import make_flat_tree
-from rlfd_teach.priors import KIND_NONE, DemoPotential, HATPrior, no_prior_spec, prior_values
+from rlfd_teach.priors import KIND_NONE, DemoPotential, HATPrior, no_prior_spec
+from rlfd_teach.priors.kernel import prior_values
 
 
 def brute_force_potential(demo_states, demo_actions, sigma, state, action):
@@ -113,6 +114,49 @@ def test_values_work_on_batches_larger_than_one_block(monkeypatch):
     np.testing.assert_array_equal(phi.values(queries), whole)
 
 
+@pytest.mark.parametrize("sigma", [2.8e-309, 1e-300, 1e-30, 1e-8, 1e-3, 0.2, 0.5, 3.0, 1e8, 1e300, 8.9e307])
+def test_values_table_and_call_agree_on_many_valid_inputs_including_tiny_sigma(sigma):
+    """The readable formula (values), the kernel (table) and phi(s, a) give the same number everywhere."""
+    rng = np.random.default_rng(7)
+    states = rng.random((50, 3))
+    phi = DemoPotential(states, rng.integers(0, 3, 50), sigma, n_actions=4)  # action 3 never demonstrated
+    queries = np.vstack([rng.random((200, 3)), states, states + 1e-9 * (states < 0.5), np.zeros((1, 3)), np.ones((1, 3))])
+    values, table = phi.values(queries), phi.table(queries)
+    assert np.all(np.isfinite(values)) and np.all((values >= 0) & (values <= 1))
+    ulps = np.abs(values - table) / np.spacing(np.maximum(np.abs(values), np.finfo(float).tiny))
+    assert ulps.max() <= 1, f"values and table differ by {ulps.max()} ulp at sigma={sigma}"
+    np.testing.assert_array_equal(values[200:250][np.arange(50), phi.actions], 1.0)  # at sᵈ itself, exactly 1
+    calls = np.array([[phi(q, a) for a in range(4)] for q in queries[::25]])
+    np.testing.assert_array_equal(calls, table[::25])  # one state at a time: the very kernel of table()
+
+
+@pytest.mark.parametrize("sigma", [5e-324, 1e-310, 2.7e-309, 9e307, 1.7e308])
+def test_a_sigma_whose_reciprocal_is_not_a_finite_non_zero_float_is_refused(sigma):
+    with pytest.raises(ValueError, match=r"sigma must lie between about 2\.78e-309 and 8\.99e\+307.*got"):
+        DemoPotential([[0.1]], [0], sigma, 1)
+
+
+def test_states_without_columns_are_refused():
+    with pytest.raises(ValueError, match=r"states must have at least one column \(got shape \(3, 0\)\)"):
+        DemoPotential(np.zeros((3, 0)), [0, 0, 0], 0.2, 1)
+
+
+def test_calling_the_potential_uses_the_learners_kernel():
+    """One implementation behind every door: phi(s, a) runs prior_values on phi.spec()."""
+    phi, rng = random_potential(3, n_samples=300)
+    state = rng.random(4)
+    out = np.empty(phi.n_actions)
+    prior_values(phi.spec(), state, out)
+    assert [phi(state, a) for a in range(phi.n_actions)] == out.tolist()
+
+
+def test_prior_values_is_not_a_public_door():
+    """It trusts its arguments (it is the learners' hot path), so it is not in the public API."""
+    import rlfd_teach.priors as priors
+
+    assert "prior_values" not in priors.__all__
+
+
 # --- bad input ----------------------------------------------------------------------------------------------------
 
 
@@ -208,7 +252,7 @@ SUBPROCESS_SCRIPT = textwrap.dedent("""
     import numpy as np
     sys.path.insert(0, {tests!r})
     from test_priors import fitted_tree, random_potential
-    from rlfd_teach.priors import HATPrior, no_prior_spec, prior_values
+    from rlfd_teach.priors import HATPrior, no_prior_spec
     from rlfd_teach.priors.kernel import prior_table_into
 
     phi, rng = random_potential(11, n_samples=200, n_actions=2)

@@ -104,6 +104,10 @@ class Demonstration:
         states = check_array("states", self.states, ndim=2, hint="one row per demonstrated step, one column per state variable")
         if len(states) == 0:
             raise ValueError("states is empty; a demonstration needs at least one state-action pair")
+        if states.shape[1] == 0:
+            raise ValueError(
+                f"states must have at least one column (got shape {states.shape}); one column per state variable"
+            )
         actions = check_actions(self.actions, n_actions, len(states))
         starts = _check_episode_starts(self.episode_starts, len(states))
         for name in ("domain", "demonstrator"):

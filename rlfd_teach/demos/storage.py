@@ -1,9 +1,9 @@
 """Versioned ``.npz`` archives: arrays stored exactly, metadata as a JSON header.
 
 An archive holds the named arrays plus one string array ``header`` with
-``{"format": ..., "version": ..., "metadata": {...}}``.  Writing goes to a
-temporary file in the same folder that is then renamed over the target
-(``os.replace`` is atomic), so a crash never leaves a half-written file.  Reading
+``{"format": ..., "version": ..., "metadata": {...}}``.  Writing goes through
+:func:`rlfd_teach.atomic.writing` (a temporary file in the same folder, renamed over
+the target), so a crash never leaves a half-written file.  Reading
 checks the archive is whole, of the expected format and version, and complete,
 and otherwise raises :class:`ArchiveError` naming the file and the problem.
 """
@@ -11,13 +11,13 @@ and otherwise raises :class:`ArchiveError` naming the file and the problem.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 import zipfile
 import zlib
 from pathlib import Path
 
 import numpy as np
+
+from ..atomic import writing
 
 HEADER = "header"
 
@@ -32,7 +32,7 @@ def write_archive(path, file_format: str, version: int, metadata: dict, arrays: 
     Parameters
     ----------
     path : str or Path
-        The target file (written exactly there; no suffix is added).
+        The target file (written exactly there; no suffix is added).  Its folder must exist.
     file_format : str
         Name of what the archive holds, checked on reading.
     version : int
@@ -40,19 +40,15 @@ def write_archive(path, file_format: str, version: int, metadata: dict, arrays: 
     metadata : dict
         JSON-serialisable values.
     arrays : dict of str to ndarray
+
+    Raises
+    ------
+    FileNotFoundError
+        The folder of ``path`` does not exist; the message names ``path``.
     """
-    path = Path(path)
     header = json.dumps({"format": file_format, "version": version, "metadata": metadata})
-    descriptor, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(descriptor, "wb") as file:
-            np.savez(file, **{HEADER: np.array(header)}, **arrays)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with writing(path, make_parents=False) as file:
+        np.savez(file, **{HEADER: np.array(header)}, **arrays)
 
 
 def read_archive(path, file_format: str, version: int, array_names) -> tuple[dict, dict]:
@@ -82,10 +78,11 @@ def read_archive(path, file_format: str, version: int, array_names) -> tuple[dic
         raise ArchiveError(f"{path}: its {HEADER!r} is not a valid header ({error})") from None
     if found_format != file_format:
         raise ArchiveError(f"{path}: holds a {found_format!r}, not a {file_format!r}")
-    if found_version != version:
+    if type(found_version) is not int or found_version != version:  # not True, 1.0 or "1"
         raise ArchiveError(
-            f"{path}: written in {file_format} format version {found_version}, but this rlfd-teach reads "
-            f"version {version}; record the file again or use the rlfd-teach release that wrote it"
+            f"{path}: stored {file_format} format version {json.dumps(found_version)} "
+            f"({type(found_version).__name__}); this rlfd-teach reads integer version {version}; "
+            "record the file again or use the rlfd-teach release that wrote it"
         )
     missing = [name for name in array_names if name not in contents]
     if missing:

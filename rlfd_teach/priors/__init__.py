@@ -10,14 +10,17 @@ Every method of the paper is one choice of prior and of how it enters learning
 - :func:`build_prior` -- a Method plus a Demonstration gives the prior.
 
 Learners' kernels see a prior only through ``prior.spec()`` (a :class:`PriorSpec`) and
-:func:`prior_values`; :func:`no_prior_spec` stands for "no prior".
+:func:`rlfd_teach.priors.kernel.prior_values`; :func:`no_prior_spec` stands for "no prior".
+``prior_values`` is not a public door: it trusts its arguments (checking them at every
+step would cost more than the prior), and from Python ``prior(s, a)``, ``prior.values(states)``
+and ``prior.table(states)`` check them and call it.
 """
 
 from .base import Prior
 from .builder import build_prior
 from .demo_potential import DemoPotential
 from .hat import HATPrior
-from .kernel import prior_values
+from .kernel import prior_values  # for the learners' kernels only; not in __all__
 from .shaping import shaping_reward
 from .spec import KIND_DEMO_POTENTIAL, KIND_NONE, KIND_TREE, PriorSpec, no_prior_spec
 
@@ -31,6 +34,5 @@ __all__ = [
     "PriorSpec",
     "build_prior",
     "no_prior_spec",
-    "prior_values",
     "shaping_reward",
 ]

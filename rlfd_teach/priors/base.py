@@ -7,7 +7,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from ..validation import check_array, check_int
-from .kernel import prior_table_into
+from .kernel import prior_table_into, prior_values_for_python
 from .spec import PriorSpec
 
 NORMALISE_HINT = "states must be normalised to [0, 1] first, e.g. with domain.normalise(states)"
@@ -18,11 +18,12 @@ class Prior(ABC):
 
     Subclasses set ``n_actions`` and ``n_dims`` and implement :meth:`values` (readable
     NumPy) and :meth:`spec` (the same prior for the numba kernel
-    :func:`~rlfd_teach.priors.prior_values`).  Tests hold the two equal.
+    :func:`~rlfd_teach.priors.kernel.prior_values`).  Tests hold the two equal.
     """
 
     n_actions: int
     n_dims: int
+    _compiled_prior_values = None  # prior_values for this prior's spec, made on the first call
 
     @abstractmethod
     def values(self, states) -> np.ndarray:
@@ -33,10 +34,18 @@ class Prior(ABC):
         """The prior as a :class:`PriorSpec`, for learners' kernels."""
 
     def __call__(self, state, action) -> float:
-        """b(state, action) for one normalised state of shape (n_dims,)."""
-        state = check_array("state", state, shape=(self.n_dims,), hint=f"one state has {self.n_dims} variables")
+        """b(state, action) for one normalised state of shape (n_dims,).
+
+        Evaluated by :func:`~rlfd_teach.priors.kernel.prior_values`, the very function the
+        learners' kernels call, after checking the arguments once.
+        """
+        state = self.check_state(state)
         action = check_int("action", action, 0, self.n_actions - 1)
-        return float(self.values(self.check_states(state[np.newaxis], name="state"))[0, action])
+        if self._compiled_prior_values is None:
+            self._compiled_prior_values = prior_values_for_python(self.spec())
+        out = np.empty(self.n_actions)
+        self._compiled_prior_values(self.spec(), state, out)
+        return float(out[action])
 
     def table(self, states) -> np.ndarray:
         """The prior on a finite list of normalised states, as the learners' kernel sees it.
@@ -50,18 +59,32 @@ class Prior(ABC):
         Returns
         -------
         ndarray of shape (n_states, n_actions)
-            Row i is :func:`~rlfd_teach.priors.prior_values` of ``states[i]``.
+            Row i is :func:`~rlfd_teach.priors.kernel.prior_values` of ``states[i]``.
         """
         states = self.check_states(states)
         out = np.empty((len(states), self.n_actions))
         prior_table_into(self.spec(), states, out)
         return out
 
-    def check_states(self, states, name: str = "states") -> np.ndarray:
-        """``states`` as a C-contiguous float64 array of shape (n, n_dims) inside [0, 1]."""
-        states = np.ascontiguousarray(
-            check_array(name, states, shape=(None, self.n_dims), hint=f"pass a batch of shape (n, {self.n_dims})")
-        )
+    def check_state(self, state) -> np.ndarray:
+        """One state as a new float64 array of shape (n_dims,), finite, inside [0, 1].
+
+        A few microseconds for a good state (one look at each variable, which also catches
+        NaN and ±inf); a bad one gets :meth:`check_states`'s message.
+        """
+        try:
+            array = np.array(state, dtype=np.float64)
+        except (TypeError, ValueError):
+            array = None
+        if array is None or array.shape != (self.n_dims,) or not all(0.0 <= x <= 1.0 for x in array.tolist()):
+            return self.check_states(state, name="state", shape=(self.n_dims,))  # raises, naming the problem
+        return array
+
+    def check_states(self, states, name: str = "states", shape: tuple | None = None) -> np.ndarray:
+        """``states`` as a C-contiguous float64 array of ``shape`` (default (n, n_dims)), finite, inside [0, 1]."""
+        shape = (None, self.n_dims) if shape is None else shape
+        hint = f"pass a batch of shape (n, {self.n_dims})" if len(shape) == 2 else f"one state has {self.n_dims} variables"
+        states = np.require(check_array(name, states, shape=shape, hint=hint), requirements=["C", "W"])
         if states.size and (states.min() < 0.0 or states.max() > 1.0):
             raise ValueError(
                 f"{name} must lie in [0, 1] (got values in [{states.min():g}, {states.max():g}]); {NORMALISE_HINT}"

@@ -18,6 +18,9 @@ the demonstrated trajectories, and flat plains where no demonstrations were prov
 
 from __future__ import annotations
 
+import math
+import sys
+
 import numpy as np
 
 from ..demos.demonstration import check_actions
@@ -28,6 +31,10 @@ from .spec import KIND_DEMO_POTENTIAL, PriorSpec, make_spec
 
 #: At most this many floats in one block of pairwise differences in :meth:`DemoPotential.values`.
 BLOCK_SIZE = 1 << 20
+#: σ must lie between about these bounds for 1/(2σ) to be a finite, non-zero float: below,
+#: 0 · 1/(2σ) would be NaN at sᵈ itself; above, ∞ · 1/(2σ) would be NaN for an undemonstrated action.
+SMALLEST_SIGMA, LARGEST_SIGMA = 0.5 / sys.float_info.max, sys.float_info.max / 2
+SIGMA_HINT = "sigma is the variance of Σ = σI (the paper uses 0.2 in Cart Pole, 0.5 in Mario)"
 
 
 class DemoPotential(Prior):
@@ -48,7 +55,10 @@ class DemoPotential(Prior):
     -----
     :meth:`values` evaluates the paper's formula as written (every demonstrated
     sample); :meth:`spec` hands the learners' kernel a k-d tree per action, which
-    finds the same maximum with one nearest-neighbour search (section 6).
+    finds the same maximum with one nearest-neighbour search (section 6).  Calling
+    the potential, ``phi(s, a)``, and :meth:`table` use that kernel too.  Both paths
+    compute exp(−‖s − sᵈ‖² · 1/(2σ)) with the same 1/(2σ), so σ must leave 1/(2σ) a
+    finite, non-zero float (σ between about 2.8e-309 and 9e307).
 
     References
     ----------
@@ -67,13 +77,21 @@ class DemoPotential(Prior):
     """
 
     def __init__(self, states, actions, sigma, n_actions):
-        self.sigma = check_positive(
-            "sigma", sigma, hint="sigma is the variance of Σ = σI (the paper uses 0.2 in Cart Pole, 0.5 in Mario)"
-        )
+        self.sigma = check_positive("sigma", sigma, hint=SIGMA_HINT)
+        self.inv_two_sigma = 1.0 / (2.0 * self.sigma)
+        if not (math.isfinite(self.inv_two_sigma) and self.inv_two_sigma > 0.0):
+            raise ValueError(
+                f"sigma must lie between about {SMALLEST_SIGMA:.3g} and {LARGEST_SIGMA:.3g}, where 1/(2σ) is a "
+                f"finite, non-zero float (got {self.sigma:g}); {SIGMA_HINT}"
+            )
         self.n_actions = check_int("n_actions", n_actions, 1)
         states = check_array("states", states, ndim=2, hint="one row per demonstrated state")
         if len(states) == 0:
             raise ValueError("the demonstration is empty (states has no rows); Φᴰ needs at least one demonstrated pair")
+        if states.shape[1] == 0:
+            raise ValueError(
+                f"states must have at least one column (got shape {states.shape}); one column per state variable"
+            )
         self.n_dims = states.shape[1]
         self.states = self.check_states(states).copy()
         self.actions = check_actions(actions, self.n_actions, len(states)).copy()
@@ -84,7 +102,7 @@ class DemoPotential(Prior):
             self.n_actions,
             self.n_dims,
             forest=build_kd_forest(self.states, self.actions, self.n_actions),
-            inv_two_sigma=1.0 / (2.0 * self.sigma),
+            inv_two_sigma=self.inv_two_sigma,
         )
 
     def values(self, states) -> np.ndarray:
@@ -98,8 +116,10 @@ class DemoPotential(Prior):
             rows_per_block = max(1, BLOCK_SIZE // demonstrated.size)
             for first in range(0, len(states), rows_per_block):
                 block = states[first : first + rows_per_block]
-                squared_distance = np.sum((block[:, np.newaxis, :] - demonstrated[np.newaxis, :, :]) ** 2, axis=2)
-                similarity = np.exp(-squared_distance / (2.0 * self.sigma))  # g(s, sᵈ, σI)
+                squared_distance = sum(  # ‖s − sᵈ‖², summed coordinate by coordinate as the kernel does
+                    (block[:, np.newaxis, k] - demonstrated[np.newaxis, :, k]) ** 2 for k in range(self.n_dims))
+                with np.errstate(over="ignore"):  # a product beyond the largest float is +inf: g = 0, as it should be
+                    similarity = np.exp(-squared_distance * self.inv_two_sigma)  # g(s, sᵈ, σI) = exp(−‖s − sᵈ‖² / 2σ)
                 potential[first : first + rows_per_block, action] = similarity.max(axis=1)
         return potential
 

@@ -5,12 +5,18 @@ runtime (``_nrt=False``).  The function only reads arrays its caller keeps alive
 reference counts are needed, and numba refuses to compile any allocation in it: being
 allocation-free is checked by the compiler.  With the runtime on, numba would increment and
 decrement the count of each of the spec's ~15 arrays on every call (about 0.2 µs).
+
+For the same reason ``prior_values`` checks nothing: its callers are the learners' kernels,
+which pass states of the prior's dimension and an ``out`` of length n_actions.  It is not part
+of the public API (``rlfd_teach.priors.__all__``); from Python, ``prior(s, a)``,
+``prior.values(states)`` and ``prior.table(states)`` check their arguments once and call it.
 """
 
 from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 from numba import njit
 
@@ -55,3 +61,19 @@ def prior_table_into(spec: PriorSpec, states: np.ndarray, out: np.ndarray) -> No
     """``out[i, a] = b(states[i], a)``: :func:`prior_values` row by row."""
     for i in range(states.shape[0]):
         prior_values(spec, states[i], out[i])
+
+
+def prior_values_for_python(spec: PriorSpec):
+    """:func:`prior_values` compiled for ``spec``'s types, to call from Python once per state.
+
+    Calling a numba function from Python first works out the numba type of every argument, and
+    for a ``PriorSpec`` (a NamedTuple of some 20 arrays) that costs more than the search itself.
+    The compiled entry point for those types skips it; it still checks and unboxes each argument.
+    Pass it a float64 state of shape (n_dims,) and a float64 ``out`` of shape (n_actions,), both
+    writable and C-contiguous, as :meth:`Prior.__call__ <rlfd_teach.priors.Prior.__call__>` does.
+    With ``NUMBA_DISABLE_JIT=1`` it is :func:`prior_values` itself.
+    """
+    if not isinstance(prior_values, numba.core.dispatcher.Dispatcher):
+        return prior_values
+    example_state, example_out = np.zeros(spec.n_dims), np.zeros(spec.n_actions)
+    return prior_values.compile(tuple(numba.typeof(value) for value in (spec, example_state, example_out)))

@@ -2,7 +2,7 @@
 
 A learner's kernel cannot hold a Python object, so each prior object hands it a
 ``PriorSpec`` -- a NamedTuple of numbers and arrays -- through ``prior.spec()``, and
-the kernel calls :func:`rlfd_teach.priors.prior_values`.  Every kind of prior fills
+the kernel calls :func:`rlfd_teach.priors.kernel.prior_values`.  Every kind of prior fills
 the same fields (the ones it does not use are empty arrays of the right dtype), so
 one compiled signature serves them all:
 
@@ -31,7 +31,7 @@ KIND_TREE = 2
 
 
 class PriorSpec(NamedTuple):
-    """A prior b(s, a) as plain numbers and arrays, for :func:`~rlfd_teach.priors.prior_values`.
+    """A prior b(s, a) as plain numbers and arrays, for :func:`~rlfd_teach.priors.kernel.prior_values`.
 
     Attributes
     ----------
