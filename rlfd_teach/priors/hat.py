@@ -92,6 +92,8 @@ class HATPrior(Prior):
     def values(self, states) -> np.ndarray:
         """B·[a = π_tree(s)] + C·[a ≠ π_tree(s)] for a batch of normalised states: shape (n, n_actions)."""
         states = self.check_states(states)
+        if len(states) == 0:  # scikit-learn's predict refuses an empty batch
+            return np.zeros((0, self.n_actions))
         suggested = np.asarray(self.classifier.predict(states))  # π_tree(s), an action per state
         return np.where(np.arange(self.n_actions) == suggested[:, np.newaxis], self.B, self.C)
 
