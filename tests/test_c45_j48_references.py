@@ -18,6 +18,7 @@ import pytest
 from sklearn.datasets import load_breast_cancer, load_iris, load_wine
 
 from rlfd_teach.c45 import C45Classifier
+from rlfd_teach.c45.export import format_value
 
 REFERENCES = Path(__file__).parent / "data" / "j48"
 LOADERS = {"iris": load_iris, "wine": load_wine, "breast_cancer": load_breast_cancer}
@@ -72,3 +73,17 @@ def test_breast_cancer_split_is_the_largest_training_value_not_above_the_midpoin
     tree = C45Classifier().fit(X, y)
     thresholds = [node.split.threshold for node in tree.tree_.nodes() if node.split is not None and node.split.feature == 0]
     assert 14.96 in thresholds and 14.97 not in thresholds
+
+
+# Weka 3.9.7's weka.core.Utils.doubleToString(v, 6), printed by jshell with weka.jar on the class path.
+WEKA_DOUBLE_TO_STRING = [
+    (-1e-7, "-0"), (-0.0, "-0"), (0.0, "0"), (0.0078125, "0.007813"), (1.5e-7, "0"), (1234567.5, "1234567.5"),
+    (1e20, "100000000000000000000"), (2.5e-6, "0.000003"), (0.1 + 0.2, "0.3"), (14.969999999999999, "14.97"),
+    (0.3511, "0.3511"), (-2.0000005, "-2.000001"), (5e-7, "0.000001"), (1e30, "1" + "0" * 30),
+    (123.4564995, "123.4565"),
+]
+
+
+@pytest.mark.parametrize("value, printed", WEKA_DOUBLE_TO_STRING)
+def test_thresholds_print_as_wekas_double_to_string(value, printed):
+    assert format_value(value) == printed

@@ -17,22 +17,33 @@
 
 A leaf shows its class and, in brackets, the weight of the training cases that
 reach it and, after a slash, the weight of those it misclassifies (omitted when
-0).  Thresholds are printed with at most 6 decimals, weights rounded to 2.
+0).  Thresholds are printed as Weka's ``Utils.doubleToString(x, 6)`` does, weights rounded to 2.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from decimal import ROUND_HALF_UP, Decimal, localcontext
 
 from .criteria import SMALL
 from .node import Node
 
+MICRO = Decimal("0.000001")
+
 
 def format_value(value: float) -> str:
-    """A threshold or category as J48 prints it: at most 6 decimals, no trailing zeros."""
-    text = f"{value:.6f}".rstrip("0").rstrip(".")
-    return "0" if text == "-0" else text
+    """A threshold or category as J48 prints it: Weka's ``Utils.doubleToString(value, 6)``.
+
+    That is ``java.text.DecimalFormat`` with at most 6 decimals, no grouping and
+    ``RoundingMode.HALF_UP`` applied to the double's shortest decimal digits (Java's
+    ``Double.toString`` digits, which Python's ``repr`` shares): 5e-07 prints as 0.000001
+    and 0.0078125 as 0.007813; a negative value that rounds to zero prints as -0.
+    """
+    with localcontext() as context:
+        context.prec = 800  # enough for every digit of any finite double
+        rounded = Decimal(repr(float(value))).quantize(MICRO, rounding=ROUND_HALF_UP)
+    return f"{rounded:f}".rstrip("0").rstrip(".")
 
 
 def format_weight(weight: float) -> str:

@@ -30,6 +30,8 @@ from pathlib import Path
 import numpy as np
 from sklearn.datasets import load_breast_cancer, load_iris, load_wine
 
+from rlfd_teach.c45.export import format_value  # Weka's Utils.doubleToString(x, 6), checked by the tests
+
 OUT = Path(__file__).resolve().parents[2] / "tests" / "data" / "j48"
 NOISY_SEED = 2015
 TREE_OPTIONS = {"pruned": ["-C", "0.25", "-M", "2"], "unpruned": ["-U", "-M", "2"]}
@@ -83,7 +85,7 @@ def continuous_tests(tree_text: str, X: np.ndarray) -> list[tuple[list, int, flo
         if not match:
             continue
         depth, feature = len(match["depth"]) // 4, int(match["name"][1:])
-        matches = [v for v in np.unique(X[:, feature]) if format_java(v) == match["value"]]
+        matches = [v for v in np.unique(X[:, feature]) if format_value(v) == match["value"]]
         if len(matches) != 1:
             raise RuntimeError(f"{line!r}: {len(matches)} training values of x{feature} print like this")
         del path[depth:]
@@ -116,12 +118,6 @@ def held_out_points(X: np.ndarray, tree_text: str) -> np.ndarray:
             point[feature] = value
             points.append(point)
     return np.array(points).reshape(-1, X.shape[1])
-
-
-def format_java(value: float) -> str:
-    """Java's DecimalFormat with at most 6 fraction digits (HALF_EVEN on the exact binary value)."""
-    text = f"{value:.6f}".rstrip("0").rstrip(".")
-    return text
 
 
 def j48_reference(jvm_modules, X, y, options, folder: Path) -> dict:
