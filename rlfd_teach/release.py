@@ -24,7 +24,7 @@ from pathlib import Path
 import nbformat
 
 from .grading import nbgrader
-from .grading.atomic import write_text
+from .atomic import write_text
 
 SOLUTIONS, EXERCISES = Path("solutions"), Path("exercises")
 _VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")

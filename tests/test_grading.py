@@ -2,6 +2,7 @@
 
 import csv
 import io
+import re
 import zipfile
 from pathlib import Path
 
@@ -12,8 +13,9 @@ from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 from rlfd_teach import checks as check
 from rlfd_teach.grading import feedback
 from rlfd_teach.grading.assignment import checks_called, load_assignment
-from rlfd_teach.grading.grader import Grade, unique_students
-from rlfd_teach.grading.gradebook import Gradebook
+from rlfd_teach.grading.grader import Grade
+from rlfd_teach.grading.gradebook import Gradebook, escape_cell, unescape_cell
+from rlfd_teach.grading.identity import DUPLICATE, assign
 from rlfd_teach.grading.submissions import CORRUPT, EMPTY, NOT_A_NOTEBOOK, SubmissionProblem, collect
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -74,7 +76,9 @@ def test_submissions_come_from_files_folders_and_zips_with_their_students(tmp_pa
     nbformat.write(by_metadata, tmp_path / "top" / "04_demo_potential.ipynb")
 
     found = collect([tmp_path / "class", tmp_path / "dave.zip", tmp_path / "batch.zip", tmp_path / "top"])
-    students = {s.student(ASSIGNMENT): s for s in found}
+    entries, ignored = assign(found, ASSIGNMENT)
+    assert not ignored and not any(entry.status for entry in entries)
+    students = {entry.student: entry.submission for entry in entries}
     assert sorted(students) == ["alice", "bob", "carol", "dave", "erin", "frank", "gina"]
     assert students["dave"].notebook().cells[0].source == "x = 1"
     with pytest.raises(SubmissionProblem) as problem:
@@ -88,9 +92,52 @@ def test_a_repeated_student_id_is_kept_apart_and_explained(tmp_path):
     for folder in ("a", "b"):
         (tmp_path / folder).mkdir()
         (tmp_path / folder / "alice.ipynb").write_bytes(NOTEBOOK)
-    ids = unique_students(collect([tmp_path]), ASSIGNMENT)
-    assert [(student, bool(note)) for student, _, note in ids] == [("alice", False), ("alice-2", True)]
-    assert "a/alice.ipynb" in ids[1][2]
+    (tmp_path / "alice-2.ipynb").write_bytes(NOTEBOOK)  # a real student whose id a renaming scheme would take
+    entries, _ = assign(collect([tmp_path]), ASSIGNMENT)
+    by_name = {entry.student: entry for entry in entries}
+    assert sorted(by_name) == ["alice", "alice#2", "alice-2"]
+    assert by_name["alice#2"].status == DUPLICATE and "a/alice.ipynb" in by_name["alice#2"].notes[0]
+    assert by_name["alice-2"].status == "" and by_name["alice-2"].submission.parts == ("alice-2.ipynb",)
+    assert "also claims this id" in by_name["alice"].notes[0]
+
+
+def test_ids_are_unique_against_the_gradebook_and_metadata_never_displaces_a_real_student(tmp_path):
+    (tmp_path / "bob.ipynb").write_bytes(NOTEBOOK)
+    claims_bob = new_notebook(cells=[new_code_cell("x = 1")], metadata={"rlfd_teach": {"student_id": "bob"}})
+    nbformat.write(claims_bob, tmp_path / "04_demo_potential.ipynb")
+    entries, _ = assign(collect([tmp_path]), ASSIGNMENT)
+    assert {(e.student, e.submission.parts[-1], e.status) for e in entries} == {
+        ("bob", "bob.ipynb", ""), ("bob#2", "04_demo_potential.ipynb", DUPLICATE)}
+    assert "metadata" in next(e for e in entries if e.status).notes[0]
+    recorded = {"carol": "/elsewhere/carol.ipynb"}  # a row of an earlier run, from another file
+    (tmp_path / "carol.ipynb").write_bytes(NOTEBOOK)
+    entries, _ = assign(collect([tmp_path / "carol.ipynb"]), ASSIGNMENT, recorded)
+    assert [(e.student, e.status) for e in entries] == [("carol#2", DUPLICATE)]
+    entries, _ = assign(collect([tmp_path / "carol.ipynb"]), ASSIGNMENT, {"carol": str(tmp_path / "carol.ipynb")})
+    assert [(e.student, e.status) for e in entries] == [("carol", "")]  # its own row: the same file
+
+
+def test_nbgraders_submitted_layout_names_students_by_folder_and_ignores_other_assignments(tmp_path):
+    for student in ("ann", "ben"):
+        for assignment in (ASSIGNMENT, "05_rlfd_shaping"):
+            folder = tmp_path / "submitted" / student / assignment
+            folder.mkdir(parents=True)
+            (folder / f"{assignment}.ipynb").write_bytes(NOTEBOOK)
+            (folder / "timestamp.txt").write_text("2026-12-17 05:00:00")
+    entries, ignored = assign(collect([tmp_path / "submitted"]), ASSIGNMENT)
+    assert sorted(entry.student for entry in entries) == ["ann", "ben"]
+    assert all(entry.submission.parts[-2] == ASSIGNMENT for entry in entries)
+    assert len(ignored) == 6  # the other assignment's notebooks and every timestamp.txt
+
+
+def test_gradebook_cells_never_start_a_formula_and_read_back_unchanged(tmp_path):
+    for text in ("=HYPERLINK(\"http://x\")", "+1", "-2", "@SUM(A1)", "\tx", "'=x", "plain", "'quoted"):
+        assert not escape_cell(text).startswith(("=", "+", "-", "@", "\t")) and unescape_cell(escape_cell(text)) == text
+    book = Gradebook(tmp_path / "g.csv", ["t"])
+    book.record({"student": "eve", "status": "error", "t": "0", "total": "0", "detail": "=cmd|' /C calc'!A0",
+                 "file": "@x.ipynb"})
+    assert "\neve,error,0,0,'=cmd" in (tmp_path / "g.csv").read_text()
+    assert Gradebook(tmp_path / "g.csv", ["t"]).rows["eve"]["detail"] == "=cmd|' /C calc'!A0"
 
 
 @pytest.mark.parametrize("content, status", [
@@ -107,12 +154,14 @@ def test_files_that_are_not_runnable_notebooks_get_a_status(tmp_path, content, s
 def test_the_gradebook_resumes_and_refuses_another_assignments_file(tmp_path):
     path = tmp_path / "gradebook.csv"
     book = Gradebook(path, ["t1", "t2"])
-    book.record({"student": "bob", "status": "graded", "t1": "1", "t2": "0", "total": "1", "detail": ""})
-    book.record({"student": "al", "status": "grader-error", "t1": "0", "t2": "0", "total": "0", "detail": "x, y"})
+    book.record({"student": "bob", "status": "graded", "t1": "1", "t2": "0", "total": "1", "detail": "", "file": "b"})
+    book.record({"student": "al", "status": "grader-error", "t1": "0", "t2": "0", "total": "0", "detail": "x, y",
+                 "file": "a"})
     rows = list(csv.DictReader(io.StringIO(path.read_text())))
     assert [row["student"] for row in rows] == ["al", "bob"] and rows[0]["detail"] == "x, y"
     again = Gradebook(path, ["t1", "t2"])
-    assert again.is_graded("bob") and not again.is_graded("al")  # a grader error is retried
+    assert again.is_graded("bob", "b") and not again.is_graded("al", "a")  # a grader error is retried
+    assert not again.is_graded("bob", "another file")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["gradebook.csv"]  # no temporary file left behind
     with pytest.raises(ValueError, match="another assignment"):
         Gradebook(path, ["other"])
@@ -132,13 +181,40 @@ def test_feedback_carries_points_and_the_checks_own_diagnosis(tmp_path):
     assert grade.points == (0.67, 0.0, 2.0) and grade.total == 2.67
     markdown_path, html_path = feedback.write(tmp_path, grade)
     text, page = markdown_path.read_text(), html_path.read_text()
-    assert "**Score: 2.67 / 7**" in text and "gaussian_similarity: 0.67 / 2 points" in text
+    assert "**Score: 2.67 / 7**" in text and "gaussian\\_similarity: 0.67 / 2 points" in text
     assert reports[0].checks[1].diagnosis.explanation in text  # the very words the student's check shows
-    assert "the kernel died" in text and "shaping_reward: 2 / 2 points" in text
+    assert "the kernel died" in text and "shaping\\_reward: 2 / 2 points" in text
     assert page.startswith("<!DOCTYPE html>") and "σ the variance, not the standard deviation" in page
     assert grade.row() == {"student": "alice", "status": "kernel-died", "gaussian_similarity": "0.67",
                            "demo_potential": "0", "shaping_reward": "2", "total": "2.67",
-                           "detail": "cell 3 (`import os`): the kernel died"}
+                           "detail": "cell 3 (`import os`): the kernel died", "file": "alice.ipynb"}
+
+
+def test_markdown_feedback_escapes_what_came_from_the_submission():
+    assignment = load_assignment(SOLUTION)
+
+    def hostile(s, s_d, sigma):
+        raise ValueError("<img src=x onerror=alert(1)> [click](javascript:alert(1)) ``` `")
+
+    reports = tuple(graded.task.run(hostile) for graded in assignment.tasks)
+    grade = Grade(assignment.name, "eve", "eve.ipynb", "error", assignment.tasks, reports,
+                  ("cell 2 (`x`): raised ValueError: <script>alert(1)</script> ![i](http://x/i.png)",))
+    text = feedback.markdown(grade)
+    fence, outside = None, []
+    for line in text.splitlines():
+        if fence is None and line.startswith("```"):
+            fence = line[:len(line) - len(line.lstrip("`"))]
+        elif fence is not None and line == fence:
+            fence = None
+        elif fence is None:
+            outside.append(line)
+        else:
+            assert fence not in line  # nothing inside can close the block
+    assert fence is None and len(outside) > 5
+    rendered_as_markdown = "\n".join(outside)
+    assert not re.search(r"(?<!\\)[<\[]", rendered_as_markdown)  # no raw HTML, no link or image opens
+    assert "\\<script\\>" in rendered_as_markdown and "\\!\\[i\\]" in rendered_as_markdown
+    assert "<script>" not in feedback.html_page(grade) and "<img src=x" not in feedback.html_page(grade)
 
 
 def test_the_grade_command_writes_a_gradebook_and_a_summary(tmp_path, capsys):

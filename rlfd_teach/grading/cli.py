@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from pathlib import Path
 
 SEED_VARIABLE = "RLFD_TEACH_GRADING_SEED"
@@ -31,6 +32,13 @@ def register(subparsers) -> None:
     parser.add_argument("--timeout", type=float, default=180.0,
                         help="seconds per submission, restarts included (default: %(default)s)")
     parser.add_argument("--memory", type=int, default=2048, help="memory limit per kernel, MB (default: %(default)s)")
+    parser.add_argument("--disk", type=int, default=256,
+                        help="disk quota per kernel (its tmpfs), MB (default: %(default)s)")
+    parser.add_argument("--processes", type=int, default=64,
+                        help="processes and threads per kernel (default: %(default)s)")
+    parser.add_argument("--unsafe-no-sandbox", action="store_true",
+                        help="run submissions WITHOUT bubblewrap (resource limits only: student code can read and "
+                             "write what you can, and reach the network); only for code you trust")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(func=main)
 
@@ -38,6 +46,7 @@ def register(subparsers) -> None:
 def main(args: argparse.Namespace) -> int:
     from ..validation import check_int, check_positive
     from .assignment import load_assignment
+    from .bwrap import SandboxUnavailable
     from .grader import grade
     from .gradebook import GRADER_ERROR
     from .runner import Limits
@@ -45,14 +54,21 @@ def main(args: argparse.Namespace) -> int:
     check_int("--jobs", args.jobs, 1)
     limits = Limits(cell_timeout=check_positive("--cell-timeout", args.cell_timeout),
                     total_timeout=check_positive("--timeout", args.timeout),
-                    memory_mb=check_int("--memory", args.memory, 256))
+                    memory_mb=check_int("--memory", args.memory, 256), disk_mb=check_int("--disk", args.disk, 1),
+                    processes=check_int("--processes", args.processes, 16))
     seed = args.seed if args.seed is not None else os.environ.get(SEED_VARIABLE)
-    summary = grade(args.submissions, load_assignment(args.assignment, args.solutions), out=args.out,
-                    feedback=args.feedback, jobs=args.jobs, regrade=args.regrade,
-                    seed=None if seed is None else int(seed), limits=limits, progress=not args.no_progress)
+    try:
+        summary = grade(args.submissions, load_assignment(args.assignment, args.solutions), out=args.out,
+                        feedback=args.feedback, jobs=args.jobs, regrade=args.regrade,
+                        seed=None if seed is None else int(seed), limits=limits, progress=not args.no_progress,
+                        unsafe_no_sandbox=args.unsafe_no_sandbox)
+    except SandboxUnavailable as error:
+        print(f"rlfd-teach grade: {error}", file=sys.stderr)
+        return 2
     print(summary)
     print(f"gradebook: {args.out}   feedback: {args.feedback}/")
-    if summary.statuses.get(GRADER_ERROR):
-        print(f"{summary.statuses[GRADER_ERROR]} submission(s) hit a grader error; run the command again to retry them")
+    if summary.statuses.get(GRADER_ERROR) or summary.unrecorded:
+        print(f"{summary.statuses.get(GRADER_ERROR, 0)} submission(s) hit a grader error and "
+              f"{len(summary.unrecorded)} could not be recorded; run the command again to retry them")
         return 1
     return 0

@@ -3,29 +3,54 @@
 The diagnoses are the very :class:`~rlfd_teach.checks.TaskReport` the student's
 own check cell shows, so the feedback says nothing the student could not have
 seen, only on the grading inputs.
+
+Much of it comes from the submission (exception messages, returned values,
+function signatures), so nothing in it may become markup an instructor's viewer
+acts on: in the Markdown, every ASCII punctuation character of such text is
+backslash-escaped (no raw HTML, no links, no images) and each report is a fenced
+block of plain text, fenced longer than any run of backticks in it; the HTML
+escapes everything it did not write itself.
 """
 
 from __future__ import annotations
 
 import html
+import re
+import string
 from pathlib import Path
 
-from .atomic import write_text
+from ..atomic import write_text
+
+_MARKDOWN_SPECIAL = frozenset(string.punctuation)
 
 
 def _points(value: float) -> str:
     return f"{value:g}"
 
 
+def escape_markdown(text: str) -> str:
+    """``text`` as inert Markdown: punctuation backslash-escaped, on one line."""
+    return "".join("\\" + c if c in _MARKDOWN_SPECIAL else c for c in " ".join(str(text).split()))
+
+
+def fenced(text: str) -> str:
+    """``text`` as a fenced block of plain text that nothing inside can close."""
+    longest = max((len(run) for run in re.findall(r"`+", text)), default=0)
+    fence = "`" * max(3, longest + 1)
+    return f"{fence}text\n{text}\n{fence}"
+
+
 def markdown(grade) -> str:
     """The feedback of a :class:`~rlfd_teach.grading.grader.Grade` as Markdown."""
-    lines = [f"# Feedback on {grade.assignment}: {grade.student}", "",
-             f"**Score: {_points(grade.total)} / {_points(grade.max_points)}** (status: {grade.status})", ""]
+    lines = [f"# Feedback on {escape_markdown(grade.assignment)}: {escape_markdown(grade.student)}", "",
+             f"**Score: {_points(grade.total)} / {_points(grade.max_points)}** "
+             f"(status: {escape_markdown(grade.status)})", ""]
     if grade.incidents:
-        lines += ["While running your notebook:", ""] + [f"- {incident}" for incident in grade.incidents] + [""]
+        lines += ["While running your notebook:", ""]
+        lines += [f"- {escape_markdown(incident)}" for incident in grade.incidents] + [""]
     for graded, report, points in zip(grade.tasks, grade.reports, grade.points):
-        heading = f"## {graded.task.name}: {_points(points)} / {_points(graded.points)} points"
-        lines += [heading, "", report.markdown(), ""]
+        heading = f"## {escape_markdown(graded.task.name)}: {_points(points)} / {_points(graded.points)} points"
+        lines += [heading, "", fenced(report.text()), ""]
     return "\n".join(lines)
 
 

@@ -1,9 +1,15 @@
 """The gradebook: one CSV row per student, rewritten atomically after every submission.
 
-Columns: ``student, status, <one per task>, total, detail``.  Because the whole
-file is replaced (temporary file, then ``os.replace``) each time a grade is
-added, a grader killed at any moment leaves a complete, valid gradebook of the
-students graded so far; rerunning grades the rest.
+Columns: ``student, status, <one per task>, total, detail, file``.  Because the
+whole file is replaced (:mod:`rlfd_teach.atomic`) each time a grade is added, a
+grader killed at any moment leaves a complete, valid gradebook of the students
+graded so far; rerunning grades the rest.  ``file`` says which submission a row
+came from, so that ids stay unique across runs
+(:mod:`rlfd_teach.grading.identity`).
+
+A spreadsheet opening the file must not run anything in it: a cell that starts
+with ``=``, ``+``, ``-``, ``@``, a tab or a carriage return is written with a
+leading ``'`` (OWASP's rule against CSV injection) and read back without it.
 """
 
 from __future__ import annotations
@@ -12,10 +18,24 @@ import csv
 import io
 from pathlib import Path
 
-from .atomic import write_text
+from ..atomic import write_text
 
 #: A row with this status is graded again on the next run (the grader, not the student, failed).
 GRADER_ERROR = "grader-error"
+#: The first characters that make a spreadsheet treat a cell as a formula (OWASP).
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
+def escape_cell(text: str) -> str:
+    """``text`` as a cell no spreadsheet evaluates: prefixed with ``'`` when it starts like a formula."""
+    text = str(text)
+    return "'" + text if text.startswith(FORMULA_STARTS) or (text.startswith("'") and text[1:2] in
+                                                            FORMULA_STARTS + ("'",)) else text
+
+
+def unescape_cell(text: str) -> str:
+    """The inverse of :func:`escape_cell`."""
+    return text[1:] if text.startswith("'") and text[1:2] in FORMULA_STARTS + ("'",) else text
 
 
 class Gradebook:
@@ -24,12 +44,12 @@ class Gradebook:
     Raises
     ------
     ValueError
-        When the existing file has other columns (a gradebook of another assignment).
+        When the existing file has other columns (a gradebook of another assignment, or of an older grader).
     """
 
     def __init__(self, path, task_names):
         self.path = Path(path)
-        self.columns = ["student", "status", *task_names, "total", "detail"]
+        self.columns = ["student", "status", *task_names, "total", "detail", "file"]
         self.rows: dict[str, dict] = {}
         if self.path.exists():
             self._load()
@@ -39,17 +59,23 @@ class Gradebook:
             reader = csv.DictReader(file)
             if reader.fieldnames != self.columns:
                 raise ValueError(f"{self.path} has the columns {reader.fieldnames}, not {self.columns}: it is the "
-                                 "gradebook of another assignment; pass another --out")
+                                 "gradebook of another assignment (or of an older grader); pass another --out")
             for row in reader:
+                row = {column: unescape_cell(value or "") for column, value in row.items()}
                 self.rows[row["student"]] = row
 
-    def is_graded(self, student: str) -> bool:
-        """Whether the student has a row that needs no regrading."""
-        return student in self.rows and self.rows[student]["status"] != GRADER_ERROR
+    def files(self) -> dict:
+        """Each recorded student id and the submission file its row came from."""
+        return {student: row["file"] for student, row in self.rows.items()}
+
+    def is_graded(self, student: str, file: str) -> bool:
+        """Whether the student has a row, from ``file``, that needs no regrading."""
+        row = self.rows.get(student)
+        return row is not None and row["status"] != GRADER_ERROR and row["file"] == file
 
     def record(self, row: dict) -> None:
         """Add or replace the student's row and rewrite the file."""
-        self.rows[row["student"]] = {column: row.get(column, "") for column in self.columns}
+        self.rows[row["student"]] = {column: str(row.get(column, "")) for column in self.columns}
         self.write()
 
     def write(self) -> None:
@@ -57,5 +83,5 @@ class Gradebook:
         writer = csv.DictWriter(buffer, fieldnames=self.columns, lineterminator="\n")
         writer.writeheader()
         for student in sorted(self.rows):
-            writer.writerow(self.rows[student])
+            writer.writerow({column: escape_cell(value) for column, value in self.rows[student].items()})
         write_text(self.path, buffer.getvalue())

@@ -7,27 +7,36 @@ in this process, with the library's reference; the task earns its points times
 the share of its checks passed.  Each grade is written to the feedback folder and
 then to the gradebook before the next one is, so nothing already graded is lost
 if the grader is stopped.
+
+One submission never stops the run: whatever goes wrong while loading, running,
+evaluating or recording it becomes its row's status (or, if the gradebook itself
+cannot be written, is listed in the summary), and the summary counts exactly the
+rows recorded.  Without bubblewrap the grader refuses to run student code unless
+told ``unsafe_no_sandbox=True``.
 """
 
 from __future__ import annotations
 
 import asyncio
+import os
 import time
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from tqdm.auto import tqdm
 
 from ..checks import TaskReport
+from . import bwrap, copying, landlock
 from . import feedback as feedback_files
-from . import landlock
 from .assignment import Assignment, GradedTask, load_assignment
 from .gradebook import GRADER_ERROR, Gradebook
-from .runner import GradingCall, Limits, SubmissionRun
-from .submissions import Submission, SubmissionProblem, collect
+from .identity import DUPLICATE, Entry, assign
+from .kernel import remove_leftovers
+from .runner import FLAGGED, GradingCall, Limits, SubmissionRun, well_formed
+from .submissions import SubmissionProblem, collect
 
 #: Statuses of submissions whose code ran (cells may have raised); the others "failed".
-RAN = ("graded", "error")
+RAN = ("graded", "error", FLAGGED)
 
 
 @dataclass(frozen=True)
@@ -58,18 +67,20 @@ class Grade:
     def row(self) -> dict:
         detail = " ".join("; ".join(self.incidents).split())
         return {"student": self.student, "status": self.status, "total": f"{self.total:g}",
-                "detail": detail if len(detail) <= 300 else detail[:297] + "...",
+                "detail": detail if len(detail) <= 300 else detail[:297] + "...", "file": self.origin,
                 **{graded.task.name: f"{points:g}" for graded, points in zip(self.tasks, self.points)}}
 
 
 @dataclass
 class Summary:
-    """What a grading run did."""
+    """What a grading run did: ``statuses`` counts the rows it recorded."""
 
     assignment: Assignment
     statuses: Counter = field(default_factory=Counter)
     points: dict = field(default_factory=dict)  # task name -> list of points this run
     skipped: int = 0
+    ignored: list = field(default_factory=list)  # files that are not this assignment's submissions
+    unrecorded: list = field(default_factory=list)  # (student, why) the gradebook could not take
     seconds: float = 0.0
     isolation: str = ""
 
@@ -90,64 +101,78 @@ class Summary:
             lines.append("mean points: " + ", ".join(
                 f"{graded.task.name} {sum(self.points[graded.task.name]) / self.n_graded:.2f}/{graded.points:g}"
                 for graded in self.assignment.tasks))
+        if self.ignored:
+            lines.append(f"ignored {len(self.ignored)} file(s) of other assignments or of nbgrader's own: "
+                         + ", ".join(submission.origin for submission in self.ignored[:5])
+                         + (" ..." if len(self.ignored) > 5 else ""))
+        for student, why in self.unrecorded:
+            lines.append(f"NOT RECORDED: {student}: {why}")
         lines.append(f"isolation: {self.isolation}")
         return "\n".join(lines)
 
 
-def describe_isolation(confine: bool | None = None) -> str:
-    """What the sandbox enforces on this machine (``confine=False``: limits only), in a few words."""
-    abi = landlock.abi_version() if confine is not False else 0
-    if confine is False:
-        return "resource limits only (confinement switched off)"
-    if abi == 0:
-        return ("resource limits only; Landlock is unavailable here, so submissions can read and write "
-                "whatever your user can")
-    confined = "files" + (", TCP" if abi >= 4 else "") + (", signals" if abi >= 6 else "")
-    return f"resource limits and Landlock ABI {abi} ({confined} confined)"
+def describe_isolation(sandboxed: bool = True, limits: Limits = Limits()) -> str:
+    """What the sandbox enforces on this machine, in a few words."""
+    if not sandboxed:
+        return ("NO SANDBOX (--unsafe-no-sandbox): resource limits only; submissions can read and write "
+                "whatever your user can, and reach the network")
+    abi = landlock.abi_version()
+    user = "a uid of its own" if os.geteuid() == 0 else "uid 65534 in a user namespace"
+    wall = f"; Landlock ABI {abi} as a second wall" if abi else "; no Landlock here (one wall)"
+    return (f"bubblewrap: {user}, no network, own PID namespace (≤ {limits.processes} processes), a view of "
+            f"only Python, the venv and rlfd_teach, {limits.disk_mb} MB tmpfs{wall}")
 
 
-def unique_students(submissions: list[Submission], assignment: str) -> list[tuple[str, Submission, str]]:
-    """``(student id, submission, note)``, the second submission with an id getting ``<id>-2`` and a note."""
-    seen: Counter = Counter()
-    first: dict[str, str] = {}
-    result = []
-    for submission in submissions:
-        student = submission.student(assignment)
-        seen[student] += 1
-        if seen[student] == 1:
-            first[student] = submission.origin
-            result.append((student, submission, ""))
-        else:
-            result.append((f"{student}-{seen[student]}", submission,
-                           f"the id {student!r} also belongs to {first[student]}"))
-    return result
+def _grade_of(entry: Entry, assignment: Assignment, status: str, reports, incidents) -> Grade:
+    return Grade(assignment.name, entry.student, entry.submission.origin, status, assignment.tasks,
+                 tuple(reports), tuple(entry.notes) + tuple(incidents))
 
 
-async def grade_one(student: str, submission: Submission, assignment: Assignment, prepared: list,
-                    limits: Limits, note: str = "", **run_options) -> Grade:
+def _evaluate(task, response) -> TaskReport:
+    """The task's report from a reply, which the submission may have forged: never raises."""
+    try:
+        return task.evaluate(response) if well_formed(response) else task.not_evaluated(
+            "the reply on the grader's result channel was malformed")
+    except Exception as error:  # noqa: BLE001 -- a reply of the right shape but odd content
+        return task.not_evaluated(f"the reply could not be evaluated ({type(error).__name__})")
+
+
+def _flags(notebook, assignment: Assignment, given_sources) -> list[str]:
+    tasks = [graded.task for graded in assignment.tasks]
+    return [f"cell {position}: reaches for the library's reference or the grader's channel "
+            f"({', '.join(found)}); the instructor should read it"
+            for position, _, found in copying.reaching_cells(notebook.cells, given_sources, tasks)]
+
+
+async def grade_one(entry: Entry, assignment: Assignment, prepared: list, limits: Limits,
+                    given_sources=frozenset(), **run_options) -> Grade:
     """Run and grade one submission; never raises (a failure of the grader itself is status ``grader-error``)."""
     def grade(status, reports, incidents):
-        return Grade(assignment.name, student, submission.origin, status, assignment.tasks, tuple(reports),
-                     tuple(([note] if note else []) + list(incidents)))
+        return _grade_of(entry, assignment, status, reports, incidents)
 
+    if entry.status == DUPLICATE:
+        return grade(DUPLICATE, [task.not_evaluated("the submission's id is taken") for task in prepared], [])
     try:
-        notebook = submission.notebook()
+        notebook = entry.submission.notebook()
     except SubmissionProblem as problem:
         return grade(problem.status, [task.not_evaluated(problem.detail) for task in prepared], [problem.detail])
-    calls = [GradingCall(task.task.name, task.task.function_name, task.encoded_cases) for task in prepared]
     try:
+        flags = _flags(notebook, assignment, given_sources)
+        calls = [GradingCall(task.task.name, task.task.function_name, task.encoded_cases) for task in prepared]
         run = await SubmissionRun(notebook, calls, limits, skip_cell=assignment.is_check_cell, **run_options).run()
-        reports = [task.evaluate(run.responses[task.task.name]) if task.task.name in run.responses
+        reports = [_evaluate(task, run.responses[task.task.name]) if task.task.name in run.responses
                    else task.not_evaluated(run.missing.get(task.task.name, "it was not graded"))
                    for task in prepared]
-        return grade(run.status, reports, [str(incident) for incident in run.incidents])
+        status = FLAGGED if flags and run.status == "graded" else run.status
+        return grade(status, reports, [str(incident) for incident in run.incidents] + flags)
     except Exception as error:  # noqa: BLE001 -- a bug or an OS failure must cost one row, not the run
         reason = f"the grader failed on this submission ({type(error).__name__}: {error}); it is retried next run"
         return grade(GRADER_ERROR, [task.not_evaluated(reason) for task in prepared], [reason])
 
 
 def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", jobs: int = 2, regrade: bool = False,
-          seed: int | None = None, limits: Limits = Limits(), progress: bool = True, **run_options) -> Summary:
+          seed: int | None = None, limits: Limits = Limits(), progress: bool = True,
+          unsafe_no_sandbox: bool = False, workdir=None) -> Summary:
     """Grade every submission in ``submissions`` (files, folders, zips) and write the gradebook and feedback.
 
     Parameters
@@ -164,47 +189,79 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
     seed : int, optional
         Seed of the grading inputs; pass a secret one so the inputs are not those students saw.
     limits : Limits
-        Time, memory and output limits per submission.
+        Time, memory, process, disk and output limits per submission.
     progress : bool
         Show a tqdm progress bar.
-    **run_options
-        Passed to :class:`~rlfd_teach.grading.runner.SubmissionRun` (``workdir``, ``confine``).
+    unsafe_no_sandbox : bool
+        Run the kernels without bubblewrap (resource limits only).  Without it, a
+        machine without a working bubblewrap raises :class:`~rlfd_teach.grading.bwrap.SandboxUnavailable`.
+    workdir : path, optional
+        Where the kernels' host folders go (default: the system's temporary folder).
 
     Returns
     -------
     Summary
     """
     started = time.monotonic()
+    if not unsafe_no_sandbox and (reason := bwrap.unavailable_reason()):
+        raise bwrap.SandboxUnavailable(f"no sandbox for the submissions: {reason}. Install it, or pass "
+                                       "--unsafe-no-sandbox to run student code with your own user's rights")
     if not isinstance(assignment, Assignment):
         assignment = load_assignment(assignment)
+    remove_leftovers(workdir)
     prepared = [graded.task.prepare(seed) for graded in assignment.tasks]
+    given_sources = _given_sources(assignment)
     gradebook = Gradebook(out, assignment.task_names)
-    found = unique_students(collect(submissions), assignment.name)
-    todo = [entry for entry in found if regrade or not gradebook.is_graded(entry[0])]
-    summary = Summary(assignment, skipped=len(found) - len(todo),
-                      isolation=describe_isolation(run_options.get("confine")),
+    entries, ignored = assign(collect(submissions), assignment.name, gradebook.files())
+    todo = [entry for entry in entries if regrade or not gradebook.is_graded(entry.student, entry.submission.origin)]
+    summary = Summary(assignment, skipped=len(entries) - len(todo), ignored=ignored,
+                      isolation=describe_isolation(not unsafe_no_sandbox, limits),
                       points={name: [] for name in assignment.task_names})
 
     def record(result: Grade) -> None:
         if feedback is not None:
-            feedback_files.write(feedback, result)
-        gradebook.record(result.row())
+            try:
+                feedback_files.write(feedback, result)
+            except Exception as error:  # noqa: BLE001 -- the grade stands; the row says what is missing
+                result = replace(result, status=GRADER_ERROR, incidents=result.incidents + (
+                    f"the feedback could not be written ({type(error).__name__}: {error}); it is retried next run",))
+        try:
+            gradebook.record(result.row())
+        except Exception as error:  # noqa: BLE001 -- keep grading the others; the summary lists this one
+            summary.unrecorded.append((result.student, f"{type(error).__name__}: {error}"))
+            return
         summary.statuses[result.status] += 1
         for graded, points in zip(result.tasks, result.points):
             summary.points[graded.task.name].append(points)
 
     async def grade_all() -> None:
-        slots = asyncio.Semaphore(max(1, int(jobs)))
+        slots: asyncio.Queue = asyncio.Queue()
+        for slot in range(max(1, int(jobs))):
+            slots.put_nowait(slot)
         with tqdm(total=len(todo), desc=f"grading {assignment.name}", unit="nb", disable=not progress) as bar:
-            async def one(student, submission, note):
-                async with slots:
-                    result = await grade_one(student, submission, assignment, prepared, limits, note, **run_options)
+            async def one(entry):
+                slot = await slots.get()
+                try:
+                    result = await grade_one(entry, assignment, prepared, limits, given_sources, workdir=workdir,
+                                             sandboxed=not unsafe_no_sandbox, slot=slot)
+                finally:
+                    slots.put_nowait(slot)
                 record(result)
                 bar.update()
 
-            await asyncio.gather(*(one(*entry) for entry in todo))
+            await asyncio.gather(*(one(entry) for entry in todo))
 
     if todo:
         asyncio.run(grade_all())
     summary.seconds = time.monotonic() - started
     return summary
+
+
+def _given_sources(assignment: Assignment) -> frozenset:
+    """The sources of the released exercise's cells: what the student was given, not wrote."""
+    import nbformat
+
+    from ..release import release_notebook
+
+    released = release_notebook(nbformat.read(assignment.source, as_version=4), name=str(assignment.source))
+    return frozenset(cell.source for cell in released.cells)

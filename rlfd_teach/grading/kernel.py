@@ -1,10 +1,15 @@
-"""A sandboxed kernel for one attempt at a submission: its folder, limits, environment and clean-up.
+"""A sandboxed kernel for one attempt at a submission: its folders, limits, environment and clean-up.
 
-:func:`sandboxed_kernel` makes a fresh temporary folder, starts an IPython kernel
-in it through :mod:`rlfd_teach.grading.sandbox` (resource limits, Landlock) with
-a small explicit environment, and hands back an nbclient client that keeps at
-most a limited amount of each cell's output.  On the way out, whatever happens,
-the kernel's whole process group is killed and the folder deleted.
+:func:`sandboxed_kernel` makes a fresh host folder (the *channel*: the
+connection file, the sandbox's settings and the kernel's Unix-domain sockets),
+starts an IPython kernel through bubblewrap (:mod:`rlfd_teach.grading.bwrap`)
+and :mod:`rlfd_teach.grading.sandbox` with a small explicit environment, talks
+to it over ZeroMQ's ``ipc`` transport (the kernel has no network at all), and
+hands back an nbclient client that keeps at most a limited amount of each
+cell's output.  On the way out, whatever happens, the kernel's PID namespace is
+killed (every process it started dies with it) and the folder deleted; folders
+left by a grader that was killed are removed when the next grader starts
+(:func:`remove_leftovers`).
 """
 
 from __future__ import annotations
@@ -25,11 +30,13 @@ from jupyter_client.manager import AsyncKernelManager
 from nbclient import NotebookClient
 
 from ..checks.wire import OUTCOMES_MIME
-from . import landlock
+from . import bwrap
 from .sandbox import write_config
 
 #: The outcomes of one task may be this large (they are not counted in a cell's output limit).
 MAX_OUTCOMES_BYTES = 64 << 20
+#: Host folders of the sandboxes are named ``rlfd-grade-<grader pid>-<random>``.
+FOLDER_PREFIX = "rlfd-grade-"
 
 
 class KernelStartError(RuntimeError):
@@ -50,6 +57,10 @@ class Limits:
         Address-space limit of the kernel process (and each process it starts).
     file_mb : int
         Largest file the kernel may write.
+    disk_mb : int
+        Size of the kernel's tmpfs (its home and temporary files): its disk quota.
+    processes : int
+        Processes and threads the kernel's user may have at once.
     output_kb : int
         Output kept per cell; the rest is dropped (and counted).
     startup_timeout : float
@@ -60,45 +71,58 @@ class Limits:
     total_timeout: float = 180.0
     memory_mb: int = 2048
     file_mb: int = 256
+    disk_mb: int = 256
+    processes: int = 64
     output_kb: int = 256
     startup_timeout: float = 60.0
 
 
 def readable_paths() -> list[str]:
-    """What a sandboxed kernel may read: Python, its packages, ``rlfd_teach`` and system folders.
-
-    Not ``/proc``: through it a kernel could read the grader's command line and
-    environment (and any secret in them).  Python, NumPy, numba and Matplotlib
-    work without it.
-    """
+    """What a kernel needs besides the system folders: Python, the venv and its packages, ``rlfd_teach``."""
     import rlfd_teach
 
     candidates = [sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix,
-                  *site.getsitepackages(), site.getusersitepackages(),
-                  os.path.dirname(os.path.realpath(sys.executable)),
-                  os.path.dirname(rlfd_teach.__file__),
-                  "/usr", "/lib", "/lib64", "/lib32", "/bin", "/sbin", "/etc", "/sys", "/dev"]
+                  *site.getsitepackages(), os.path.dirname(os.path.realpath(sys.executable)),
+                  os.path.dirname(os.path.abspath(rlfd_teach.__file__))]
     paths = []
     for path in candidates:
-        for variant in (path, os.path.realpath(path)):
+        for variant in (os.path.abspath(path), os.path.realpath(path)):
             if os.path.exists(variant) and variant not in paths:
                 paths.append(variant)
     return paths
 
 
-def isolation_available() -> bool:
-    """Whether this Linux kernel offers Landlock (filesystem, network and signal confinement)."""
-    return landlock.abi_version() > 0
+def remove_leftovers(workdir=None) -> list[Path]:
+    """Delete the sandbox folders of graders that are no longer running; return them."""
+    removed = []
+    for folder in Path(workdir or tempfile.gettempdir()).glob(f"{FOLDER_PREFIX}*"):
+        owner = folder.name[len(FOLDER_PREFIX):].partition("-")[0]
+        if folder.is_dir() and (not owner.isdigit() or not _alive(int(owner))):
+            remove_tree(folder)
+            removed.append(folder)
+    return removed
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 class SandboxKernelManager(AsyncKernelManager):
-    """A kernel manager whose kernel is started through :mod:`rlfd_teach.grading.sandbox`."""
+    """A kernel manager whose kernel is started by ``argv`` and interrupted by a control message.
 
-    def __init__(self, config_path: Path, **kwargs):
+    A message, not SIGINT: the signal would reach bubblewrap, not the kernel.
+    """
+
+    def __init__(self, argv: list[str], **kwargs):
         super().__init__(kernel_name="python3", **kwargs)
-        self._sandbox_spec = KernelSpec(
-            argv=[sys.executable, "-m", "rlfd_teach.grading.sandbox", str(config_path), "-f", "{connection_file}"],
-            display_name="Python 3 (rlfd-teach sandbox)", language="python", env={}, metadata={})
+        self._sandbox_spec = KernelSpec(argv=argv, display_name="Python 3 (rlfd-teach sandbox)",
+                                        language="python", env={}, metadata={}, interrupt_mode="message")
 
     @property
     def kernel_spec(self):
@@ -106,11 +130,17 @@ class SandboxKernelManager(AsyncKernelManager):
 
 
 class CappedClient(NotebookClient):
-    """nbclient's executor, keeping at most ``output_bytes`` of output per cell."""
+    """nbclient's executor, keeping at most ``output_bytes`` of output per cell.
 
-    def __init__(self, nb, output_bytes: int, **kwargs):
+    Only the first result (:data:`OUTCOMES_MIME`) of a grading cell (an index in
+    ``result_cells``) is exempt from the limit; ``results[index]`` counts every
+    result any cell sent, so a forged one is noticed.
+    """
+
+    def __init__(self, nb, output_bytes: int, result_cells=frozenset(), **kwargs):
         super().__init__(nb, **kwargs)
-        self.output_bytes, self.dropped, self.replies = output_bytes, {}, {}
+        self.output_bytes, self.result_cells = output_bytes, frozenset(result_cells)
+        self.dropped, self.replies, self.results = {}, {}, {}
         self._kept = {}
         self.on_cell_executed = self._remember_reply
 
@@ -119,11 +149,13 @@ class CappedClient(NotebookClient):
 
     def output(self, outs, msg, display_id, cell_index):
         content = msg.get("content", {})
-        data = content.get("data") or {}
-        size = len(content.get("text", "")) + sum(len(str(v)) for v in data.values()) \
-            + sum(len(line) for line in content.get("traceback", []))
-        if OUTCOMES_MIME in data and size <= MAX_OUTCOMES_BYTES:
-            return super().output(outs, msg, display_id, cell_index)
+        data = content.get("data") if isinstance(content.get("data"), dict) else {}
+        size = len(str(content.get("text", ""))) + sum(len(str(v)) for v in data.values()) \
+            + sum(len(str(line)) for line in content.get("traceback") or [])
+        if OUTCOMES_MIME in data:
+            self.results[cell_index] = self.results.get(cell_index, 0) + 1
+            if cell_index in self.result_cells and self.results[cell_index] == 1 and size <= MAX_OUTCOMES_BYTES:
+                return super().output(outs, msg, display_id, cell_index)
         if self._kept.get(cell_index, 0) + size > self.output_bytes:
             self.dropped[cell_index] = self.dropped.get(cell_index, 0) + size
             return None
@@ -144,18 +176,19 @@ def remove_tree(path: Path) -> None:
     shutil.rmtree(path, onerror=make_writable_and_retry)
 
 
-def kernel_environment(home: Path, tmp: Path) -> dict:
+def kernel_environment(home: str, tmp: str) -> dict:
     """A small, explicit environment: nothing of the grader's is passed on but the search path."""
     import rlfd_teach
 
+    home = Path(home)
     return {
-        "HOME": str(home), "TMPDIR": str(tmp), "PWD": str(home),
+        "HOME": str(home), "TMPDIR": tmp, "PWD": str(home),
         "PATH": os.pathsep.join([os.path.dirname(sys.executable), "/usr/local/bin", "/usr/bin", "/bin"]),
         "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1",
         "PYTHONPATH": os.path.dirname(os.path.dirname(os.path.abspath(rlfd_teach.__file__))),
         "MPLBACKEND": "Agg", "MPLCONFIGDIR": str(home / ".config" / "matplotlib"),
         "IPYTHONDIR": str(home / ".ipython"), "JUPYTER_CONFIG_DIR": str(home / ".jupyter"),
-        "JUPYTER_DATA_DIR": str(home / ".local" / "share" / "jupyter"), "JUPYTER_RUNTIME_DIR": str(tmp),
+        "JUPYTER_DATA_DIR": str(home / ".local" / "share" / "jupyter"), "JUPYTER_RUNTIME_DIR": tmp,
         "RLFD_TEACH_CACHE": str(home / ".cache" / "rlfd-teach"),
         "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1",
         "MALLOC_ARENA_MAX": "2",  # fewer 64 MB malloc arenas: the memory limit counts address space
@@ -172,55 +205,74 @@ def _read_isolation(log_path: Path) -> dict | None:
     return None
 
 
-def _log_tail(sandbox: Path) -> str:
+def _log_tail(folder: Path) -> str:
     try:
-        return (sandbox / "kernel.log").read_text(errors="replace")[-500:].strip()
+        return (folder / "kernel.log").read_text(errors="replace")[-500:].strip()
     except OSError:
         return ""
 
 
+def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool, slot: int) -> tuple[list, dict]:
+    """The kernel's command line and the folders it will use (home, tmp)."""
+    root = bwrap.WRITABLE if sandboxed else str(folder)
+    home, tmp = f"{root}/home", f"{root}/tmp"
+    readable = readable_paths()
+    uid = bwrap.sandbox_uid(slot) if sandboxed and os.geteuid() == 0 else None
+    config = write_config(channel / "sandbox.json", memory_mb=limits.memory_mb,
+                          cpu_seconds=int(limits.total_timeout * 2 + 60), file_mb=limits.file_mb,
+                          processes=limits.processes, home=home, tmp=tmp, uid=uid, readable=readable,
+                          writable=[bwrap.WRITABLE, os.devnull], sockets=[str(channel)], confine=sandboxed)
+    if uid is not None:
+        os.chown(channel, uid, uid)  # the kernel makes its sockets here
+    kernel = [sys.executable, "-m", "rlfd_teach.grading.sandbox", str(config), "-f", "{connection_file}"]
+    prefix = bwrap.command(str(channel), readable, limits.disk_mb) if sandboxed else []
+    return prefix + kernel, {"home": home, "tmp": tmp, "uid": uid}
 
 
 @asynccontextmanager
-async def sandboxed_kernel(notebook, limits: Limits, workdir=None, confine: bool = True):
+async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bool = True, slot: int = 0,
+                           result_cells=frozenset()):
     """A started sandboxed kernel and its nbclient client: ``async with ... as (client, isolation)``.
 
+    ``sandboxed=False`` runs the kernel without bubblewrap (resource limits only).
+    ``slot`` numbers the kernels running at once (each gets a uid of its own).
     ``isolation`` is what the sandbox reported it applied (``None`` if it said
     nothing).  Raises :class:`KernelStartError` when the kernel does not start.
     """
     if workdir is not None:
         Path(workdir).mkdir(parents=True, exist_ok=True)
-    sandbox = Path(tempfile.mkdtemp(prefix="rlfd-grade-", dir=workdir)).resolve()
-    home, tmp = sandbox / "home", sandbox / "tmp"
-    home.mkdir()
-    tmp.mkdir()
-    config = write_config(sandbox / "sandbox.json", memory_mb=limits.memory_mb,
-                          cpu_seconds=int(limits.total_timeout * 2 + 60), file_mb=limits.file_mb,
-                          readable=readable_paths(), writable=[str(sandbox), os.devnull], confine=confine)
-    manager = SandboxKernelManager(config, connection_file=str(sandbox / "kernel.json"))
-    log = open(sandbox / "kernel.log", "wb")
-    client = None
+    folder = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=workdir)).resolve()
+    channel = folder / "c"
+    channel.mkdir()
+    log = open(folder / "kernel.log", "wb")
+    client = manager = None
     try:
-        await manager.start_kernel(cwd=str(home), env=kernel_environment(home, tmp), stdout=log, stderr=log,
-                                   extra_arguments=["--HistoryManager.hist_file=:memory:"])
-        client = CappedClient(notebook, output_bytes=limits.output_kb << 10, km=manager, allow_errors=True,
-                              interrupt_on_timeout=True, record_timing=False, store_widget_state=False,
-                              error_on_timeout={"ename": "CellTimeoutError", "evalue": "", "traceback": []},
-                              iopub_timeout=2, raise_on_iopub_timeout=False)
+        argv, where = _kernel_command(folder, channel, limits, sandboxed, slot)
+        manager = SandboxKernelManager(argv, connection_file=str(channel / "kernel.json"), transport="ipc",
+                                       ip=str(channel / "k"))
+        await manager.start_kernel(cwd=str(channel), env=kernel_environment(where["home"], where["tmp"]),
+                                   stdout=log, stderr=log, extra_arguments=["--HistoryManager.hist_file=:memory:"])
+        client = CappedClient(notebook, output_bytes=limits.output_kb << 10, result_cells=result_cells,
+                              km=manager, allow_errors=True, interrupt_on_timeout=True, record_timing=False,
+                              store_widget_state=False, iopub_timeout=2, raise_on_iopub_timeout=False,
+                              error_on_timeout={"ename": "CellTimeoutError", "evalue": "", "traceback": []})
         client.kc = manager.client()
         client.kc.start_channels()
         try:
             await client.kc.wait_for_ready(timeout=limits.startup_timeout)
         except RuntimeError as error:  # before any student code ran: the grader's problem, not the student's
-            raise KernelStartError(f"{error}: {_log_tail(sandbox)}") from None
-        yield client, _read_isolation(sandbox / "kernel.log")
+            raise KernelStartError(f"{error}: {_log_tail(folder)}") from None
+        if where["uid"] is not None:
+            os.chown(channel, 0, 0)  # its sockets are made: the kernel may create nothing more here
+        yield client, _read_isolation(folder / "kernel.log")
     finally:
         if client is not None and client.kc is not None:
             client.kc.stop_channels()
-        try:
-            await manager.shutdown_kernel(now=True)  # SIGKILL to the kernel's process group
-        except Exception:  # noqa: BLE001 -- already gone, or never started
-            pass
-        await manager.cleanup_resources()
+        if manager is not None:
+            try:
+                await manager.shutdown_kernel(now=True)  # SIGKILL: bubblewrap, and with it the PID namespace
+            except Exception:  # noqa: BLE001 -- already gone, or never started
+                pass
+            await manager.cleanup_resources()
         log.close()
-        remove_tree(sandbox)
+        remove_tree(folder)

@@ -2,8 +2,10 @@
 
 Linux's Landlock LSM (kernel ≥ 5.13) lets any process give up rights for good:
 after :func:`restrict_self`, the process may read only the listed trees, write
-only the listed trees, bind only the listed TCP ports, connect to no TCP port,
-and send no signal to (nor ptrace) a process outside its own sandbox.  Rights a
+only the listed trees, make only Unix-domain sockets in the listed socket
+folders, neither bind nor connect any TCP port, and send no signal to (nor
+ptrace) a process outside its own sandbox.  The grader uses it as a second wall
+inside bubblewrap (:mod:`rlfd_teach.grading.bwrap`).  Rights a
 kernel's Landlock version does not know are left alone; :func:`abi_version`
 tells which version is there (0: none).
 
@@ -18,7 +20,7 @@ import platform
 
 _SYSCALLS = {"create_ruleset": 444, "add_rule": 445, "restrict_self": 446}  # the same on every architecture
 _CREATE_RULESET_VERSION = 1
-_RULE_PATH_BENEATH, _RULE_NET_PORT = 1, 2
+_RULE_PATH_BENEATH = 1
 _PR_SET_NO_NEW_PRIVS = 38
 
 # Filesystem rights, by the ABI version that introduced them.
@@ -44,9 +46,6 @@ class _PathBeneathAttr(ctypes.Structure):
     _pack_ = 1
     _fields_ = [("allowed_access", ctypes.c_uint64), ("parent_fd", ctypes.c_int32)]
 
-
-class _NetPortAttr(ctypes.Structure):
-    _fields_ = [("allowed_access", ctypes.c_uint64), ("port", ctypes.c_uint64)]
 
 
 class LandlockError(OSError):
@@ -75,21 +74,21 @@ def abi_version() -> int:
         return 0
 
 
-def restrict_self(readable, writable, bindable_ports=(), listable=("/",)) -> dict:
+def restrict_self(readable, writable, sockets=()) -> dict:
     """Confine this thread and every process it starts from now on; return what was applied.
 
     Parameters
     ----------
     readable : iterable of path
-        Trees whose files may be read and executed (missing paths are skipped).
+        Trees whose files may be read and executed, and whose folders listed
+        (missing paths are skipped).
     writable : iterable of path
         Trees that may also be written, created in and deleted from.
-    bindable_ports : iterable of int
-        TCP ports the process may listen on (a kernel's five ZeroMQ ports);
-        every other bind, and every TCP connect, is refused (Landlock ABI ≥ 4).
-    listable : iterable of path
-        Trees whose directories may be listed, though not their files read
-        (Python's import system lists the folders on ``sys.path``).
+    sockets : iterable of path
+        Folders that may be read and in which Unix-domain sockets (only) may be
+        made: a kernel's channel to the grader.
+
+    Every TCP bind and connect is refused (Landlock ABI ≥ 4).
 
     Returns
     -------
@@ -116,14 +115,10 @@ def restrict_self(readable, writable, bindable_ports=(), listable=("/",)) -> dic
     size = ctypes.sizeof(_RulesetAttr) if abi >= 6 else (16 if abi >= 4 else 8)
     ruleset = _syscall("create_ruleset", ctypes.byref(attr), ctypes.c_size_t(size), ctypes.c_uint32(0))
     try:
-        for rights, paths in ((READ_DIR, listable), (READ & fs_rights, readable),
+        for rights, paths in ((READ & fs_rights, readable), ((READ | MAKE_SOCK) & fs_rights, sockets),
                               ((READ | WRITE) & fs_rights, writable)):
             for path in paths:
                 _allow_path(ruleset, str(path), rights)
-        if abi >= 4:
-            for port in bindable_ports:
-                rule = _NetPortAttr(allowed_access=BIND_TCP, port=int(port))
-                _syscall("add_rule", ruleset, _RULE_NET_PORT, ctypes.byref(rule), ctypes.c_uint32(0))
         if _libc().prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:
             raise LandlockError(ctypes.get_errno(), "prctl(PR_SET_NO_NEW_PRIVS) failed")
         _syscall("restrict_self", ruleset, ctypes.c_uint32(0))

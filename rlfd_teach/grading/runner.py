@@ -1,9 +1,9 @@
 """Run one submission in a fresh sandboxed kernel and bring back what its functions return.
 
 For every attempt at a submission :func:`~rlfd_teach.grading.kernel.sandboxed_kernel`
-starts a fresh kernel in a new temporary folder (its own process, with memory,
-CPU, file-size and - where Linux offers Landlock - filesystem, network and
-signal limits), and we execute the notebook's cells in it one by one with
+starts a fresh kernel in a sandbox of its own (bubblewrap's namespaces, an
+unprivileged user, memory, CPU, process, file-size and disk limits, Landlock as a
+second wall), and we execute the notebook's cells in it one by one with
 nbclient, each under a time limit and all under a total one.  The instructor's check
 cells are not executed; instead, one grading cell per task calls the student's
 function on the grading inputs and displays the outcomes as data
@@ -14,6 +14,10 @@ student).  A cell that ends the kernel (``os._exit``, ``exit()``, a crash) or
 leaves it stuck past its time limit is recorded, and the notebook runs again in
 a new kernel without that cell, so the functions the student did write are
 still graded.
+
+Only the grading cells may answer on the result channel (:data:`OUTCOMES_MIME`),
+once each, with a reply of the right shape; anything else is a forged result
+(:data:`FORGED`): that task is not evaluated.
 """
 
 from __future__ import annotations
@@ -29,10 +33,10 @@ from nbformat import NotebookNode
 from nbformat.v4 import new_code_cell
 
 from ..checks.wire import OUTCOMES_MIME
-from .kernel import KernelStartError, Limits, isolation_available, sandboxed_kernel
+from .kernel import KernelStartError, Limits, sandboxed_kernel
 
 __all__ = ["GradingCall", "Incident", "KernelStartError", "Limits", "RunResult", "SubmissionRun",
-           "isolation_available", "run_submission"]
+           "run_submission"]
 
 #: How often a notebook is restarted without the cell that ended (or froze) its kernel.
 MAX_RESTARTS = 2
@@ -41,7 +45,8 @@ RESPONSIVE_GRACE = 3.0
 
 # Incident kinds, most severe first; a submission's status is its most severe incident.
 KERNEL_DIED, MEMORY, TIMEOUT, ERROR, OUTPUT_TRUNCATED = "kernel-died", "memory", "timeout", "error", "output-truncated"
-SEVERITY = (KERNEL_DIED, MEMORY, TIMEOUT, ERROR)
+FORGED, FLAGGED = "forged-result", "flagged"
+SEVERITY = (FORGED, KERNEL_DIED, MEMORY, TIMEOUT, ERROR, FLAGGED)
 
 
 @dataclass(frozen=True)
@@ -92,9 +97,8 @@ class SubmissionRun:
     """Execute one notebook's cells and grading calls; :meth:`run` gives a :class:`RunResult`."""
 
     def __init__(self, notebook: NotebookNode, calls: list[GradingCall], limits: Limits,
-                 skip_cell=lambda cell: False, workdir: str | None = None, confine: bool | None = None):
-        self.limits, self.calls, self.workdir = limits, calls, workdir
-        self.confine = isolation_available() if confine is None else confine
+                 skip_cell=lambda cell: False, workdir: str | None = None, sandboxed: bool = True, slot: int = 0):
+        self.limits, self.calls, self.workdir, self.sandboxed, self.slot = limits, calls, workdir, sandboxed, slot
         self.cells = []  # (label, cell, grading call or None)
         for position, cell in enumerate(notebook.cells, start=1):
             if cell.get("cell_type") != "code" or skip_cell(cell):
@@ -135,7 +139,9 @@ class SubmissionRun:
     async def _attempt(self, result: RunResult, skipped: set[int], deadline: float) -> int | None:
         """Run the cells not in ``skipped`` in a new kernel; the index of a fatal cell, or None."""
         notebook = NotebookNode(cells=[cell for _, cell, _ in self.cells], metadata={})
-        async with sandboxed_kernel(notebook, self.limits, self.workdir, self.confine) as (client, isolation):
+        grading_cells = {index for index, (_, _, call) in enumerate(self.cells) if call is not None}
+        async with sandboxed_kernel(notebook, self.limits, self.workdir, self.sandboxed, self.slot,
+                                    grading_cells) as (client, isolation):
             result.isolation = isolation
             return await self._execute_cells(client, result, skipped, deadline)
 
@@ -165,7 +171,13 @@ class SubmissionRun:
             if client.dropped.get(index):
                 result.incidents.append(Incident(OUTPUT_TRUNCATED, label,
                                                  f"{client.dropped[index] / 1e6:.1f} MB of output were dropped"))
-            fatal = await self._inspect(client, result, index, label, cell, call)
+            try:
+                fatal = await self._inspect(client, result, index, label, cell, call)
+            except Exception as error:  # noqa: BLE001 -- the kernel's replies are the submission's to forge
+                result.incidents.append(Incident(FORGED, label, f"the kernel's reply was malformed "
+                                                                f"({type(error).__name__})"))
+                self._not_evaluated(result, call, "the kernel's reply was malformed")
+                fatal = False
             if fatal:
                 return index
         return None
@@ -196,22 +208,37 @@ class SubmissionRun:
                                                                  "again without this cell"))
             self._not_evaluated(result, call, "it asked the kernel to exit")
             return True
-        if call is not None:
-            response = next((output["data"][OUTCOMES_MIME] for output in cell.outputs
-                             if output.get("output_type") == "display_data"
-                             and OUTCOMES_MIME in output.get("data", {})), None)
-            if isinstance(response, dict):
-                result.responses[call.task] = response
-            else:
-                reason = (f"calling it raised {errors[0].get('ename')}: {str(errors[0].get('evalue', ''))[:200]}"
-                          if errors else "the grading cell returned nothing")
-                self._not_evaluated(result, call, reason)
+        if call is None:
+            if client.results.get(index):
+                result.incidents.append(Incident(FORGED, label, "sent output on the grader's result channel"))
+            return False
+        responses = [output["data"][OUTCOMES_MIME] for output in cell.outputs
+                     if output.get("output_type") == "display_data" and OUTCOMES_MIME in output.get("data", {})]
+        if client.results.get(index, 0) > 1 or (responses and not well_formed(responses[0])):
+            result.incidents.append(Incident(FORGED, label, "the reply on the grader's result channel was forged "
+                                                            "(more than one, or not of the grader's making)"))
+            self._not_evaluated(result, call, "its reply on the grader's result channel was forged")
+        elif responses:
+            result.responses[call.task] = responses[0]
+        else:
+            reason = (f"calling it raised {errors[0].get('ename')}: {str(errors[0].get('evalue', ''))[:200]}"
+                      if errors else "the grading cell returned nothing")
+            self._not_evaluated(result, call, reason)
         return False
 
     @staticmethod
     def _not_evaluated(result: RunResult, call, reason: str) -> None:
         if call is not None:
             result.missing[call.task] = reason
+
+
+def well_formed(response) -> bool:
+    """Whether ``response`` has the shape :func:`rlfd_teach.checks.wire.call_cases` gives every reply."""
+    return (isinstance(response, dict) and isinstance(response.get("defined"), bool)
+            and isinstance(response.get("callable"), bool) and isinstance(response.get("signature"), str)
+            and isinstance(response.get("outcomes"), list)
+            and all(isinstance(outcome, dict) and ("returned" in outcome or "raised" in outcome)
+                    for outcome in response["outcomes"]))
 
 
 async def _responsive(client) -> bool:

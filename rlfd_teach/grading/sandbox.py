@@ -1,22 +1,27 @@
 """Start an IPython kernel inside limits: ``python -m rlfd_teach.grading.sandbox CONFIG -f CONNECTION``.
 
-The grader starts every submission's kernel through this module.  Before the
-kernel runs a line of student code, the process
+The grader starts every submission's kernel through this module, inside
+bubblewrap (:mod:`rlfd_teach.grading.bwrap`).  Before the kernel runs a line of
+student code, the process
 
-1. caps its resources with ``setrlimit``: address space (memory), CPU seconds (a
-   backstop should the grader vanish), and the size of any file it writes;
-2. confines itself with Landlock (:mod:`rlfd_teach.grading.landlock`), where the
-   Linux kernel offers it: files are readable only in the Python installation,
-   the ``rlfd_teach`` package and system folders (not ``/proc``, so not the
-   grader's command line or environment); writable only in the submission's own
-   temporary folder; no TCP connection to anything (so not to another student's
-   kernel either); no signal to, or ptrace of, the grader;
-3. watches its parent, the grader, and exits as soon as the grader is gone
-   (even if that happened while the kernel was starting);
-4. then becomes an ordinary ``ipykernel``.
+1. reads its connection file (readable by the grader's user only) and, when the
+   grader is root, gives up root for the unprivileged uid and gid of its slot
+   (``setgroups([])``, ``setgid``, ``setuid``: every capability goes with it);
+2. makes its home and temporary folders in the sandbox's size-limited tmpfs and
+   keeps its own copy of the connection file there;
+3. caps its resources with ``setrlimit``: address space (memory), CPU seconds (a
+   backstop), the size of any file it writes, and the number of processes
+   (and threads) its uid may have;
+4. confines itself with Landlock (:mod:`rlfd_teach.grading.landlock`), a second
+   wall where the Linux kernel offers it: files readable only in the folders of
+   the view, writable only in the tmpfs, only sockets may be made in the channel
+   folder, no TCP at all, no signal to a process outside;
+5. then becomes an ordinary ``ipykernel``, talking to the grader over
+   Unix-domain sockets in the channel folder.
 
-The limits hold for the kernel and every process it starts.  CONFIG is a JSON
-file written by :func:`write_config`.
+Without bubblewrap (``--unsafe-no-sandbox``) only step 3 applies, and a thread
+ends the kernel as soon as the grader is gone.  CONFIG is a JSON file written by
+:func:`write_config`.
 """
 
 from __future__ import annotations
@@ -33,32 +38,45 @@ from pathlib import Path
 from . import landlock
 
 
-def write_config(path: Path, *, memory_mb: int, cpu_seconds: int, file_mb: int,
-                 readable: list[str], writable: list[str], confine: bool) -> Path:
-    """Write the sandbox's settings to ``path`` (JSON) and return it."""
+def write_config(path: Path, *, memory_mb: int, cpu_seconds: int, file_mb: int, processes: int,
+                 home: str, tmp: str, uid: int | None, readable: list[str], writable: list[str],
+                 sockets: list[str], confine: bool) -> Path:
+    """Write the sandbox's settings to ``path`` (JSON) and return it.
+
+    ``uid`` is the unprivileged uid (and gid) to become when started as root;
+    ``confine=False`` (no bubblewrap) applies the resource limits only.
+    """
     path.write_text(json.dumps({"memory_mb": memory_mb, "cpu_seconds": cpu_seconds, "file_mb": file_mb,
-                                "readable": readable, "writable": writable, "confine": confine,
-                                "grader_pid": os.getpid()}))
+                                "processes": processes, "home": home, "tmp": tmp, "uid": uid,
+                                "readable": readable, "writable": writable, "sockets": sockets,
+                                "confine": confine, "grader_pid": os.getpid()}))
     return path
 
 
 def _limit(kind: int, value: int) -> None:
     _, hard = resource.getrlimit(kind)
     value = value if hard == resource.RLIM_INFINITY else min(value, hard)
-    resource.setrlimit(kind, (value, hard if hard != resource.RLIM_INFINITY else value))
+    resource.setrlimit(kind, (value, value))
 
 
-def enter(config: dict, connection_file: str) -> dict:
-    """Apply the limits of ``config`` to this process; return what Landlock applied (or why not)."""
+def become(uid: int | None) -> None:
+    """Give up root for ``uid`` (and the gid of the same number), for good; nothing when not root."""
+    if uid is None or os.getuid() != 0:
+        return
+    os.setgroups([])
+    os.setresgid(uid, uid, uid)
+    os.setresuid(uid, uid, uid)
+    if os.getuid() != uid or os.geteuid() != uid:
+        raise OSError(f"could not become uid {uid}")
+
+
+def limit_resources(config: dict) -> None:
+    """Memory, CPU time, file size and process count of this process and all it starts."""
     _limit(resource.RLIMIT_AS, config["memory_mb"] << 20)
     _limit(resource.RLIMIT_CPU, config["cpu_seconds"])
     _limit(resource.RLIMIT_FSIZE, config["file_mb"] << 20)
+    _limit(resource.RLIMIT_NPROC, config["processes"])
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # an oversized write fails with EFBIG instead of killing us
-    if not config["confine"]:
-        return {"abi": 0, "filesystem": False, "network": False, "signals": False}
-    connection = json.loads(Path(connection_file).read_text())
-    ports = [connection[f"{channel}_port"] for channel in ("shell", "iopub", "stdin", "control", "hb")]
-    return landlock.restrict_self(config["readable"], config["writable"], ports)
 
 
 def exit_with_the_grader(grader_pid: int, interval: float = 1.0) -> None:
@@ -71,17 +89,39 @@ def exit_with_the_grader(grader_pid: int, interval: float = 1.0) -> None:
     threading.Thread(target=watch, name="rlfd-teach-grader-watch", daemon=True).start()
 
 
+def enter(config: dict, kernel_args: list[str]) -> dict:
+    """Steps 1-4 of the module docstring; returns what Landlock applied and rewrites ``-f`` in ``kernel_args``."""
+    position = kernel_args.index("-f") + 1
+    connection = Path(kernel_args[position]).read_text()
+    become(config["uid"])
+    home, tmp = Path(config["home"]), Path(config["tmp"])
+    home.mkdir(parents=True, exist_ok=True)
+    tmp.mkdir(parents=True, exist_ok=True)
+    own_copy = tmp / "kernel.json"
+    own_copy.write_text(connection)
+    kernel_args[position] = str(own_copy)
+    os.chdir(home)
+    limit_resources(config)
+    if not config["confine"]:
+        exit_with_the_grader(config["grader_pid"])
+        return {"abi": 0, "filesystem": False, "network": False, "signals": False}
+    # In its own PID namespace the kernel's parent is bubblewrap, never the grader's pid: ipykernel's own
+    # parent check would end it at once.  It needs none: the namespace dies with the grader (--die-with-parent).
+    os.environ.pop("JPY_PARENT_PID", None)
+    if landlock.abi_version() == 0:
+        return {"abi": 0, "filesystem": False, "network": False, "signals": False}
+    return landlock.restrict_self(config["readable"], config["writable"], config["sockets"])
+
+
 def main(argv: list[str]) -> None:
-    config_path, kernel_args = argv[0], argv[1:]
-    connection_file = kernel_args[kernel_args.index("-f") + 1]
-    config = json.loads(Path(config_path).read_text())
+    config_path, kernel_args = argv[0], list(argv[1:])
     try:
-        applied = enter(config, connection_file)
+        config = json.loads(Path(config_path).read_text())
+        applied = enter(config, kernel_args)
     except (OSError, ValueError) as error:  # never run student code with less isolation than promised
         print(f"rlfd-teach sandbox: could not apply the limits: {error}", file=sys.stderr)
         sys.exit(3)
-    exit_with_the_grader(config["grader_pid"])
-    print(f"rlfd-teach sandbox: {json.dumps(applied)}", file=sys.stderr, flush=True)
+    print(f"rlfd-teach sandbox: {json.dumps({**applied, 'uid': os.getuid()})}", file=sys.stderr, flush=True)
     from ipykernel.kernelapp import launch_new_instance
 
     launch_new_instance(argv=kernel_args)

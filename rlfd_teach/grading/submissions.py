@@ -1,25 +1,24 @@
 """Finding the submissions: notebooks, folders of them, and zip archives of them.
 
 Every file found is a submission, whatever it is: a ``.ipynb`` is read as a
-notebook, anything else is graded ``not-a-notebook`` (hidden files are ignored).
-The student's id comes from the file name, with the assignment's name taken out
-(``alice_04_demo_potential.ipynb`` → ``alice``), or from the folder (or zip
-archive) when the file is named after the assignment (nbgrader's
-``alice/04_demo_potential.ipynb``, or ``alice.zip``), or else from the notebook's
-metadata (``metadata.rlfd_teach.student_id``).
+notebook, anything else is graded ``not-a-notebook`` (hidden files are ignored);
+a zip member whose path leaves the archive (``../x.ipynb``, ``/etc/x``) is
+``rejected``.  Reading never raises: whatever is wrong with a file (bad JSON,
+nesting deep enough to exhaust the recursion limit, a cell whose ``source`` is a
+number) becomes its :class:`SubmissionProblem`.  Who a submission belongs to is
+decided in :mod:`rlfd_teach.grading.identity`.
 """
 
 from __future__ import annotations
 
 import json
-import re
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 import nbformat
 
-NOT_A_NOTEBOOK, EMPTY, CORRUPT = "not-a-notebook", "empty", "corrupt"
+NOT_A_NOTEBOOK, EMPTY, CORRUPT, REJECTED = "not-a-notebook", "empty", "corrupt", "rejected"
 MAX_BYTES = 50 << 20
 
 
@@ -39,11 +38,21 @@ class Submission:
     parts: tuple[str, ...]  # the path inside the folder or archive it was found in
     content: bytes | None  # None when it could not be read (see ``problem``)
     problem: str = ""
+    problem_status: str = NOT_A_NOTEBOOK
 
     def notebook(self) -> nbformat.NotebookNode:
         """The submission as a notebook, or :class:`SubmissionProblem` saying why it is not one."""
+        try:
+            return self._notebook()
+        except SubmissionProblem:
+            raise
+        except Exception as error:  # noqa: BLE001 -- RecursionError, MemoryError, ...: one file, one status
+            raise SubmissionProblem(CORRUPT, f"the notebook cannot be read ({type(error).__name__}: "
+                                             f"{str(error)[:120]})") from None
+
+    def _notebook(self) -> nbformat.NotebookNode:
         if self.problem:
-            raise SubmissionProblem(NOT_A_NOTEBOOK, self.problem)
+            raise SubmissionProblem(self.problem_status, self.problem)
         if PurePosixPath(self.parts[-1]).suffix.lower() != ".ipynb":
             raise SubmissionProblem(NOT_A_NOTEBOOK, f"{self.parts[-1]} is not a notebook (.ipynb)")
         if not self.content.strip():
@@ -56,31 +65,13 @@ class Submission:
             raise SubmissionProblem(NOT_A_NOTEBOOK, "the file is JSON but not a Jupyter notebook")
         try:
             notebook = nbformat.reads(self.content.decode("utf-8"), as_version=4)
+            nbformat.validate(notebook)
         except Exception as error:  # nbformat raises many kinds of errors for malformed notebooks
             raise SubmissionProblem(CORRUPT, f"the notebook is malformed ({str(error)[:120]})") from None
-        if not any(cell.get("cell_type") == "code" and cell.get("source", "").strip() for cell in notebook.cells):
+        if not any(cell.get("cell_type") == "code" and "".join(cell.get("source", "")).strip()
+                   for cell in notebook.cells):
             raise SubmissionProblem(EMPTY, "the notebook has no code")
         return notebook
-
-    def student(self, assignment: str) -> str:
-        """The student's id (see the module docstring); never empty."""
-        stem = PurePosixPath(self.parts[-1]).stem
-        pattern = re.compile(rf"(^|[\s_.-]+){re.escape(assignment)}($|[\s_.-]+)", re.IGNORECASE)
-        from_name = pattern.sub(" ", stem).strip(" _.-")
-        if from_name:
-            return _safe(from_name)
-        if len(self.parts) > 1:
-            return _safe(self.parts[-2])
-        try:
-            metadata_id = str(json.loads(self.content)["metadata"]["rlfd_teach"]["student_id"])
-        except (TypeError, ValueError, KeyError, UnicodeDecodeError):
-            metadata_id = ""
-        return _safe(metadata_id or stem)
-
-
-def _safe(text: str) -> str:
-    """An id usable as a file name: letters, digits and ``.@_-`` (others become ``_``)."""
-    return re.sub(r"[^\w.@-]+", "_", text, flags=re.ASCII).strip("._") or "unnamed"
 
 
 def _visible(parts) -> bool:
@@ -97,10 +88,15 @@ def _from_zip(path: Path) -> list[Submission]:
     with archive:
         for member in sorted(archive.infolist(), key=lambda m: m.filename):
             inside = tuple(PurePosixPath(member.filename).parts)
+            origin = f"{path}:{member.filename}"
+            if not member.is_dir() and (PurePosixPath(member.filename).is_absolute() or ".." in inside):
+                found.append(Submission(origin, (path.stem, inside[-1]), None,
+                                        f"the archive member {member.filename!r} points outside the archive; "
+                                        "it was not extracted", REJECTED))
+                continue
             if member.is_dir() or not inside or not _visible(inside):
                 continue
             parts = (path.stem, *inside)
-            origin = f"{path}:{member.filename}"
             if member.file_size > MAX_BYTES:
                 found.append(Submission(origin, parts, None, f"{member.filename} is larger than {MAX_BYTES >> 20} MB"))
                 continue
