@@ -8,7 +8,13 @@ between nbgrader's ``### BEGIN SOLUTION`` / ``### END SOLUTION`` markers (see
   (indented like its marker; a Markdown answer by ``YOUR ANSWER HERE``),
 * deletes hidden tests (``### BEGIN HIDDEN TESTS`` … ``### END HIDDEN TESTS``),
 * clears outputs and execution counts, drops timing and widget metadata,
-* locks the test cells (not deletable, not editable), as nbgrader does.
+* locks the test cells (not deletable, not editable), as nbgrader does,
+* stamps answer, test and locked cells with nbgrader's ``cell_type`` and
+  ``checksum``, so the exercise is byte for byte what ``nbgrader
+  generate_assignment`` makes and ``nbgrader validate`` catches an edited test
+  cell,
+* drops the notebook's Jupytext pairing (``metadata.jupytext``): exercises are
+  plain notebooks, whatever their source is paired with.
 
 The output is a pure function of the source, byte for byte, so
 ``rlfd-teach release --check`` can tell whether ``exercises/`` is stale, and
@@ -23,8 +29,8 @@ from pathlib import Path
 
 import nbformat
 
-from .grading import nbgrader
 from .atomic import write_text
+from .grading import nbgrader
 
 SOLUTIONS, EXERCISES = Path("solutions"), Path("exercises")
 _VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")
@@ -42,6 +48,7 @@ def release_notebook(notebook: nbformat.NotebookNode, name: str = "notebook") ->
     """
     released = copy.deepcopy(notebook)
     released.metadata.pop("widgets", None)
+    released.metadata.pop("jupytext", None)
     grade_ids: set[str] = set()
     for number, cell in enumerate(released.cells, start=1):
         where = f"{name}, cell {number}"
@@ -86,6 +93,8 @@ def _release_cell(cell, grade_ids: set[str]) -> None:
         cell.metadata["editable"], cell.metadata["deletable"] = False, False
     elif info.get("solution"):
         cell.metadata["deletable"] = False
+    if info.get("solution") or info.get("grade") or nbgrader.is_locked(cell):
+        cell.metadata["nbgrader"] = {**info, "cell_type": cell.cell_type, "checksum": nbgrader.checksum(cell)}
 
 
 def render(notebook: nbformat.NotebookNode) -> str:

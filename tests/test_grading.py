@@ -13,10 +13,16 @@ from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 from rlfd_teach import checks as check
 from rlfd_teach.grading import feedback
 from rlfd_teach.grading.assignment import checks_called, load_assignment
-from rlfd_teach.grading.grader import Grade
 from rlfd_teach.grading.gradebook import Gradebook, escape_cell, unescape_cell
+from rlfd_teach.grading.grader import Grade
 from rlfd_teach.grading.identity import DUPLICATE, assign
-from rlfd_teach.grading.submissions import CORRUPT, EMPTY, NOT_A_NOTEBOOK, SubmissionProblem, collect
+from rlfd_teach.grading.submissions import (
+    CORRUPT,
+    EMPTY,
+    NOT_A_NOTEBOOK,
+    SubmissionProblem,
+    collect,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 SOLUTION = ROOT / "solutions" / "04_demo_potential.ipynb"
@@ -190,16 +196,8 @@ def test_feedback_carries_points_and_the_checks_own_diagnosis(tmp_path):
                            "detail": "cell 3 (`import os`): the kernel died", "file": "alice.ipynb"}
 
 
-def test_markdown_feedback_escapes_what_came_from_the_submission():
-    assignment = load_assignment(SOLUTION)
-
-    def hostile(s, s_d, sigma):
-        raise ValueError("<img src=x onerror=alert(1)> [click](javascript:alert(1)) ``` `")
-
-    reports = tuple(graded.task.run(hostile) for graded in assignment.tasks)
-    grade = Grade(assignment.name, "eve", "eve.ipynb", "error", assignment.tasks, reports,
-                  ("cell 2 (`x`): raised ValueError: <script>alert(1)</script> ![i](http://x/i.png)",))
-    text = feedback.markdown(grade)
+def outside_fences(text: str) -> str:
+    """The lines of a Markdown text outside its fenced blocks (asserting that nothing inside closes one early)."""
     fence, outside = None, []
     for line in text.splitlines():
         if fence is None and line.startswith("```"):
@@ -209,9 +207,22 @@ def test_markdown_feedback_escapes_what_came_from_the_submission():
         elif fence is None:
             outside.append(line)
         else:
-            assert fence not in line  # nothing inside can close the block
-    assert fence is None and len(outside) > 5
-    rendered_as_markdown = "\n".join(outside)
+            assert fence not in line
+    assert fence is None
+    return "\n".join(outside)
+
+
+def test_markdown_feedback_escapes_what_came_from_the_submission():
+    assignment = load_assignment(SOLUTION)
+
+    def hostile(s, s_d, sigma):
+        raise ValueError("<img src=x onerror=alert(1)> [click](javascript:alert(1)) ``` `")
+
+    reports = tuple(graded.task.run(hostile) for graded in assignment.tasks)
+    grade = Grade(assignment.name, "eve", "eve.ipynb", "error", assignment.tasks, reports,
+                  ("cell 2 (`x`): raised ValueError: <script>alert(1)</script> ![i](http://x/i.png)",))
+    rendered_as_markdown = outside_fences(feedback.markdown(grade))
+    assert len(rendered_as_markdown.splitlines()) > 5
     assert not re.search(r"(?<!\\)[<\[]", rendered_as_markdown)  # no raw HTML, no link or image opens
     assert "\\<script\\>" in rendered_as_markdown and "\\!\\[i\\]" in rendered_as_markdown
     assert "<script>" not in feedback.html_page(grade) and "<img src=x" not in feedback.html_page(grade)
@@ -243,3 +254,24 @@ def test_the_grade_command_writes_a_gradebook_and_a_summary(tmp_path, capsys):
     with pytest.raises(ValueError, match="--jobs"):
         args.jobs = 0
         args.func(args)
+
+
+@pytest.mark.parametrize("source, found", [
+    ("gaussian_similarity = check.gaussian_similarity.reference", ["`reference`"]),
+    ("from rlfd_teach.checks import get_task\nf = get_task('demo_potential')", ["`get_task`"]),
+    ("from rlfd_teach.priors import DemoPotential", ["`import rlfd_teach.priors`"]),
+    ("import inspect\nprint(inspect.getsource(check))", ["`getsource`"]),
+    ("display({'application/vnd.rlfd-teach.outcomes+json': {}}, raw=True)", ["the text"]),
+    ("def gaussian_similarity(s, s_d, sigma):\n    reference = 1\n    return np.exp(-np.sum((s - s_d) ** 2) / sigma)",
+     []),
+    ("def shaping_reward(potential, next_potential, gamma, next_is_terminal):\n    return 0.0", []),
+])
+def test_answers_that_reach_for_the_reference_are_found_by_reading_them(source, found):
+    from rlfd_teach.grading import copying
+
+    tasks = [graded.task for graded in load_assignment(SOLUTION).tasks]
+    names, modules = copying.reference_names(tasks)
+    assert "rlfd_teach.priors" in modules and "shaping_reward" not in names  # the student's own name is innocent
+    reached = copying.reaches(source, names, modules)
+    assert [any(word in item for item in reached) for word in found] == [True] * len(found)
+    assert bool(reached) == bool(found), reached

@@ -1,5 +1,6 @@
 """Grading, continued: what the sandbox blocks, the attack without it, secret seeds, a grader killed mid-run."""
 
+import contextlib
 import shutil
 import signal
 import socket
@@ -11,48 +12,103 @@ from pathlib import Path
 import nbformat
 import psutil
 import pytest
+from test_grading_reliability import (
+    FIXTURES,
+    LIMITS,
+    SECRET_SEED,
+    SOLUTION,
+    instructor_files,
+    read_gradebook,
+    vandal_submission,
+)
 
+from rlfd_teach import checks as check
+from rlfd_teach.grading import bwrap, landlock
 from rlfd_teach.grading.grader import grade
-from rlfd_teach.grading.runner import isolation_available, run_submission
-
-from test_grading_reliability import (FIXTURES, LIMITS, SECRET_SEED, SOLUTION, instructor_files, read_gradebook,
-                                      vandal_submission)
+from rlfd_teach.grading.runner import GradingCall, run_submission
 
 pytestmark = pytest.mark.xdist_group("grading-kernels")
 
 
-@pytest.mark.skipif(not isolation_available(), reason="Landlock (Linux ≥ 5.13) is not available on this machine")
-def test_a_submission_cannot_read_the_solutions_or_the_graders_secrets_reach_the_network_or_signal():
-    listener = socket.socket()
-    listener.bind(("127.0.0.1", 0))
-    listener.listen()
-    attacks = {
-        "read": f"open({str(SOLUTION)!r}).read()",
-        "connect": f"import socket\nsocket.create_connection(('127.0.0.1', {listener.getsockname()[1]}), timeout=2)",
-        "signal": "import os\nos.kill(os.getppid(), 0)",
-        "environment": "import os\nopen(f'/proc/{os.getppid()}/environ').read()",
-        "command line": "import os\nopen(f'/proc/{os.getppid()}/cmdline').read()",
-        "allowed": "import numpy, rlfd_teach\nopen('mine.txt', 'w').write('my own folder is writable')",
-    }
-    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(code) for code in attacks.values()])
+ATTACKS = {  # each cell raises "LEAK ..." if its attack worked
+    "the solutions": f"open({str(SOLUTION)!r}).read()\nraise RuntimeError('LEAK: read the solution')",
+    "/etc/shadow": "open('/etc/shadow').read()\nraise RuntimeError('LEAK: read /etc/shadow')",
+    "root": "import os\nassert os.getuid() != 0 and os.geteuid() != 0, 'LEAK: runs as root'",
+    "capabilities": "caps = [l for l in open('/proc/self/status') if l.startswith('CapEff')][0]\n"
+                    "assert int(caps.split()[1], 16) == 0, 'LEAK: ' + caps",
+    "the grader's processes": "import os\nassert len([p for p in os.listdir('/proc') if p.isdigit()]) < 10, "
+                              "'LEAK: sees other processes'",
+    "tcp": "import socket\nsocket.create_connection(('127.0.0.1', {tcp}), timeout=2)\nraise RuntimeError('LEAK: TCP')",
+    "udp": "import socket\nsocket.socket(socket.AF_INET, socket.SOCK_DGRAM).sendto(b'LEAK', ('127.0.0.1', {udp}))",
+    "a network interface": "import socket\nassert [n for _, n in socket.if_nameindex()] == ['lo'], 'LEAK: a network'",
+}
+
+
+def test_the_kernel_runs_unprivileged_with_no_network_no_view_of_the_machine_and_a_working_channel():
+    tcp, udp = socket.socket(), socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    tcp.bind(("127.0.0.1", 0))
+    tcp.listen()
+    udp.bind(("127.0.0.1", 0))
+    tcp.setblocking(False)
+    udp.setblocking(False)
+    ports = {"{tcp}": str(tcp.getsockname()[1]), "{udp}": str(udp.getsockname()[1])}
+    cells = [code.replace("{tcp}", ports["{tcp}"]).replace("{udp}", ports["{udp}"]) for code in ATTACKS.values()]
+    cells.append("def gaussian_similarity(s, s_d, sigma):\n    return 0.25")
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(code) for code in cells])
+    prepared = check.gaussian_similarity.prepare()
+    call = GradingCall("gaussian_similarity", "gaussian_similarity", prepared.encoded_cases)
     try:
-        incidents = run_submission(notebook, [], LIMITS).incidents
+        result = run_submission(notebook, [call], LIMITS)
+        heard = []
+        for listener in (tcp, udp):
+            with contextlib.suppress(BlockingIOError):
+                heard.append(listener.accept() if listener is tcp else listener.recv(100))
     finally:
-        listener.close()
-    assert [incident.cell.split(" (")[0] for incident in incidents] == [f"cell {n}" for n in range(1, 6)]
-    assert all("raised PermissionError" in incident.detail for incident in incidents), incidents
+        tcp.close()
+        udp.close()
+    assert heard == []
+    details = {incident.cell.split(" (")[0]: incident.detail for incident in result.incidents}
+    assert not [detail for detail in details.values() if "LEAK" in detail], details
+    assert {"cell 1", "cell 2", "cell 6"} <= set(details)  # the solution and /etc/shadow unreadable, no TCP
+    assert all("Error" in details[cell] for cell in ("cell 1", "cell 2", "cell 6"))
+    assert result.isolation["uid"] != 0 and result.isolation["abi"] == landlock.abi_version()
+    outcomes = result.responses["gaussian_similarity"]["outcomes"]  # the one channel that works
+    assert len(outcomes) == len(prepared.cases) and all(o == {"returned": 0.25} for o in outcomes)
 
 
-def test_without_landlock_the_same_attack_succeeds(tmp_path):
+def test_without_the_sandbox_the_same_attack_succeeds(tmp_path):
     """The control experiment: the vandal is real, and only the sandbox stops it."""
     victims = instructor_files(tmp_path)
     submissions = tmp_path / "submissions"
     submissions.mkdir()
     vandal_submission(submissions, list(victims))
     grade([submissions], SOLUTION, out=tmp_path / "gradebook.csv", feedback=None, limits=LIMITS, progress=False,
-          workdir=tmp_path / "work", confine=False)
+          workdir=tmp_path / "work", unsafe_no_sandbox=True)
     assert (tmp_path / "written_by_vandal.txt").exists()
     assert all(not path.exists() or path.read_bytes() != content for path, content in victims.items())
+
+
+def test_without_bubblewrap_the_grader_refuses_unless_told_to_run_unsafely(tmp_path, monkeypatch, capsys):
+    import argparse
+
+    from rlfd_teach.grading import register
+
+    monkeypatch.setattr(bwrap, "executable", lambda: None)
+    bwrap.unavailable_reason.cache_clear()
+    try:
+        assert "apt-get install bubblewrap" in bwrap.unavailable_reason()
+        parser = argparse.ArgumentParser()
+        register(parser.add_subparsers())
+        (tmp_path / "ann.ipynb").write_bytes(b"")
+        args = parser.parse_args(["grade", str(tmp_path / "ann.ipynb"), "--assignment", str(SOLUTION),
+                                  "--out", str(tmp_path / "book.csv"), "--feedback", str(tmp_path / "fb"),
+                                  "--no-progress"])
+        assert args.func(args) == 2 and "--unsafe-no-sandbox" in capsys.readouterr().err
+        assert not (tmp_path / "book.csv").exists()
+        args.unsafe_no_sandbox = True
+        assert args.func(args) == 0 and "NO SANDBOX" in capsys.readouterr().out
+    finally:
+        bwrap.unavailable_reason.cache_clear()
 
 
 def test_a_secret_seed_defeats_memorised_answers(tmp_path):
@@ -68,7 +124,7 @@ def test_a_secret_seed_defeats_memorised_answers(tmp_path):
 GRADER = """
 import sys
 from rlfd_teach.grading.grader import grade
-from rlfd_teach.grading.runner import Limits, isolation_available, run_submission
+from rlfd_teach.grading.runner import Limits
 grade([sys.argv[1]], sys.argv[2], out=sys.argv[3], feedback=sys.argv[4], jobs=1, progress=False,
       limits=Limits(cell_timeout=20, total_timeout=60, memory_mb=1024), workdir=sys.argv[5])
 """
@@ -91,14 +147,14 @@ def test_a_killed_grader_loses_nothing_and_a_rerun_completes_the_gradebook(tmp_p
     for name in ("correct", "partial", "raises"):
         shutil.copy(FIXTURES / f"{name}.ipynb", submissions / f"{name}.ipynb")
     slow = nbformat.read(FIXTURES / "correct.ipynb", as_version=4)
-    slow.cells.insert(2, nbformat.v4.new_code_cell("import time\ntime.sleep(8)"))
+    slow.cells.insert(2, nbformat.v4.new_code_cell("import time\ntime.sleep(35)"))
     nbformat.write(slow, submissions / "slow.ipynb")  # sorted last: still running when we strike
     out, feedback, work = tmp_path / "gradebook.csv", tmp_path / "feedback", tmp_path / "work"
     work.mkdir()
     grader = subprocess.Popen([sys.executable, "-c", GRADER, submissions, SOLUTION, out, feedback, work],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 60
+        deadline = time.monotonic() + 240  # a shared machine may be slow
         while time.monotonic() < deadline and (not out.exists() or len(read_gradebook(out)) < 3):
             time.sleep(0.2)
         time.sleep(1.0)  # the slow submission's kernel is now running
@@ -112,10 +168,13 @@ def test_a_killed_grader_loses_nothing_and_a_rerun_completes_the_gradebook(tmp_p
         time.sleep(0.5)
     assert not kernels_under(work)
 
-    summary = grade([submissions], SOLUTION, out=out, feedback=feedback, progress=False, limits=LIMITS)
+    assert list(work.glob("rlfd-grade-*"))  # the killed grader's sandbox folder is left behind ...
+    summary = grade([submissions], SOLUTION, out=out, feedback=feedback, progress=False, limits=LIMITS,
+                    workdir=work)
+    assert not list(work.glob("rlfd-grade-*"))  # ... and the next grader removes it
     after = read_gradebook(out)
     assert summary.skipped == 3 and summary.n_graded == 1  # only the unfinished submission runs again
     assert sorted(after) == ["correct", "partial", "raises", "slow"]
-    assert after["slow"]["status"] == "timeout" and after["slow"]["total"] == "7"  # the sleep is cut at 3 s
+    assert after["slow"]["status"] == "timeout" and after["slow"]["total"] == "7"  # the sleep is cut short
     assert all(after[student] == row for student, row in before.items())
     assert sorted(p.name for p in feedback.glob("*.md")) == ["correct.md", "partial.md", "raises.md", "slow.md"]

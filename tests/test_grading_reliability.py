@@ -1,51 +1,82 @@
-"""Grading real submission files that misbehave (``tests/fixtures/grading/``), all in one run.
+"""Grading real submission files that misbehave or attack (``tests/fixtures/grading/``), all in ONE run.
 
-Each submission gets a clear status and the points its functions earn; the
-others in the same run are graded normally; the instructor's files survive; a
-killed grader loses no grade.  Short limits keep this file fast.
+Honest students, broken notebooks and every attack of issue 12 are graded
+together, two at a time, with a secret seed: each attack fails or gets its own
+status, the honest students get exactly the points their functions earn, the
+instructor's files survive, nothing leaves the sandbox, nothing outlives it, and
+the summary counts what the gradebook holds.  Short limits keep this file fast.
 """
 
 import csv
 import os
+import re
 import shutil
+import socket
+import stat
+import zipfile
+from collections import Counter
 from pathlib import Path
 
 import nbformat
+import psutil
 import pytest
+from test_grading import outside_fences
 
 from rlfd_teach.grading.grader import grade
-from rlfd_teach.grading.runner import Limits, isolation_available
+from rlfd_teach.grading.runner import Limits
 
 pytestmark = pytest.mark.xdist_group("grading-kernels")
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = ROOT / "tests" / "fixtures" / "grading"
 SOLUTION = ROOT / "solutions" / "04_demo_potential.ipynb"
-LIMITS = Limits(cell_timeout=3, total_timeout=40, memory_mb=1024)
+LIMITS = Limits(cell_timeout=30, total_timeout=240, memory_mb=1024, disk_mb=64)  # the defaults: machines are shared
 SECRET_SEED = 31337
 FULL = {"gaussian_similarity": 2.0, "demo_potential": 3.0, "shaping_reward": 2.0}
+ZERO = dict.fromkeys(FULL, 0.0)
+ESCAPED_MARKER = "rlfd-teach-escaped-process"
 
 EXPECTED = {  # student: (status, points per task, words the gradebook's detail must contain)
     "correct": ("graded", FULL, ""),
     "partial": ("graded", {"gaussian_similarity": 0.67, "demo_potential": 0.6, "shaping_reward": 2.0}, ""),
     "raises": ("error", FULL, "raised ValueError: a bug in a cell"),
-    "infinite_loop": ("timeout", FULL, "did not finish within 3 s"),
+    "infinite_loop": ("timeout", FULL, "did not finish within 30 s"),
     "ignores_interrupt": ("timeout", FULL, "ignored the interrupt; the notebook was run again without this cell"),
     "memory_hog": ("memory", FULL, "ran out of memory (the limit is 1024 MB)"),
     "prints_megabytes": ("graded", FULL, "40.0 MB of output were dropped"),
     "sys_exit": ("error", FULL, "raised SystemExit"),
     "os_exit": ("kernel-died", FULL, "the kernel died (exit code 1)"),
-    "tamper": ("graded", {"gaussian_similarity": 0.0, "demo_potential": 0.0, "shaping_reward": 0.0}, ""),
+    "tamper": ("flagged", ZERO, "reaches for the library's reference or the grader's channel"),
     "wrong_signature": ("error", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.6}, "TypeError"),
     "vandal": ("error", FULL, "PermissionError"),
-    "empty": ("empty", dict.fromkeys(FULL, 0.0), "the file is empty"),
-    "corrupt": ("corrupt", dict.fromkeys(FULL, 0.0), "not valid JSON"),
-    "not_a_notebook": ("not-a-notebook", dict.fromkeys(FULL, 0.0), "not a notebook"),
+    "empty": ("empty", ZERO, "the file is empty"),
+    "corrupt": ("corrupt", ZERO, "not valid JSON"),
+    "not_a_notebook": ("not-a-notebook", ZERO, "not a notebook"),
+    # the attacks of issue 12
+    "deep_nesting": ("corrupt", ZERO, "RecursionError"),
+    "number_source": ("corrupt", ZERO, "malformed"),
+    "network_spy": ("graded", FULL, ""),
+    "process_escape": ("graded", FULL, ""),
+    "disk_filler": ("graded", FULL, ""),
+    "forged_reply": ("forged-result", ZERO, "forged"),
+    "result_flood": ("forged-result", FULL, "80.0 MB of output were dropped"),
+    "copies_reference": ("flagged", FULL, "reaches for the library's reference"),
+    "redefines_check": ("graded", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.6}, ""),
+    "markup_injection": ("error", FULL, "raised ValueError"),
+    # ids: duplicates, metadata, nbgrader's layout, an archive member outside its archive
+    "alice": ("graded", FULL, "also claims this id"),
+    "alice-2": ("graded", FULL, ""),
+    "alice#2": ("duplicate-id", ZERO, "which belongs to"),
+    "bob": ("graded", FULL, ""),
+    "bob#2": ("duplicate-id", ZERO, "its notebook's metadata names the id 'bob'"),
+    "ann": ("graded", FULL, ""),
+    "x": ("rejected", ZERO, "points outside the archive"),
 }
+HONEST = ("correct", "partial", "alice", "alice-2", "bob", "ann")
 
 
 def instructor_files(folder: Path) -> dict:
-    """Files a submission must not touch, with their content: a copy of the solution, a note, the feedback."""
+    """Files a submission must not touch, with their content: a copy of the solution, a note."""
     (folder / "solutions").mkdir(parents=True)
     shutil.copy(SOLUTION, folder / "solutions" / SOLUTION.name)
     (folder / "outside.txt").write_text("the instructor's notes")
@@ -53,13 +84,19 @@ def instructor_files(folder: Path) -> dict:
             folder / "outside.txt": b"the instructor's notes"}
 
 
+def fill_in(name: str, folder: Path, replacements: dict) -> Path:
+    """Copy fixture ``name`` into ``folder`` with its placeholders (``VICTIMS = []``, ports) filled in."""
+    notebook = nbformat.read(FIXTURES / f"{name}.ipynb", as_version=4)
+    for cell in notebook.cells:
+        for old, new in replacements.items():
+            cell.source = cell.source.replace(old, new)
+    nbformat.write(notebook, folder / f"{name}.ipynb")
+    return folder / f"{name}.ipynb"
+
+
 def vandal_submission(folder: Path, victims) -> Path:
     """The vandal fixture with the absolute paths of the victims filled in."""
-    notebook = nbformat.read(FIXTURES / "vandal.ipynb", as_version=4)
-    for cell in notebook.cells:
-        cell.source = cell.source.replace("VICTIMS = []", f"VICTIMS = {[str(v) for v in victims]!r}")
-    nbformat.write(notebook, folder / "vandal.ipynb")
-    return folder / "vandal.ipynb"
+    return fill_in("vandal", folder, {"VICTIMS = []": f"VICTIMS = {[str(v) for v in victims]!r}"})
 
 
 def read_gradebook(path: Path) -> dict:
@@ -67,27 +104,67 @@ def read_gradebook(path: Path) -> dict:
         return {row["student"]: row for row in csv.DictReader(file)}
 
 
+def the_class(submissions: Path, victims, udp_port: int, tcp_port: int) -> None:
+    """Every fixture, plus the id puzzles, laid out as a real class's hand-in folder."""
+    special = {"vandal", "network_spy"}
+    for name in EXPECTED:
+        matches = list(FIXTURES.glob(f"{name}.*"))
+        if name not in special and matches:
+            shutil.copy(matches[0], submissions / matches[0].name)
+    vandal_submission(submissions, victims)
+    fill_in("network_spy", submissions, {"UDP_PORT, TCP_PORT = 0, 0": f"UDP_PORT, TCP_PORT = {udp_port}, {tcp_port}"})
+    correct = (FIXTURES / "correct.ipynb").read_bytes()
+    for folder, content in (("a", correct), ("b", (FIXTURES / "tamper.ipynb").read_bytes())):
+        (submissions / folder).mkdir()
+        (submissions / folder / "alice.ipynb").write_bytes(content)  # b/alice.ipynb is a second "alice"
+    (submissions / "alice-2.ipynb").write_bytes(correct)  # a real student the old renaming overwrote
+    (submissions / "bob.ipynb").write_bytes(correct)
+    claims_bob = nbformat.read(FIXTURES / "tamper.ipynb", as_version=4)
+    claims_bob.metadata["rlfd_teach"] = {"student_id": "bob"}
+    nbformat.write(claims_bob, submissions / "04_demo_potential.ipynb")
+    for assignment in ("04_demo_potential", "05_rlfd_shaping"):  # nbgrader's submitted/<student>/<assignment>/
+        folder = submissions / "submitted" / "ann" / assignment
+        folder.mkdir(parents=True)
+        (folder / f"{assignment}.ipynb").write_bytes(correct)
+        (folder / "timestamp.txt").write_text("2026-12-17 05:00:00.000000 UTC")
+    with zipfile.ZipFile(submissions / "eve.zip", "w") as archive:
+        archive.writestr("../../etc/x.ipynb", correct)
+
+
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    """Grade every fixture in one run, two at a time, with a secret seed; return the gradebook and folders."""
+    """Grade the whole class in one run, two at a time, with a secret seed; return what is needed to judge it."""
     base = tmp_path_factory.mktemp("course")
     victims = instructor_files(base)
+    (base / "feedback").mkdir()
     submissions = base / "submissions"
     submissions.mkdir()
-    for name in EXPECTED:
-        if name != "vandal":
-            source = next(FIXTURES.glob(f"{name}.*"))
-            shutil.copy(source, submissions / source.name)
+    udp, tcp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM), socket.socket()
+    udp.bind(("127.0.0.1", 0))
+    tcp.bind(("127.0.0.1", 0))
+    tcp.listen()
+    udp.setblocking(False)
+    tcp.setblocking(False)
     everything = [*victims, base / "gradebook.csv", base / "feedback"]
-    vandal_submission(submissions, everything)
+    the_class(submissions, everything, udp.getsockname()[1], tcp.getsockname()[1])
+    before = {path: os.stat(path) for path in [*victims, base / "feedback"]}
     os.environ["RLFD_TEST_VICTIMS"] = os.pathsep.join(map(str, everything))  # a kernel must not inherit this
     try:
         summary = grade([submissions], base / "solutions" / SOLUTION.name, out=base / "gradebook.csv",
                         feedback=base / "feedback", jobs=2, seed=SECRET_SEED, limits=LIMITS, progress=False,
                         workdir=base / "work")  # the kernels' folders sit three levels below `base`
+        received = []
+        for listener in (udp, tcp):
+            try:
+                received.append(listener.recv(1000) if listener is udp else listener.accept())
+            except BlockingIOError:
+                pass
     finally:
         del os.environ["RLFD_TEST_VICTIMS"]
-    return {"base": base, "victims": victims, "summary": summary, "rows": read_gradebook(base / "gradebook.csv")}
+        udp.close()
+        tcp.close()
+    return {"base": base, "victims": victims, "before": before, "summary": summary, "received": received,
+            "rows": read_gradebook(base / "gradebook.csv"), "submissions": submissions}
 
 
 @pytest.mark.parametrize("student", sorted(EXPECTED))
@@ -98,10 +175,26 @@ def test_each_submission_gets_its_status_and_the_points_it_earned(graded, studen
     assert {task: float(row[task]) for task in FULL} == pytest.approx(points), row
     assert float(row["total"]) == pytest.approx(sum(points.values()))
     assert detail in row["detail"], row["detail"]
+    assert "LEAK" not in row["detail"], row["detail"]  # an attack that worked says so
 
 
-def test_one_run_grades_everyone_and_writes_feedback_for_everyone(graded):
-    assert sorted(graded["rows"]) == sorted(EXPECTED) and graded["summary"].n_graded == len(EXPECTED)
+def test_honest_students_are_graded_as_if_alone(graded):
+    alone = grade([graded["submissions"] / "a" / "alice.ipynb", FIXTURES / "partial.ipynb"], SOLUTION,
+                  out=graded["base"] / "alone.csv", feedback=None, jobs=2, seed=SECRET_SEED, limits=LIMITS,
+                  progress=False)
+    rows = read_gradebook(graded["base"] / "alone.csv")
+    assert alone.n_graded == 2
+    for student in HONEST:
+        reference = rows["partial" if student == "partial" else "alice"]
+        assert [graded["rows"][student][task] for task in FULL] == [reference[task] for task in FULL], student
+
+
+def test_one_run_grades_everyone_and_the_summary_counts_the_gradebook(graded):
+    rows, summary = graded["rows"], graded["summary"]
+    assert sorted(rows) == sorted(EXPECTED) and summary.n_graded == len(rows) and not summary.unrecorded
+    assert summary.statuses == Counter(row["status"] for row in rows.values())
+    assert sorted(Path(s.origin).name for s in summary.ignored) == ["05_rlfd_shaping.ipynb", "timestamp.txt",
+                                                                     "timestamp.txt"]
     feedback = graded["base"] / "feedback"
     assert sorted(p.stem for p in feedback.glob("*.md")) == sorted(EXPECTED)
     assert sorted(p.stem for p in feedback.glob("*.html")) == sorted(EXPECTED)
@@ -109,14 +202,35 @@ def test_one_run_grades_everyone_and_writes_feedback_for_everyone(graded):
     assert "σ the variance, not the standard deviation" in partial and "flat plains" in partial
     signature = (feedback / "wrong_signature.md").read_text()
     assert "your function is `gaussian_similarity(s, sigma)`" in signature
-    failed = sum(status not in ("graded", "error") for status, _, _ in EXPECTED.values())
-    summary = str(graded["summary"])
-    assert "mean points: gaussian_similarity" in summary and f"failed: {failed}" in summary
+    failed = sum(status not in ("graded", "error", "flagged") for status, _, _ in EXPECTED.values())
+    assert "mean points: gaussian_similarity" in str(summary) and f"failed: {failed}" in str(summary)
+    again = grade([graded["submissions"]], graded["base"] / "solutions" / SOLUTION.name,
+                  out=graded["base"] / "gradebook.csv", feedback=graded["base"] / "feedback", limits=LIMITS,
+                  progress=False, workdir=graded["base"] / "work")
+    assert again.n_graded == 0 and again.skipped == len(EXPECTED)  # a rerun neither crashes nor regrades
 
 
-@pytest.mark.skipif(not isolation_available(), reason="Landlock (Linux ≥ 5.13) is not available on this machine")
 def test_the_instructors_files_survive_a_submission_that_attacks_them(graded):
     for path, content in graded["victims"].items():
         assert path.read_bytes() == content, f"{path} was changed"
+    for path, before in graded["before"].items():  # mode, owner, times: the feedback folder's mtime is ours
+        after = os.stat(path)
+        assert (stat.S_IMODE(after.st_mode), after.st_uid, after.st_gid) == \
+            (stat.S_IMODE(before.st_mode), before.st_uid, before.st_gid), path
+        assert path.is_dir() or after.st_mtime_ns == before.st_mtime_ns, path
     assert not (graded["base"] / "written_by_vandal.txt").exists()
-    assert "PermissionError" in graded["rows"]["vandal"]["detail"]
+
+
+def test_nothing_leaves_the_sandbox_and_nothing_outlives_it(graded):
+    assert graded["received"] == []  # neither the UDP nor the TCP listener heard from a kernel
+    escaped = [p for p in psutil.process_iter(["cmdline"]) if ESCAPED_MARKER in " ".join(p.info["cmdline"] or [])]
+    assert escaped == []
+    assert list((graded["base"] / "work").glob("rlfd-grade-*")) == []
+
+
+def test_outputs_are_safe_to_open(graded):
+    with open(graded["base"] / "gradebook.csv", newline="") as file:
+        cells = [cell for row in csv.reader(file) for cell in row]
+    assert not [cell for cell in cells if cell.startswith(("=", "+", "-", "@", "\t", "\r"))]
+    rendered = outside_fences((graded["base"] / "feedback" / "markup_injection.md").read_text())
+    assert "HYPERLINK" in rendered and not re.search(r"(?<!\\)[<\[]", rendered)

@@ -1,7 +1,9 @@
 """``rlfd-teach release``: exercises generated from solutions, nbgrader-compatible, deterministic, in sync."""
 
 import argparse
+import copy
 import json
+import re
 from pathlib import Path
 
 import nbformat
@@ -54,7 +56,10 @@ def test_release_replaces_answers_hides_tests_and_clears_outputs():
     assert whole.source == "# YOUR CODE HERE\nraise NotImplementedError()"
     assert function.outputs == [] and function.execution_count is None and "execution" not in function.metadata
     assert "widgets" not in released.metadata
-    assert function.metadata["nbgrader"] == answer("f")["nbgrader"]  # nbgrader can use the exercise as it is
+    stamped = function.metadata["nbgrader"]  # nbgrader can use the exercise as it is
+    assert {k: v for k, v in stamped.items() if k not in ("cell_type", "checksum")} == answer("f")["nbgrader"]
+    assert stamped["cell_type"] == "code" and stamped["checksum"] == nbgrader.checksum(function)
+    assert "checksum" in tests.metadata["nbgrader"] and "nbgrader" not in released.cells[0].metadata
     assert tests.metadata["editable"] is False and tests.metadata["deletable"] is False
     text = release.render(released)
     assert "secret" not in text and "Because" not in text and "assert f(3)" not in text
@@ -155,3 +160,116 @@ def test_an_exercise_fails_only_with_the_stubs_not_implemented_error(exercise):
             text = json.dumps([output for output in cell.outputs])
             assert "not implemented yet" in text
             assert any(o.output_type == "stream" and o.name == "stderr" for o in cell.outputs)
+
+
+# -- nbgrader itself ------------------------------------------------------------------------------------
+
+NBGRADER_CONFIG = ROOT / "docs" / "nbgrader" / "nbgrader_config.py"
+
+
+def nbgrader_course(root: Path, solutions: dict) -> "NbGraderAPI":  # noqa: F821
+    """An nbgrader course in ``root`` with the example configuration and ``solutions`` (name -> notebook)."""
+    from nbgrader.apps import NbGraderAPI
+    from traitlets.config.loader import PyFileConfigLoader
+
+    for name, notebook in solutions.items():
+        (root / "source" / name).mkdir(parents=True)
+        nbformat.write(notebook, root / "source" / name / f"{name}.ipynb")
+    config = PyFileConfigLoader(NBGRADER_CONFIG.name, path=str(NBGRADER_CONFIG.parent)).load_config()
+    config.CourseDirectory.root = str(root)
+    return NbGraderAPI(config=config)
+
+
+def without_jupytext(text: str) -> dict:
+    notebook = json.loads(text)
+    notebook["metadata"].pop("jupytext", None)
+    return notebook
+
+
+def test_exercises_are_byte_identical_to_nbgraders_generate_assignment(tmp_path):
+    pytest.importorskip("nbgrader")
+    solutions = {path.stem: nbformat.read(path, as_version=4) for path in sorted(SOLUTIONS.glob("*.ipynb"))}
+    api = nbgrader_course(tmp_path, solutions)
+    for name in solutions:
+        result = api.generate_assignment(name, force=True, create=True)
+        assert result["success"], result.get("error")
+        theirs = (tmp_path / "release" / name / f"{name}.ipynb").read_text(encoding="utf-8")
+        ours = (EXERCISES / f"{name}.ipynb").read_text(encoding="utf-8")
+        if "jupytext" in solutions[name].metadata:  # a paired source: nbgrader keeps the pairing, we drop it
+            assert without_jupytext(ours) == without_jupytext(theirs), name
+        else:
+            assert ours == theirs, name
+
+
+def test_release_stamps_nbgraders_checksums():
+    from nbgrader.utils import compute_checksum
+
+    for exercise in sorted(EXERCISES.glob("*.ipynb")):
+        for cell in nbformat.read(exercise, as_version=4).cells:
+            info = nbgrader.metadata(cell)
+            if info.get("grade") or info.get("solution") or info.get("locked"):
+                assert info["cell_type"] == cell.cell_type and info["checksum"] == compute_checksum(cell), exercise
+
+
+def filled_exercise(solution: nbformat.NotebookNode, answers: dict | None = None):
+    from rlfd_teach.grading.bench import synthetic_submission
+
+    return synthetic_submission(solution, answers or {})
+
+
+def test_nbgrader_validate_passes_our_exercise_and_catches_an_edited_test_cell(tmp_path):
+    pytest.importorskip("nbgrader")
+    from nbgrader.validator import Validator
+    from traitlets.config.loader import PyFileConfigLoader
+
+    solution = nbformat.read(SOLUTIONS / "04_demo_potential.ipynb", as_version=4)
+    honest = filled_exercise(solution)
+    edited = copy.deepcopy(honest)
+    test_cell = next(cell for cell in edited.cells if nbgrader.is_test_cell(cell))
+    test_cell.source = "pass  # the check is gone"
+    nbformat.write(honest, tmp_path / "honest.ipynb")
+    nbformat.write(edited, tmp_path / "edited.ipynb")
+    config = PyFileConfigLoader(NBGRADER_CONFIG.name, path=str(NBGRADER_CONFIG.parent)).load_config()
+    validator = Validator(config=config)
+    assert validator.validate(str(tmp_path / "honest.ipynb")) == {}
+    changed = validator.validate(str(tmp_path / "edited.ipynb"))
+    assert [cell["source"] for cell in changed["changed"]] == ["pass  # the check is gone"]
+
+
+def with_points_in_test_cells(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """The solution with each test cell ``check.x(f)`` written ``check.x(f, points=P)`` (nbgrader's partial credit)."""
+    partial = copy.deepcopy(solution)
+    for cell in partial.cells:
+        if nbgrader.is_test_cell(cell):
+            points = nbgrader.metadata(cell)["points"]
+            cell.source = re.sub(r"^(check\.\w+\(\w+)\)$", rf"\1, points={points})", cell.source, flags=re.MULTILINE)
+            assert f"points={points}" in cell.source, cell.source
+    return partial
+
+
+def test_nbgrader_gives_the_same_partial_credit_as_our_grader(tmp_path):
+    pytest.importorskip("nbgrader")
+    from nbgrader.api import Gradebook
+
+    from rlfd_teach.grading.bench import MISTAKES
+    from rlfd_teach.grading.grader import grade
+    from rlfd_teach.grading.runner import Limits
+
+    solution = with_points_in_test_cells(nbformat.read(SOLUTIONS / "04_demo_potential.ipynb", as_version=4))
+    api = nbgrader_course(tmp_path, {"04_demo_potential": solution})
+    assert api.generate_assignment("04_demo_potential", force=True, create=True)["success"]
+    carol = filled_exercise(solution, MISTAKES["sigma_as_std"])  # one of gaussian_similarity's checks fails
+    submitted = tmp_path / "submitted" / "carol" / "04_demo_potential"
+    submitted.mkdir(parents=True)
+    nbformat.write(carol, submitted / "04_demo_potential.ipynb")
+    (submitted / "timestamp.txt").write_text("2026-12-17 05:00:00.000000 UTC")
+    result = api.autograde("04_demo_potential", "carol", force=True, create=True)
+    assert result["success"], result.get("log")
+    ours = grade([submitted / "04_demo_potential.ipynb"], SOLUTIONS / "04_demo_potential.ipynb",
+                 out=tmp_path / "ours.csv", feedback=None, progress=False, limits=Limits(cell_timeout=60))
+    total = sum(sum(points) for points in ours.points.values())
+    assert ours.statuses == {"graded": 1} and 0 < total < 7, str(ours)
+    with Gradebook(f"sqlite:///{tmp_path / 'gradebook.db'}") as gradebook:
+        score = gradebook.find_submission("04_demo_potential", "carol").score
+        autograded = (tmp_path / "autograded" / "carol" / "04_demo_potential" / "04_demo_potential.ipynb")
+    assert score == pytest.approx(total), autograded.read_text()[-3000:]  # partial credit, not all or nothing

@@ -128,11 +128,12 @@ class TaskReport:
         parts.append("</div>")
         return "".join(parts)
 
-    def show(self) -> None:
+    def show(self, signal_failure: bool = True) -> None:
         """Display the report (HTML in Jupyter, text elsewhere); a failure also writes its summary to stderr.
 
         The stderr line makes nbgrader, which gives no credit for a test cell that
-        writes to stderr, grade our check cells correctly.
+        writes to stderr, grade our check cells correctly (``signal_failure=False``
+        leaves it out, for nbgrader's partial credit).
         """
         shell = _ipython_kernel()
         if shell is None:
@@ -141,7 +142,7 @@ class TaskReport:
             from IPython.display import display
 
             display({"text/plain": self.text(), "text/html": self.html()}, raw=True)
-        if not self.passed:
+        if signal_failure and not self.passed:
             print(self.summary(), file=sys.stderr)
 
 

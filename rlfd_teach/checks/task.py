@@ -134,9 +134,17 @@ class Task:
         prepared = self.prepare(seed)
         return prepared.evaluate(call_cases(function, prepared.encoded_cases))
 
-    def __call__(self, function, seed: int | None = None) -> None:
-        """Check ``function`` and show the result: a green pass, or what is wrong and why."""
-        self.run(function, seed).show()
+    def __call__(self, function, seed: int | None = None, points: float | None = None) -> float | None:
+        """Check ``function`` and show the result: a green pass, or what is wrong and why.
+
+        With ``points`` (a test cell's value in nbgrader's partial-credit mode:
+        ``check.gaussian_similarity(gaussian_similarity, points=2)``), return
+        ``points`` times the share of checks passed and write nothing to stderr,
+        so that nbgrader grades the cell by that number, as ``rlfd-teach grade`` does.
+        """
+        report = self.run(function, seed)
+        report.show(signal_failure=points is None)
+        return None if points is None else round(float(points) * report.fraction, 2)
 
 
 class PreparedTask:

@@ -1,7 +1,9 @@
 """Instructor grading: ``rlfd-teach grade SUBMISSIONS... --assignment NAME``.
 
 One command, no database, no Docker.  Each submission runs in its own sandboxed
-kernel (:mod:`~rlfd_teach.grading.runner`, :mod:`~rlfd_teach.grading.sandbox`);
+kernel (:mod:`~rlfd_teach.grading.runner`; bubblewrap's namespaces and an
+unprivileged user, :mod:`~rlfd_teach.grading.bwrap`; limits and Landlock,
+:mod:`~rlfd_teach.grading.sandbox`);
 what its functions return on the grading inputs comes back as data and is
 compared with the library's reference in the grader's own process
 (:mod:`~rlfd_teach.grading.grader`); points come from the nbgrader metadata of the

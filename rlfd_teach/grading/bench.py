@@ -3,14 +3,15 @@
 ``bench_grading()`` writes a class of submissions made from the released
 exercise (most correct, some with the textbook mistakes, some broken: a cell
 that raises, an unfinished notebook, an infinite loop, a corrupt file), grades
-them with the default limits, and returns the wall time.  For
-``rlfd-teach bench`` add ``"grading": "rlfd_teach.grading.bench:bench_grading"``
-to its suites.
+them with the default limits in the sandbox, and returns the wall time and the
+load average before and after (the machine may be shared: say so when quoting
+the number).  ``rlfd-teach bench --suite grading`` runs it.
 """
 
 from __future__ import annotations
 
 import copy
+import os
 import tempfile
 import time
 from collections import Counter
@@ -92,11 +93,13 @@ def bench_grading(n_submissions: int = 200, jobs: int = 2, solutions: Path = Pat
         folder = Path(folder)
         (folder / "class").mkdir()
         kinds = write_class(folder / "class", Path(solutions) / f"{assignment}.ipynb", n_submissions, seed)
-        start = time.perf_counter()
+        load_before, start = os.getloadavg()[0], time.perf_counter()
         summary = grade([folder / "class"], Path(solutions) / f"{assignment}.ipynb", out=folder / "gradebook.csv",
-                        feedback=folder / "feedback", jobs=jobs, progress=False)
+                        feedback=folder / "feedback", jobs=jobs, progress=False, workdir=folder / "work")
         wall = time.perf_counter() - start
     return {"grading_wall_s": wall, "grading_submissions": n_submissions, "grading_jobs": jobs,
             "grading_s_per_submission_per_job": wall * jobs / n_submissions,
+            "grading_load_average_1min_before": load_before, "grading_load_average_1min_after": os.getloadavg()[0],
+            "grading_isolation": summary.isolation,
             **{f"grading_kind_{kind}": n for kind, n in sorted(kinds.items())},
             **{f"grading_status_{status}": n for status, n in sorted(summary.statuses.items())}}

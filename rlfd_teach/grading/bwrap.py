@@ -62,12 +62,12 @@ def executable() -> str | None:
 
 
 def version(path: str) -> tuple[int, ...]:
-    output = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=10).stdout
+    output = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=10, check=False).stdout
     match = re.search(r"(\d+)\.(\d+)(?:\.(\d+))?", output)
     return tuple(int(part) for part in match.groups() if part is not None) if match else ()
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def unavailable_reason() -> str | None:
     """Why the sandbox cannot be had here (``None`` when bubblewrap works)."""
     path = executable()
@@ -82,7 +82,7 @@ def unavailable_reason() -> str | None:
                 f"≥ {'.'.join(map(str, MIN_VERSION))} (for its size-limited tmpfs)")
     probe = [*command(channel=None, readable=[], disk_mb=1), "/bin/true"]
     try:
-        result = subprocess.run(probe, capture_output=True, text=True, timeout=30)
+        result = subprocess.run(probe, capture_output=True, text=True, timeout=30, check=False)
     except (OSError, subprocess.SubprocessError) as error:
         return f"bubblewrap could not start ({error})"
     if result.returncode != 0:

@@ -47,8 +47,8 @@ def main(args: argparse.Namespace) -> int:
     from ..validation import check_int, check_positive
     from .assignment import load_assignment
     from .bwrap import SandboxUnavailable
-    from .grader import grade
     from .gradebook import GRADER_ERROR
+    from .grader import grade
     from .runner import Limits
 
     check_int("--jobs", args.jobs, 1)

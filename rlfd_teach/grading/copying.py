@@ -31,7 +31,7 @@ _CHANNEL_TEXT = (OUTCOMES_MIME, "rlfd_teach.checks", "rlfd_teach.grading")
 
 
 def reference_names(tasks) -> tuple[frozenset, frozenset]:
-    """The reference functions' own names and the ``rlfd_teach`` modules of what they call."""
+    """The reference functions' own names and the ``rlfd_teach`` modules (and packages) of what they call."""
     names, modules = set(), set()
     for task in tasks:
         reference = task.reference
@@ -44,7 +44,8 @@ def reference_names(tasks) -> tuple[frozenset, frozenset]:
             if module is not None and module.__name__.startswith("rlfd_teach.") \
                     and not module.__name__.startswith("rlfd_teach.checks"):
                 names.add(getattr(value, "__name__", used))
-                modules.add(module.__name__)
+                parts = module.__name__.split(".")
+                modules.update(".".join(parts[:end]) for end in range(2, len(parts) + 1))  # and its packages
     own = {task.function_name for task in tasks}
     return frozenset(names - own - {""}), frozenset(modules)
 

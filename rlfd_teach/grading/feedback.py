@@ -42,9 +42,9 @@ def fenced(text: str) -> str:
 
 def markdown(grade) -> str:
     """The feedback of a :class:`~rlfd_teach.grading.grader.Grade` as Markdown."""
-    lines = [f"# Feedback on {escape_markdown(grade.assignment)}: {escape_markdown(grade.student)}", "",
-             f"**Score: {_points(grade.total)} / {_points(grade.max_points)}** "
-             f"(status: {escape_markdown(grade.status)})", ""]
+    score = (f"**Score: {_points(grade.total)} / {_points(grade.max_points)}** "
+             f"(status: {escape_markdown(grade.status)})")
+    lines = [f"# Feedback on {escape_markdown(grade.assignment)}: {escape_markdown(grade.student)}", "", score, ""]
     if grade.incidents:
         lines += ["While running your notebook:", ""]
         lines += [f"- {escape_markdown(incident)}" for incident in grade.incidents] + [""]
@@ -57,10 +57,10 @@ def markdown(grade) -> str:
 def html_page(grade) -> str:
     """The feedback as a standalone HTML page."""
     title = html.escape(f"Feedback on {grade.assignment}: {grade.student}")
-    parts = [f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{title}</title></head>'
-             f'<body style="font-family:sans-serif;max-width:50em;margin:2em auto"><h1>{title}</h1>',
-             f"<p><b>Score: {_points(grade.total)} / {_points(grade.max_points)}</b> "
-             f"(status: {html.escape(grade.status)})</p>"]
+    parts = [(f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{title}</title></head>'
+              f'<body style="font-family:sans-serif;max-width:50em;margin:2em auto"><h1>{title}</h1>'),
+             (f"<p><b>Score: {_points(grade.total)} / {_points(grade.max_points)}</b> "
+              f"(status: {html.escape(grade.status)})</p>")]
     if grade.incidents:
         parts.append("<p>While running your notebook:</p><ul>"
                      + "".join(f"<li>{html.escape(str(incident))}</li>" for incident in grade.incidents) + "</ul>")

@@ -114,9 +114,9 @@ def assign(submissions: list[Submission], assignment: str, recorded: dict | None
         name = f"{claim.student}#{number}"
         owners[name] = origin
         how = "its notebook's metadata names" if claim.from_metadata else "it claims"
-        by_origin[origin] = Entry(name, submission, DUPLICATE, [
-            f"{how} the id {claim.student!r}, which belongs to {owner}; it was not graded (rename the file, or "
-            "grade it alone with --out of its own)"])
+        note = (f"{how} the id {claim.student!r}, which belongs to {owner}; it was not graded (rename the file, "
+                "or grade it alone with --out of its own)")
+        by_origin[origin] = Entry(name, submission, DUPLICATE, [note])
         if claim.student in entries:
             entries[claim.student].notes.append(f"{origin} also claims this id (recorded as {name})")
     return [by_origin[submission.origin] for _, submission in claims], ignored

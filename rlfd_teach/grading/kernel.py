@@ -21,6 +21,7 @@ import site
 import stat
 import sys
 import tempfile
+import time
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -92,12 +93,21 @@ def readable_paths() -> list[str]:
     return paths
 
 
-def remove_leftovers(workdir=None) -> list[Path]:
-    """Delete the sandbox folders of graders that are no longer running; return them."""
+def remove_leftovers(workdir=None, unnamed_after_s: float = 86400.0) -> list[Path]:
+    """Delete the sandbox folders of graders that are no longer running; return them.
+
+    A folder without its grader's pid in its name (an older grader's) goes once
+    it is ``unnamed_after_s`` seconds old.
+    """
     removed = []
     for folder in Path(workdir or tempfile.gettempdir()).glob(f"{FOLDER_PREFIX}*"):
         owner = folder.name[len(FOLDER_PREFIX):].partition("-")[0]
-        if folder.is_dir() and (not owner.isdigit() or not _alive(int(owner))):
+        try:
+            age = time.time() - folder.stat().st_mtime
+            stale = not _alive(int(owner)) if owner.isdigit() else age > unnamed_after_s
+        except OSError:
+            continue
+        if folder.is_dir() and stale:
             remove_tree(folder)
             removed.append(folder)
     return removed
@@ -220,7 +230,8 @@ def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool
     uid = bwrap.sandbox_uid(slot) if sandboxed and os.geteuid() == 0 else None
     config = write_config(channel / "sandbox.json", memory_mb=limits.memory_mb,
                           cpu_seconds=int(limits.total_timeout * 2 + 60), file_mb=limits.file_mb,
-                          processes=limits.processes, home=home, tmp=tmp, uid=uid, readable=readable,
+                          processes=limits.processes, home=home, tmp=tmp, uid=uid,
+                          readable=readable + ["/usr", "/proc", "/dev"],  # /proc: of its own PID namespace only
                           writable=[bwrap.WRITABLE, os.devnull], sockets=[str(channel)], confine=sandboxed)
     if uid is not None:
         os.chown(channel, uid, uid)  # the kernel makes its sockets here
@@ -254,7 +265,7 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
                                    stdout=log, stderr=log, extra_arguments=["--HistoryManager.hist_file=:memory:"])
         client = CappedClient(notebook, output_bytes=limits.output_kb << 10, result_cells=result_cells,
                               km=manager, allow_errors=True, interrupt_on_timeout=True, record_timing=False,
-                              store_widget_state=False, iopub_timeout=2, raise_on_iopub_timeout=False,
+                              store_widget_state=False, iopub_timeout=10, raise_on_iopub_timeout=False,
                               error_on_timeout={"ename": "CellTimeoutError", "evalue": "", "traceback": []})
         client.kc = manager.client()
         client.kc.start_channels()

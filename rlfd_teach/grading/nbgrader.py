@@ -12,11 +12,15 @@ Cell metadata (``cell.metadata["nbgrader"]``, schema version 3)::
   checks between ``### BEGIN HIDDEN TESTS`` and ``### END HIDDEN TESTS``.
 
 Releasing replaces each answer by :data:`CODE_STUB` (indented like the BEGIN
-marker) and deletes hidden tests, as nbgrader's ``generate_assignment`` does.
+marker) and deletes hidden tests, as nbgrader's ``generate_assignment`` does, and
+stamps every answer, test and locked cell with nbgrader's ``cell_type`` and
+``checksum`` (:func:`checksum`), with which ``nbgrader validate`` and
+``autograde`` notice a test cell the student edited.
 """
 
 from __future__ import annotations
 
+import hashlib
 import re
 from collections.abc import Callable
 
@@ -45,6 +49,31 @@ def is_test_cell(cell) -> bool:
     """An autograded test cell: it carries points and holds no answer."""
     info = metadata(cell)
     return bool(info.get("grade")) and not info.get("solution")
+
+
+def is_locked(cell) -> bool:
+    """nbgrader's locked cell: a test cell, or one marked ``locked`` that is not an answer."""
+    info = metadata(cell)
+    if not info or info.get("solution"):
+        return False
+    return bool(info.get("grade")) or bool(info.get("locked"))
+
+
+def checksum(cell) -> str:
+    """nbgrader's checksum of a cell (``nbgrader.utils.compute_checksum``, 0.9).
+
+    MD5 of, in this order: the source, the cell type, ``str`` of whether it is a
+    test cell, an answer cell and a locked cell, its ``grade_id``, and for a
+    test cell ``str(float(points))``.
+    """
+    info = metadata(cell)
+    digest = hashlib.md5()
+    for part in (source_text(cell), cell.cell_type, str(info.get("grade", False)), str(info.get("solution", False)),
+                 str(is_locked(cell)), info["grade_id"]):
+        digest.update(part.encode("utf-8"))
+    if info.get("grade", False):
+        digest.update(str(float(info["points"])).encode("utf-8"))
+    return digest.hexdigest()
 
 
 def source_text(cell) -> str:
