@@ -237,12 +237,17 @@ def test_nbgrader_validate_passes_our_exercise_and_catches_an_edited_test_cell(t
 
 
 def with_points_in_test_cells(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """The solution with each test cell ``check.x(f)`` written ``check.x(f, points=P)`` (nbgrader's partial credit)."""
+    """The solution with each test cell ``check.x(f)`` written ``check.x(f, points=P)`` (nbgrader's partial credit).
+
+    Its hidden tests go: nbgrader scores a cell by its value, its last line, which would be a hidden check's.
+    """
     partial = copy.deepcopy(solution)
     for cell in partial.cells:
         if nbgrader.is_test_cell(cell):
             points = nbgrader.metadata(cell)["points"]
-            cell.source = re.sub(r"^(check\.\w+\(\w+)\)$", rf"\1, points={points})", cell.source, flags=re.MULTILINE)
+            source = nbgrader.replace_regions(cell.source, nbgrader.BEGIN_HIDDEN_TESTS, nbgrader.END_HIDDEN_TESTS,
+                                              lambda _: [])
+            cell.source = re.sub(r"^(check\.\w+\(\w+)\)$", rf"\1, points={points})", source, flags=re.MULTILINE)
             assert f"points={points}" in cell.source, cell.source
     return partial
 

@@ -19,7 +19,9 @@ Two things differ from ``rlfd-teach grade`` (see the README's threat model):
   its own process and skips the test cells;
 * nbgrader scores a test cell all or nothing, unless the cell's value is a
   number: write the test cells as ``check.gaussian_similarity(gaussian_similarity,
-  points=2)`` (the task's points) for partial credit in nbgrader too.
+  points=2)`` (the task's points) for partial credit in nbgrader too.  nbgrader
+  takes the cell's value, its last line, so a hidden check goes before it or is
+  combined with it: ``min(check.x(f, seed=19, points=3), check.x(f, points=3))``.
 
 To grade with ``rlfd-teach grade`` instead, point it at nbgrader's ``submitted/``
 folder: ``rlfd-teach grade submitted/ --assignment 04_demo_potential`` reads the
