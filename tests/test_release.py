@@ -187,7 +187,6 @@ def without_jupytext(text: str) -> dict:
 
 
 def test_exercises_are_byte_identical_to_nbgraders_generate_assignment(tmp_path):
-    pytest.importorskip("nbgrader")
     solutions = {path.stem: nbformat.read(path, as_version=4) for path in sorted(SOLUTIONS.glob("*.ipynb"))}
     api = nbgrader_course(tmp_path, solutions)
     for name in solutions:
@@ -218,7 +217,6 @@ def filled_exercise(solution: nbformat.NotebookNode, answers: dict | None = None
 
 
 def test_nbgrader_validate_passes_our_exercise_and_catches_an_edited_test_cell(tmp_path):
-    pytest.importorskip("nbgrader")
     from nbgrader.validator import Validator
     from traitlets.config.loader import PyFileConfigLoader
 
@@ -253,7 +251,6 @@ def with_points_in_test_cells(solution: nbformat.NotebookNode) -> nbformat.Noteb
 
 
 def test_nbgrader_gives_the_same_partial_credit_as_our_grader(tmp_path):
-    pytest.importorskip("nbgrader")
     from nbgrader.api import Gradebook
 
     from rlfd_teach.grading.bench import MISTAKES
