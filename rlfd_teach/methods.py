@@ -24,19 +24,60 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from .validation import check_choice
+from .validation import check_choice, check_flag
 
 PRIOR_KINDS = (None, "demo_potential", "hat")
 NEXT_ACTION_RULES = ("taken", "greedy")
 
 
 class PriorUse(NamedTuple):
-    """How a learner's kernel uses the prior b(s, a) (the flags of a :class:`Method`)."""
+    """How a learner's kernel uses the prior b(s, a) (the flags of a :class:`Method`).
 
-    initialise: bool  # Q(s, a) = θᵀφ(s, a) + b(s, a)
+    :mod:`rlfd_teach.priors.prior_step` reads it; build one with :func:`prior_use`, which
+    checks the flags.
+    """
+
+    initialise: bool  # Q₀(s, a) = b(s, a): a table starts at b, a linear Q is θᵀφ(s, a) + b(s, a)
     shape: bool  # add F = γ b(s', a') − b(s, a) to the reward
     greedy_next: bool  # a' in F is the greedy action (else the action taken next)
     look_ahead: bool  # act (and pick the target's greedy action) on Q + b: Wiewiora's look-ahead advice
+
+
+def prior_use(*, initialise: bool, shape: bool, next_action: str = "taken", look_ahead: bool = False) -> PriorUse:
+    """Check the ways a prior enters learning and bundle them as a :class:`PriorUse`.
+
+    Parameters
+    ----------
+    initialise : bool
+        Q₀(s, a) = b(s, a) (paper, section 3).
+    shape : bool
+        Add F(s, a, s', a') = γ b(s', a') − b(s, a) to the reward (paper, section 3).
+    next_action : {"taken", "greedy"}
+        Which a' enters F: the action taken next, or the greedy a*.
+    look_ahead : bool
+        Act on Q + b (Wiewiora et al. 2003); only meaningful when shaping.
+
+    Returns
+    -------
+    PriorUse
+
+    Examples
+    --------
+    >>> prior_use(initialise=True, shape=True)
+    PriorUse(initialise=True, shape=True, greedy_next=False, look_ahead=False)
+    """
+    for name, value in (("initialise", initialise), ("shape", shape), ("look_ahead", look_ahead)):
+        check_flag(name, value)
+    check_choice("next_action", next_action, NEXT_ACTION_RULES, hint="which a' enters F = γ b(s', a') − b(s, a)")
+    if look_ahead and not shape:
+        raise ValueError("look_ahead=True without shape=True; look-ahead advice corrects the action choice of a "
+                         "shaped learner (set shape=True or look_ahead=False)")
+    return PriorUse(initialise=bool(initialise), shape=bool(shape), greedy_next=next_action == "greedy",
+                    look_ahead=bool(look_ahead))
+
+
+#: The prior does not enter learning (plain RL).
+NO_PRIOR_USE = PriorUse(initialise=False, shape=False, greedy_next=False, look_ahead=False)
 
 
 @dataclass(frozen=True)
@@ -80,15 +121,17 @@ class Method:
 
     def __post_init__(self):
         check_choice("prior", self.prior, PRIOR_KINDS)
-        check_choice("next_action", self.next_action, NEXT_ACTION_RULES)
+        try:
+            prior_use(initialise=self.initialise, shape=self.shape, next_action=self.next_action,
+                      look_ahead=self.look_ahead)
+        except ValueError as error:
+            raise ValueError(f"method {self.name!r}: {error}") from None
+        check_flag("learn", self.learn)
         if (self.initialise or self.shape) and self.prior is None:
             raise ValueError(
                 f"method {self.name!r} initialises or shapes but has prior=None; "
                 "give a prior ('demo_potential' or 'hat') or set initialise=shape=False"
             )
-        if self.look_ahead and not self.shape:
-            raise ValueError(f"method {self.name!r} has look_ahead=True without shape=True; look-ahead advice "
-                             "corrects the action choice of a shaped learner (set shape=True or look_ahead=False)")
         if not self.learn and self.prior != "hat":
             raise ValueError(f"method {self.name!r} has learn=False, which only makes sense for the LfD policy (prior='hat')")
         object.__setattr__(self, "prior_params", tuple(sorted(dict(self.prior_params).items())))
@@ -96,8 +139,8 @@ class Method:
     @property
     def prior_use(self) -> PriorUse:
         """The flags a kernel needs; LfD acts on the prior alone (argmax_a b(s, a) = π_tree(s))."""
-        return PriorUse(initialise=self.initialise or not self.learn, shape=self.shape,
-                        greedy_next=self.next_action == "greedy", look_ahead=self.look_ahead)
+        return prior_use(initialise=self.initialise or not self.learn, shape=self.shape,
+                         next_action=self.next_action, look_ahead=self.look_ahead)
 
     @property
     def params(self) -> dict:

@@ -77,6 +77,13 @@ def check_int(name: str, value, low: int | None = None, high: int | None = None,
     return value
 
 
+def check_flag(name: str, value) -> bool:
+    """``True`` or ``False`` (a NumPy bool too), else ``TypeError``."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False (got {value!r} of type {type(value).__name__})")
+    return bool(value)
+
+
 def check_choice(name: str, value, allowed: Iterable, hint: str | None = None):
     """One of a fixed set of values (e.g. a domain name)."""
     allowed = tuple(allowed)

@@ -85,7 +85,7 @@ def test_lambda_zero_is_one_step_q_learning():
     """Q(λ = 0) and tabular Q-learning composed from the primitives: the same Q-table, bit for bit."""
 
     @njit
-    def q_learning_episodes(level, q, prior, params, n_episodes, seed, points):
+    def q_learning_episodes(level, q, prior, params, use, n_episodes, seed, points):
         np.random.seed(seed)
         visits = np.zeros(q.shape, np.int64)
         for episode in range(n_episodes):
@@ -96,7 +96,8 @@ def test_lambda_zero_is_one_step_q_learning():
                 reward, terminated, truncated = engine.step(level, game, action)
                 next_state = abstract_index(game)
                 next_action = -1 if terminated else epsilon_greedy(q[next_state], params.epsilon)
-                q_learning_update(q, visits, prior, params, state, action, reward, next_state, next_action, terminated)
+                q_learning_update(q, visits, prior, params, use, state, action, reward, next_state, next_action,
+                                  terminated)
                 if terminated or truncated:
                     break
                 state, action = next_state, next_action
@@ -104,10 +105,10 @@ def test_lambda_zero_is_one_step_q_learning():
 
     prior = np.random.default_rng(1).random((MARIO.n_states, engine.N_ACTIONS))
     for use in (PLAIN, SHAPED):
-        params = TabularParams(0.01, 0.0, 0.9, 0.05, use.shape, False)
+        params = TabularParams(0.01, 0.0, 0.9, 0.05)
         q_expected, q_lambda = np.zeros_like(prior), np.zeros_like(prior)
         points_expected = np.zeros(15)
-        q_learning_episodes(SHORT, q_expected, prior, params, 15, 7, points_expected)
+        q_learning_episodes(SHORT, q_expected, prior, params, use, 15, 7, points_expected)
         points, _ = learn(SHORT, q_lambda, prior, use, lam=0.0, n_episodes=15, seed=7)
         np.testing.assert_array_equal(points, points_expected)
         np.testing.assert_array_equal(q_lambda, q_expected)

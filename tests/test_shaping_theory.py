@@ -25,6 +25,7 @@ from rlfd_teach.domains.gridworld import (
     LAYOUTS, build_mdp, evaluate_policy, greedy_actions, greedy_path, make_gridworld, render_layout, value_iteration,
 )
 from rlfd_teach.learners.tabular import TabularParams, q_lambda_update, q_learning_update, run_q_lambda, run_q_learning
+from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 from rlfd_teach.learners.traces import clear_traces, make_traces
 
 TOL = 1e-10  # value iteration's ‖Q − Q*‖∞ bound
@@ -186,10 +187,9 @@ def test_shaping_with_a_state_potential_equals_initialising_with_it(name, lam, n
     rng = np.random.default_rng(3)
     phi = random_potential(world, rng, scale=2.0)
     prior = np.repeat(phi[:, None], n_actions, axis=1)
-    shaped = TabularParams(alpha=0.3, alpha_decay=0.0, gamma=mdp.gamma, epsilon=0.0, shape=True,
-                           greedy_shaping=next_action == "greedy")
-    initialised = shaped._replace(shape=False)
-    learners = [(np.zeros((n_states, n_actions)), shaped), (prior.copy(), initialised)]
+    params = TabularParams(alpha=0.3, alpha_decay=0.0, gamma=mdp.gamma, epsilon=0.0)
+    shaped = prior_use(initialise=False, shape=True, next_action=next_action)
+    learners = [(np.zeros((n_states, n_actions)), shaped), (prior.copy(), NO_PRIOR_USE)]
     gamma_lambda = mdp.gamma * (lam or 0.0)
     memory = [(np.zeros((n_states, n_actions), np.int64), make_traces(n_actions, n_states, 1, gamma_lambda, 100))
               for _ in learners]
@@ -203,12 +203,12 @@ def test_shaping_with_a_state_potential_equals_initialising_with_it(name, lam, n
             next_state = int(np.searchsorted(mdp.cumulative_transition[state, action], rng.random(), side="right"))
             reward, terminal = mdp.reward[state, action, next_state], bool(mdp.terminal[next_state])
             next_action = -1 if terminal else int(rng.integers(n_actions))
-            for (q, params), (visits, traces) in zip(learners, memory):
+            for (q, use), (visits, traces) in zip(learners, memory):
                 if lam is None:
-                    q_learning_update(q, visits, prior, params, state, action, reward, next_state, next_action,
+                    q_learning_update(q, visits, prior, params, use, state, action, reward, next_state, next_action,
                                       terminal)
                 else:
-                    q_lambda_update(q, traces, prior, params, state, action, reward, next_state, next_action,
+                    q_lambda_update(q, traces, prior, params, use, state, action, reward, next_state, next_action,
                                     terminal)
             (q_shaped, _), (q_init, _) = learners
             assert np.max(np.abs(q_init - q_shaped - prior)) < 1e-12

@@ -17,8 +17,9 @@ from numba import njit
 from rlfd_teach.domains.gridworld import ACTIONS, make_gridworld, sample_start, sample_step, value_iteration
 from rlfd_teach.learners.policy import epsilon_greedy
 from rlfd_teach.learners.tabular import (
-    TabularParams, q_lambda_update, run_q_lambda, run_q_learning, shaping_reward, td_error,
+    TabularParams, acting_values, bootstrap_action, q_lambda_update, run_q_lambda, run_q_learning, td_error,
 )
+from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 from rlfd_teach.learners.traces import clear_traces, make_traces
 
 RIGHT = ACTIONS.index("right")
@@ -106,7 +107,7 @@ def test_q_lambda_update_follows_figure_7_14(lam):
     q_box[mdp.terminal] = 0.0
     q = q_box.copy()
     traces = make_traces(world.n_actions, world.n_states, 1, gamma * lam, 500)
-    params = TabularParams(alpha=alpha, alpha_decay=0.0, gamma=gamma, epsilon=0.3, shape=False, greedy_shaping=False)
+    params = TabularParams(alpha=alpha, alpha_decay=0.0, gamma=gamma, epsilon=0.3)
     prior = np.zeros_like(q)
 
     def behave(state):
@@ -125,7 +126,8 @@ def test_q_lambda_update_follows_figure_7_14(lam):
             if not terminal:
                 greedy = q_box[next_state, next_action] == q_box[next_state].max()
                 n_kept, n_cuts = n_kept + greedy, n_cuts + (not greedy)
-            q_lambda_update(q, traces, prior, params, state, action, reward, next_state, next_action, terminal)
+            q_lambda_update(q, traces, prior, params, NO_PRIOR_USE, state, action, reward, next_state, next_action,
+                            terminal)
             figure_7_14_step(q_box, e_box, alpha, gamma, lam, state, action, reward, next_state, next_action, terminal)
             np.testing.assert_allclose(q, q_box, rtol=0, atol=1e-9)
             if terminal:
@@ -138,25 +140,52 @@ def test_td_error_and_look_ahead_advice():
     """δ = r + F + γ max Q(s', ·) − Q(s, a) and F = γ b(s', a') − b(s, a), b(terminal) = 0, by hand."""
     q = np.array([[0.5, 0.2], [1.0, 3.0], [0.0, 0.0]])
     prior = np.array([[0.1, 0.7], [2.0, 5.0], [9.0, 9.0]])
-    taken = TabularParams(alpha=0.1, alpha_decay=0.0, gamma=0.9, epsilon=0.0, shape=True, greedy_shaping=False)
-    greedy = taken._replace(greedy_shaping=True)
-    plain = taken._replace(shape=False)
+    params = TabularParams(alpha=0.1, alpha_decay=0.0, gamma=0.9, epsilon=0.0)
+    taken = prior_use(initialise=False, shape=True, next_action="taken")
+    greedy = prior_use(initialise=False, shape=True, next_action="greedy")
     # s = 0, a = 1, r = 0.25, s' = 1, a' = 0 (not greedy: a* = 1)
-    assert shaping_reward(q, prior, taken, 0, 1, 1, 0, False) == pytest.approx(0.9 * 2.0 - 0.7)
-    assert shaping_reward(q, prior, greedy, 0, 1, 1, 0, False) == pytest.approx(0.9 * 5.0 - 0.7)
-    assert shaping_reward(q, prior, taken, 0, 1, 2, -1, True) == pytest.approx(-0.7)  # b(terminal) = 0
-    assert td_error(q, prior, plain, 0, 1, 0.25, 1, 0, False) == pytest.approx(0.25 + 0.9 * 3.0 - 0.2)
-    assert td_error(q, prior, taken, 0, 1, 0.25, 1, 0, False) == pytest.approx(0.25 + 0.9 * 3.0 - 0.2 + 1.1)
-    assert td_error(q, prior, greedy, 0, 1, 0.25, 2, -1, True) == pytest.approx(0.25 - 0.2 - 0.7)
+    assert td_error(q, prior, params, NO_PRIOR_USE, 0, 1, 0.25, 1, 0, False) == pytest.approx(0.25 + 0.9 * 3.0 - 0.2)
+    assert td_error(q, prior, params, taken, 0, 1, 0.25, 1, 0, False) == pytest.approx(
+        0.25 + 0.9 * 3.0 - 0.2 + (0.9 * 2.0 - 0.7))
+    assert td_error(q, prior, params, greedy, 0, 1, 0.25, 1, 0, False) == pytest.approx(
+        0.25 + 0.9 * 3.0 - 0.2 + (0.9 * 5.0 - 0.7))
+    # a terminal s': no bootstrap, b(terminal) = 0
+    assert td_error(q, prior, params, greedy, 0, 1, 0.25, 2, -1, True) == pytest.approx(0.25 - 0.2 - 0.7)
+
+
+def test_look_ahead_acts_and_bootstraps_on_q_plus_prior():
+    """With look-ahead advice the acting values are Q + b, and a* is their argmax (Wiewiora et al. 2003)."""
+    q = np.array([[0.5, 0.2], [1.0, 3.0]])
+    prior = np.array([[0.1, 0.7], [5.0, 0.0]])
+    look_ahead = prior_use(initialise=False, shape=True, next_action="greedy", look_ahead=True)
+    np.testing.assert_array_equal(acting_values(q, prior, look_ahead, 1), [6.0, 3.0])
+    np.testing.assert_array_equal(acting_values(q, prior, NO_PRIOR_USE, 1), [1.0, 3.0])
+    assert bootstrap_action(q, prior, look_ahead, 1, 1) == 0 and bootstrap_action(q, prior, NO_PRIOR_USE, 1, 0) == 1
+    params = TabularParams(alpha=0.1, alpha_decay=0.0, gamma=0.9, epsilon=0.0)
+    # a* = 0 on Q + b: the target bootstraps from Q(s', 0) = 1 and F uses b(s', 0) = 5
+    assert td_error(q, prior, params, look_ahead, 0, 1, 0.0, 1, 1, False) == pytest.approx(
+        0.9 * 1.0 + (0.9 * 5.0 - 0.7) - 0.2)
+
+
+def test_look_ahead_learner_differs_from_acting_on_q_and_needs_shaping():
+    world = make_gridworld("frozen_lake")
+    prior = np.random.default_rng(0).uniform(0, 1, (world.n_states, world.n_actions))
+    common = dict(alpha=0.2, epsilon=0.1, lam=0.5, n_episodes=50, seed=1, prior=prior, shape=True,
+                  next_action="greedy")
+    plain, ahead = run_q_lambda(world, **common), run_q_lambda(world, **common, look_ahead=True)
+    assert not np.array_equal(plain.q, ahead.q)
+    with pytest.raises(ValueError, match="look_ahead=True without shape=True"):
+        run_q_lambda(world, **{**common, "shape": False, "initialise": True}, look_ahead=True)
 
 
 def test_greedy_shaping_uses_the_taken_action_when_it_ties_for_the_max():
     """a* ← a' when a' ties for the max (Figure 7.14), so 'greedy' and 'taken' agree on greedy a'."""
     q = np.array([[0.0, 0.0], [1.0, 1.0]])
     prior = np.array([[0.0, 0.0], [2.0, 5.0]])
-    greedy = TabularParams(alpha=0.1, alpha_decay=0.0, gamma=1.0, epsilon=0.0, shape=True, greedy_shaping=True)
-    assert shaping_reward(q, prior, greedy, 0, 0, 1, 0, False) == 2.0
-    assert shaping_reward(q, prior, greedy, 0, 0, 1, 1, False) == 5.0
+    params = TabularParams(alpha=0.1, alpha_decay=0.0, gamma=1.0, epsilon=0.0)
+    greedy = prior_use(initialise=False, shape=True, next_action="greedy")
+    assert td_error(q, prior, params, greedy, 0, 0, 0.0, 1, 0, False) == 1.0 + 2.0
+    assert td_error(q, prior, params, greedy, 0, 0, 0.0, 1, 1, False) == 1.0 + 5.0
 
 
 # --------------------------------------------------------------------------- traces speed up sparse rewards
@@ -199,17 +228,19 @@ def test_traces_shorten_the_early_episodes_on_the_sparse_corridor():
 
 
 @njit
-def hand_written_episodes(env, q, prior, params, traces, n_episodes, max_steps, seed):
+def hand_written_episodes(env, q, prior, params, use, traces, n_episodes, max_steps, seed):
     """The loop of the tabular module's docstring, as another domain (MiniMario) would write it."""
     np.random.seed(seed)
     for episode in range(n_episodes):
         clear_traces(traces)
         state = sample_start(env)
-        action = epsilon_greedy(q[state], params.epsilon)
+        action = epsilon_greedy(acting_values(q, prior, use, state), params.epsilon)
         for t in range(max_steps):
             next_state, reward, terminal = sample_step(env, state, action)
-            next_action = -1 if terminal else epsilon_greedy(q[next_state], params.epsilon)
-            q_lambda_update(q, traces, prior, params, state, action, reward, next_state, next_action, terminal)
+            next_action = -1 if terminal else epsilon_greedy(acting_values(q, prior, use, next_state),
+                                                             params.epsilon)
+            q_lambda_update(q, traces, prior, params, use, state, action, reward, next_state, next_action,
+                            terminal)
             if terminal:
                 break
             state, action = next_state, next_action
@@ -220,10 +251,10 @@ def test_a_loop_composed_from_the_primitives_reproduces_run_q_lambda():
     prior = np.random.default_rng(0).uniform(0, 1, (world.n_states, world.n_actions))
     prior[world.mdp.terminal] = 0.0
     q = prior.copy()
-    params = TabularParams(alpha=0.2, alpha_decay=0.0, gamma=world.mdp.gamma, epsilon=0.1, shape=True,
-                           greedy_shaping=False)
+    params = TabularParams(alpha=0.2, alpha_decay=0.0, gamma=world.mdp.gamma, epsilon=0.1)
+    use = prior_use(initialise=True, shape=True)
     traces = make_traces(world.n_actions, world.n_states, 1, world.mdp.gamma * 0.7, 1000)
-    hand_written_episodes(world.mdp, q, prior, params, traces, 200, 1000, 3)
+    hand_written_episodes(world.mdp, q, prior, params, use, traces, 200, 1000, 3)
     reference = run_q_lambda(world, alpha=0.2, epsilon=0.1, lam=0.7, n_episodes=200, seed=3, prior=prior,
                              initialise=True, shape=True, max_steps=1000)
     np.testing.assert_array_equal(q, reference.q)

@@ -17,6 +17,7 @@ from ..learners.mario import mario_q_lambda
 from ..learners.traces import make_traces
 from ..methods import Method
 from ..priors import build_prior
+from ..priors.prior_step import initial_q_table
 
 
 @dataclass
@@ -70,8 +71,7 @@ def prior_table(method: Method, demonstration) -> np.ndarray:
 def make_agent(method: Method, demonstration, params: MarioParams) -> MarioAgent:
     """A fresh agent: Q₀ = b when the method initialises (LfD: Q = b, the tree's policy), else Q₀ = 0."""
     prior = prior_table(method, demonstration)
-    q = prior.copy() if method.prior_use.initialise else np.zeros_like(prior)
-    return MarioAgent(method, params, prior, q)
+    return MarioAgent(method, params, prior, initial_q_table(prior, method.prior_use))
 
 
 def run_trial(method: Method, demonstration, params: MarioParams, n_episodes: int, eval_episodes: int,

@@ -18,8 +18,10 @@ The shaping term is Wiewiora's F(s, a, s', a') = γ b(s', a') − b(s, a) (paper
 section 2.2).  Q(λ) is off-policy, so the paper leaves open which a' enters F:
 the action actually taken next, or the greedy one (``PriorUse.greedy_next``).
 With state-action potentials, Wiewiora et al. (2003) keep the optimal policy
-only if the agent acts on Q + b ("look-ahead advice", ``PriorUse.look_ahead``).  Reaching the step cap *truncates* the episode: the
-target still bootstraps from S'.
+only if the agent acts on Q + b ("look-ahead advice", ``PriorUse.look_ahead``).
+How b enters -- the offset, the values acted on, the shaped target -- is
+:mod:`rlfd_teach.priors.prior_step`, shared with the tabular and MiniMario learners.
+Reaching the step cap *truncates* the episode: the target still bootstraps from S'.
 """
 
 from __future__ import annotations
@@ -30,27 +32,28 @@ from numba import njit
 from ..domains.cartpole import N_ACTIONS, STATE_DIM, normalise_into, physics_step, random_start
 from ..methods import PriorUse
 from ..priors import PriorSpec, prior_values
+from ..priors.prior_step import acting_values_into, shaped_target, value_with_prior
 from ..tiles import TileCoder, active_tiles_into
 from .policy import epsilon_greedy, is_greedy, target_action
 from .traces import Traces, apply_traces, clear_traces, visit
 
 
 @njit(cache=True)
-def linear_q(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, initialise: bool, action: int) -> float:
-    """Q(s, a) = Σ_{i∈F(s)} θ[a, i] (+ b(s, a) when initialising)."""
+def linear_q(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: PriorUse, action: int) -> float:
+    """Q(s, a) = Σ_{i∈F(s)} θ[a, i] (+ b(s, a) when initialising, :func:`~rlfd_teach.priors.prior_step.value_with_prior`)."""
     total = 0.0
     for i in tiles:
         total += weights[action, i]
-    return total + prior[action] if initialise else total
+    return value_with_prior(total, prior[action], use)
 
 
 @njit(cache=True)
-def acting_values_into(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: PriorUse,
-                       q_out: np.ndarray, acting_out: np.ndarray) -> None:
-    """Q(s, ·) into ``q_out``, and the values the agent acts on, Q(s, ·) (+ b(s, ·) with look-ahead), into ``acting_out``."""
+def linear_q_into(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: PriorUse,
+                  out: np.ndarray) -> np.ndarray:
+    """Q(s, ·) of every action into ``out`` (see :func:`linear_q`); returns ``out``."""
     for a in range(weights.shape[0]):
-        q_out[a] = linear_q(weights, tiles, prior, use.initialise, a)
-        acting_out[a] = q_out[a] + prior[a] if use.look_ahead else q_out[a]
+        out[a] = linear_q(weights, tiles, prior, use, a)
+    return out
 
 
 @njit(cache=True)
@@ -94,30 +97,24 @@ def cartpole_q_lambda(
         normalise_into(state, features)
         active_tiles_into(coder, features, tiles)
         prior_values(prior, features, b)
-        acting_values_into(weights, tiles, b, use, next_q, acting)
+        acting_values_into(linear_q_into(weights, tiles, b, use, next_q), b, use, acting)
         action = epsilon_greedy(acting, epsilon)
         steps = max_steps
         for t in range(max_steps):
             terminated = physics_step(state, action)
             reward = -1.0 if terminated else 0.0
-            if terminated:
-                next_b[:] = 0.0  # the potential of a terminal state is 0
-                next_action = best = 0
-                target = reward
-            else:
+            next_action = best = 0
+            if not terminated:
                 normalise_into(state, features)
                 active_tiles_into(coder, features, next_tiles)
                 prior_values(prior, features, next_b)
-                acting_values_into(weights, next_tiles, next_b, use, next_q, acting)
+                acting_values_into(linear_q_into(weights, next_tiles, next_b, use, next_q), next_b, use, acting)
                 next_action = epsilon_greedy(acting, epsilon)
                 best = target_action(acting, next_action)
-                target = reward + gamma * next_q[best]
             if learn:
-                if use.shape:
-                    advised = best if use.greedy_next else next_action
-                    target += gamma * next_b[advised] - b[action]
+                target = shaped_target(reward, gamma, terminated, next_q, b[action], next_b, next_action, best, use)
                 visit(traces, tiles, action)
-                q_sa = linear_q(weights, tiles, b, use.initialise, action)
+                q_sa = linear_q(weights, tiles, b, use, action)
                 apply_traces(traces, weights, alpha * (target - q_sa))
             if terminated:
                 steps = t + 1

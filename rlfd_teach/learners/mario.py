@@ -2,9 +2,9 @@
 
 The game's compiled step (:func:`rlfd_teach.domains.mario.engine.step`) and the
 paper's state abstraction (:func:`~rlfd_teach.domains.mario.abstraction.abstract_index`,
-7072 states) composed with the tabular primitives of :mod:`rlfd_teach.learners.tabular`
-(the same replacing traces, ε-greedy and target-action rule).  One learning step,
-next to Sutton & Barto's Figure 7.14::
+7072 states) composed with the tabular primitives (the same replacing traces, ε-greedy
+and target-action rule) and the one prior step :mod:`rlfd_teach.priors.prior_step`.
+One learning step, next to Sutton & Barto's Figure 7.14::
 
     take a, observe r and the game's next state; s' ← abstract_index(game)
     v ← Q(s', ·)  (+ b(s', ·) with look-ahead advice)         (the values the agent acts on)
@@ -15,9 +15,10 @@ next to Sutton & Barto's Figure 7.14::
     e ← γλe if a' = a*, else e ← 0
 
 *Initialising* is Q₀ = b (section 3: "Q₀(s, a) = Φᴰ(s, a)"), done by the caller
-before the first episode.  A win or a death *terminates* the episode; the time-out
-*truncates* it: its last update still bootstraps from s', because the clock is not
-part of the state and the game itself would go on.
+before the first episode (:func:`~rlfd_teach.priors.prior_step.initial_q_table`).
+A win or a death *terminates* the episode; the time-out *truncates* it: its last
+update still bootstraps from s', because the clock is not part of the state and the
+game itself would go on.
 """
 
 from __future__ import annotations
@@ -29,16 +30,9 @@ from ..domains.mario import engine
 from ..domains.mario.abstraction import abstract_index
 from ..domains.mario.levels import Level
 from ..methods import PriorUse
+from ..priors.prior_step import acting_values_into, shaped_target
 from .policy import epsilon_greedy, is_greedy, target_action
 from .traces import Traces, apply_traces, clear_traces, visit
-
-
-@njit(cache=True)
-def acting_values_into(q: np.ndarray, prior: np.ndarray, state: int, use: PriorUse, out: np.ndarray) -> np.ndarray:
-    """The values the agent acts on: Q(s, ·), plus b(s, ·) with look-ahead advice (Wiewiora et al. 2003)."""
-    for a in range(out.shape[0]):
-        out[a] = q[state, a] + prior[state, a] if use.look_ahead else q[state, a]
-    return out
 
 
 @njit(cache=True)
@@ -75,23 +69,19 @@ def mario_q_lambda(level: Level, q: np.ndarray, prior: np.ndarray, traces: Trace
         clear_traces(traces)
         game = engine.new_game(level)
         state = abstract_index(game)
-        action = epsilon_greedy(acting_values_into(q, prior, state, use, values), epsilon)
+        action = epsilon_greedy(acting_values_into(q[state], prior[state], use, values), epsilon)
         for tick in range(level.time_limit):  # the time-out ends every episode by then
             reward, terminated, truncated = engine.step(level, game, action)
             next_state = abstract_index(game)
             next_action = best = 0
-            target = reward
             if not terminated:
-                acting_values_into(q, prior, next_state, use, values)
+                acting_values_into(q[next_state], prior[next_state], use, values)
                 next_action = epsilon_greedy(values, epsilon)
                 best = target_action(values, next_action)
-                target += gamma * q[next_state, best]
             keep_traces = not terminated and is_greedy(values, next_action)
             if learn:
-                if use.shape:
-                    advised = best if use.greedy_next else next_action
-                    next_potential = 0.0 if terminated else prior[next_state, advised]
-                    target += gamma * next_potential - prior[state, action]
+                target = shaped_target(reward, gamma, terminated, q[next_state], prior[state, action],
+                                       prior[next_state], next_action, best, use)
                 visited[0] = state
                 visit(traces, visited, action)
                 # traces store weights as [action, feature]; Q[s, a] is q.T[a, s]

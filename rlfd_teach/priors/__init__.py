@@ -6,7 +6,9 @@ Every method of the paper is one choice of prior and of how it enters learning
 - :class:`DemoPotential` -- Φᴰ(s, a) = max_{(sᵈ, a)} exp(−‖s − sᵈ‖² / 2σ) (section 3),
   evaluated in the kernels with a k-d tree per action (section 6);
 - :class:`HATPrior` -- B for the action a C4.5 tree suggests, C for the others (section 5.1);
-- :func:`shaping_reward` -- F = γΦ(s′, a′) − Φ(s, a), with Φ(terminal) = 0 (section 2.2);
+- :mod:`~rlfd_teach.priors.prior_step` -- how a prior enters learning, for every learner:
+  the values acted on, the shaped target with F = γΦ(s′, a′) − Φ(s, a) and Φ(terminal) = 0
+  (:func:`shaping_reward`, section 2.2) and the initialisation Q₀ = b;
 - :func:`build_prior` -- a Method plus a Demonstration gives the prior.
 
 Learners' kernels see a prior only through ``prior.spec()`` (a :class:`PriorSpec`) and
@@ -18,7 +20,7 @@ from .builder import build_prior
 from .demo_potential import DemoPotential
 from .hat import HATPrior
 from .kernel import prior_values
-from .shaping import shaping_reward
+from .prior_step import shaping_reward
 from .spec import KIND_DEMO_POTENTIAL, KIND_NONE, KIND_TREE, PriorSpec, no_prior_spec
 
 __all__ = [

@@ -15,6 +15,7 @@ import numpy as np
 from ...domains.gridworld import build_mdp, evaluate_policy, greedy_actions, make_gridworld, value_iteration
 from ...learners.tabular import TabularParams
 from ...learners.tabular import q_learning_update as library_q_learning_update
+from ...methods import NO_PRIOR_USE
 from ..compare import Tolerance
 from ..task import Check, Mistake, Task
 
@@ -115,11 +116,10 @@ def q_learning_by_the_library(q, state, action, reward, next_state, next_is_term
     with nothing to bootstrap from when s′ is terminal.
     """
     q = np.array(q, dtype=np.float64)
-    params = TabularParams(alpha=float(alpha), alpha_decay=0.0, gamma=float(gamma), epsilon=0.0, shape=False,
-                           greedy_shaping=False)
+    params = TabularParams(alpha=float(alpha), alpha_decay=0.0, gamma=float(gamma), epsilon=0.0)
     visits, prior = np.zeros(q.shape, dtype=np.int64), np.zeros_like(q)
-    library_q_learning_update(q, visits, prior, params, int(state), int(action), float(reward), int(next_state), -1,
-                              bool(next_is_terminal))
+    library_q_learning_update(q, visits, prior, params, NO_PRIOR_USE, int(state), int(action), float(reward),
+                              int(next_state), -1, bool(next_is_terminal))
     return q
 
 

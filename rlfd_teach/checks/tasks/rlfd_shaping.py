@@ -1,21 +1,22 @@
 """Stage 05 tasks: Φᴰ inside Q(λ) on Cart Pole (paper, sections 2.2, 3 and 5.1).
 
 - ``q_value_reuse``: Q(s, ·) = θᵀφ(s, ·) (+ Φᴰ(s, ·) when initialising), so that θ₀ = 0 gives Q₀ = Φᴰ;
-  the reference is the Cart Pole kernel's own :func:`~rlfd_teach.learners.linear.acting_values_into`.
+  the reference is the Cart Pole kernel's own :func:`~rlfd_teach.learners.linear.linear_q_into`.
 - ``shaped_td_target``: r + F + γ max_b Q(s′, b) with F = γΦ(s′, a′) − Φ(s, a) and Φ(terminal) = 0;
-  the reference is the tabular learner's :func:`~rlfd_teach.learners.tabular.td_error` (+ Q(s, a)).
+  the reference is the learners' one prior step, :func:`~rlfd_teach.priors.prior_step.shaped_target`.
 - ``look_ahead_action``: Wiewiora's look-ahead advice, argmax_a Q(s, a) + Φ(s, a); the reference is the
-  kernel's acting values with ``look_ahead`` and :func:`~rlfd_teach.learners.policy.greedy_action`.
+  prior step's :func:`~rlfd_teach.priors.prior_step.acting_values_into` with ``look_ahead`` and
+  :func:`~rlfd_teach.learners.policy.greedy_action`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ...learners.linear import acting_values_into
-from ...learners.policy import greedy_action
-from ...learners.tabular import TabularParams, td_error
-from ...methods import PriorUse
+from ...learners.linear import linear_q_into
+from ...learners.policy import greedy_action, target_action
+from ...methods import prior_use
+from ...priors.prior_step import acting_values_into, shaped_target
 from ..task import Check, Mistake, Task
 
 # -- q_value_reuse ------------------------------------------------------------------------------------
@@ -25,9 +26,8 @@ def q_values_by_the_library(weights, tiles, prior, initialise):
     """Q(s, a) = Σ_{i∈F(s)} θ[a, i] (+ Φᴰ(s, a) when initialising), by the Cart Pole kernel."""
     weights, tiles, prior = (np.ascontiguousarray(weights, dtype=np.float64),
                              np.ascontiguousarray(tiles, dtype=np.int64), np.ascontiguousarray(prior, dtype=np.float64))
-    q, acting = np.empty(len(prior)), np.empty(len(prior))
-    acting_values_into(weights, tiles, prior, PriorUse(bool(initialise), False, False, False), q, acting)
-    return q
+    use = prior_use(initialise=bool(initialise), shape=False)
+    return linear_q_into(weights, tiles, prior, use, np.empty(len(prior)))
 
 
 def _tile_coded(rng, n_actions=2, n_features=40, n_tilings=4, zero=False):
@@ -97,11 +97,12 @@ N_STATES = 5
 
 
 def target_by_the_library(q, phi, s, a, r, s_next, a_next, terminal, gamma, greedy_shaping=False):
-    """r + F + γ max_b Q(s′, b): the tabular learner's δ plus Q(s, a) (section 2.1 and 2.2)."""
+    """r + F + γ max_b Q(s′, b): the learners' shaped target (section 2.1 and 2.2)."""
     q, phi = np.ascontiguousarray(q, dtype=np.float64), np.ascontiguousarray(phi, dtype=np.float64)
-    params = TabularParams(alpha=0.1, alpha_decay=0.0, gamma=float(gamma), epsilon=0.0, shape=True,
-                           greedy_shaping=greedy_shaping)
-    return td_error(q, phi, params, int(s), int(a), float(r), int(s_next), int(a_next), bool(terminal)) + q[s, a]
+    use = prior_use(initialise=False, shape=True, next_action="greedy" if greedy_shaping else "taken")
+    best = 0 if terminal else target_action(q[s_next], int(a_next))
+    return shaped_target(float(r), float(gamma), bool(terminal), q[s_next], phi[s, a], phi[s_next], int(a_next), best,
+                         use)
 
 
 def _transition(rng, terminal, gamma, n_actions=2):
@@ -199,11 +200,10 @@ shaped_td_target = Task(
 
 
 def look_ahead_by_the_library(q_s, phi_s):
-    """argmax_a Q(s, a) + Φ(s, a): the kernel's acting values with look-ahead advice, then the greedy action."""
+    """argmax_a Q(s, a) + Φ(s, a): the learners' acting values with look-ahead advice, then the greedy action."""
     q_s, phi_s = np.ascontiguousarray(q_s, dtype=np.float64), np.ascontiguousarray(phi_s, dtype=np.float64)
-    weights = q_s[:, np.newaxis]  # one feature, always active, whose weight is Q(s, a)
-    q, acting = np.empty(len(q_s)), np.empty(len(q_s))
-    acting_values_into(weights, np.zeros(1, dtype=np.int64), phi_s, PriorUse(False, True, True, True), q, acting)
+    use = prior_use(initialise=False, shape=True, next_action="greedy", look_ahead=True)
+    acting = acting_values_into(q_s, phi_s, use, np.empty(len(q_s)))
     return greedy_action(acting)  # the inputs have no ties, so no random tie-break is drawn
 
 

@@ -14,6 +14,7 @@ import numpy as np
 from ...learners.policy import is_greedy
 from ...learners.tabular import TabularParams, q_lambda_update
 from ...learners.traces import clear_traces, make_traces
+from ...methods import NO_PRIOR_USE
 from ...tiles import active_tiles, make_tile_coder
 from ...tiles import asymmetric_offsets as library_asymmetric_offsets
 from ..compare import Tolerance
@@ -132,8 +133,7 @@ def _replay(q, states, actions, rewards, alpha, gamma, lam, keeps_traces=None):
     """
     q = np.array(q, dtype=np.float64)
     n_steps = len(actions)
-    params = TabularParams(alpha=float(alpha), alpha_decay=0.0, gamma=float(gamma), epsilon=0.0, shape=False,
-                           greedy_shaping=False)
+    params = TabularParams(alpha=float(alpha), alpha_decay=0.0, gamma=float(gamma), epsilon=0.0)
     traces = make_traces(q.shape[1], q.shape[0], 1, float(gamma) * float(lam), n_steps + 1)
     prior = np.zeros_like(q)
     for t in range(n_steps):
@@ -141,12 +141,13 @@ def _replay(q, states, actions, rewards, alpha, gamma, lam, keeps_traces=None):
         terminal = t == n_steps - 1
         next_action = -1 if terminal else int(actions[t + 1])
         if keeps_traces is None or terminal:
-            q_lambda_update(q, traces, prior, params, state, action, float(rewards[t]), next_state, next_action,
-                            terminal)
+            q_lambda_update(q, traces, prior, params, NO_PRIOR_USE, state, action, float(rewards[t]), next_state,
+                            next_action, terminal)
             continue
         before = q.copy()
         greedy_next = int(np.argmax(q[next_state]))  # a greedy a': the library step keeps the traces ...
-        q_lambda_update(q, traces, prior, params, state, action, float(rewards[t]), next_state, greedy_next, False)
+        q_lambda_update(q, traces, prior, params, NO_PRIOR_USE, state, action, float(rewards[t]), next_state,
+                        greedy_next, False)
         if not keeps_traces(before, q, next_state, next_action):
             clear_traces(traces)  # ... and the variant's rule decides instead
     return q
