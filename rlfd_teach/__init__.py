@@ -11,6 +11,6 @@ from . import _numba_cache
 
 _numba_cache.configure()
 
-import gymnasium as _gymnasium
+import gymnasium as _gymnasium  # noqa: E402  (numba's cache is configured before any kernel module loads)
 
 _gymnasium.register(id="rlfd_teach/MiniMario-v0", entry_point="rlfd_teach.domains.mario.env:MiniMarioEnv")

@@ -1,4 +1,4 @@
-"""Writing a file so that readers see the old content or the new one, never half of it.
+r"""Writing a file so that readers see the old content or the new one, never half of it.
 
 The one atomic writer of the package (layer 1: it imports nothing from rlfd_teach).  Every file the
 package writes -- gradebooks, feedback, result files, trial caches, demonstrations, notebooks -- goes

@@ -20,7 +20,7 @@ SUITES = {
     "kdtree": "rlfd_teach.bench:bench_kdtree",
     "c45": "rlfd_teach.bench:bench_c45",
     "fig1": "rlfd_teach.bench:bench_fig1",
-    "mario": "rlfd_teach.domains.mario.bench:bench_mario",
+    "mario": "rlfd_teach.mario_bench:bench_mario",
     "mario-learning": "rlfd_teach.reproduce.mario:bench_mario_learning",
     "grading": "rlfd_teach.grading.bench:bench_grading",
 }
@@ -54,10 +54,10 @@ def bench_shaping(n_episodes: int = 1000, length: int = 128) -> dict:
     from .demos.rl_demonstrator import train_cartpole_demonstrator
     from .domains.cartpole import CARTPOLE, PAPER
     from .experiments.cartpole import run_trial
-    from .methods import rlfd_shaping
+    from .methods import PAPER_SIGMA, rlfd_shaping
 
     demo = record(CARTPOLE, train_cartpole_demonstrator(), length, 0.05, seed=1)
-    method = rlfd_shaping(PAPER.sigma)
+    method = rlfd_shaping(PAPER_SIGMA["cartpole"])
     run_trial(method, demo, PAPER, 2, 0, 0)
     start = time.perf_counter()
     curve = run_trial(method, demo, PAPER, n_episodes, 0, 0)["curve"]
@@ -109,11 +109,13 @@ def bench_fig1(n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2) -> 
 
 
 def run_suite(name: str, **options) -> dict:
+    """Run the benchmark suite ``name`` with ``options``; returns its measurements."""
     module, _, function = SUITES[name].partition(":")
     return getattr(importlib.import_module(module), function)(**options)
 
 
 def register(subparsers) -> None:
+    """Add the ``bench`` command to the ``rlfd-teach`` command line."""
     parser = subparsers.add_parser("bench", help="measure the speed of the kernels (numbers, not pass/fail)")
     parser.add_argument("--suite", action="append", choices=sorted(SUITES),
                         help="benchmark(s) to run (default: kernel); repeat for several")
@@ -126,6 +128,7 @@ def register(subparsers) -> None:
 
 
 def main(args) -> int:
+    """``rlfd-teach bench``: run the chosen suites and print their numbers (or JSON)."""
     measurements = {}
     options = {"kernel": {"reference_episodes": args.reference_episodes, "kernel_episodes": args.kernel_episodes}}
     for name in args.suite or ["kernel"]:

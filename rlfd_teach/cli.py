@@ -22,6 +22,7 @@ COMMAND_MODULES = (
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``rlfd-teach`` argument parser, with every command's sub-parser."""
     parser = argparse.ArgumentParser(
         prog="rlfd-teach",
         description="Course tools for 'Reinforcement Learning from Demonstration through Shaping'.",
@@ -33,6 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``rlfd-teach`` with ``argv`` (default: the process's arguments); returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):

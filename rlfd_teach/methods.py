@@ -24,10 +24,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from .validation import check_choice, check_flag
+from .validation import check_choice, check_flag, check_positive, check_real
 
 PRIOR_KINDS = (None, "demo_potential", "hat")
 NEXT_ACTION_RULES = ("taken", "greedy")
+
+#: σ of Φᴰ (Σ = σI, a variance on states normalised to [0, 1]) in the paper's experiments:
+#: "For the shaping component, σ = 0.2" (Cart Pole, section 5.1) and "σ = 0.5" (Mario, section 5.2).
+#: HAT's B = 1 and C = 0 of both are the defaults of :func:`rlfd_hat`.
+PAPER_SIGMA = {"cartpole": 0.2, "mario": 0.5}
 
 
 class PriorUse(NamedTuple):
@@ -133,7 +138,8 @@ class Method:
                 "give a prior ('demo_potential' or 'hat') or set initialise=shape=False"
             )
         if not self.learn and self.prior != "hat":
-            raise ValueError(f"method {self.name!r} has learn=False, which only makes sense for the LfD policy (prior='hat')")
+            raise ValueError(f"method {self.name!r} has learn=False, which only makes sense for the LfD policy "
+                             "(prior='hat')")
         object.__setattr__(self, "prior_params", tuple(sorted(dict(self.prior_params).items())))
 
     @property
@@ -149,6 +155,7 @@ class Method:
 
     @property
     def uses_demonstration(self) -> bool:
+        """Whether the method builds a prior from a demonstration."""
         return self.prior is not None
 
 
@@ -159,7 +166,27 @@ def rl() -> Method:
 
 def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next_action: str = "taken",
                  look_ahead: bool = False) -> Method:
-    """RLfD (shaping): Φᴰ with Σ = σI, used to initialise and/or shape."""
+    """RLfD (shaping): Φᴰ with Σ = σI, used to initialise and/or shape.
+
+    Parameters
+    ----------
+    sigma : float
+        σ > 0, the variance of Σ = σI in g(s, sᵈ) = exp(−‖s − sᵈ‖² / 2σ) (paper, section 3);
+        the paper's values are :data:`PAPER_SIGMA`.
+    initialise, shape, next_action, look_ahead
+        See :class:`Method`.
+
+    Returns
+    -------
+    Method
+
+    Examples
+    --------
+    >>> rlfd_shaping(PAPER_SIGMA["cartpole"]).params
+    {'sigma': 0.2}
+    """
+    sigma = check_positive("sigma", sigma, hint="sigma is the variance of Σ = σI; the paper uses "
+                                                "0.2 (Cart Pole) and 0.5 (Mario)")
     return Method(
         "RLfD (shaping)", prior="demo_potential", prior_params=(("sigma", sigma),),
         initialise=initialise, shape=shape, next_action=next_action, look_ahead=look_ahead,
@@ -167,7 +194,21 @@ def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next
 
 
 def rlfd_hat(bonus: float = 1.0, rest: float = 0.0) -> Method:
-    """RLfD (HAT): Q₀ = B for the action the C4.5 policy suggests, C for the others."""
+    """RLfD (HAT): Q₀ = B for the action the C4.5 policy suggests, C for the others.
+
+    Parameters
+    ----------
+    bonus : float
+        B, the initial value of the action the tree suggests (the paper: 1).
+    rest : float
+        C, the initial value of the other actions (the paper: 0).
+
+    Returns
+    -------
+    Method
+    """
+    bonus = check_real("bonus", bonus, hint="bonus is HAT's B, the paper uses 1")
+    rest = check_real("rest", rest, hint="rest is HAT's C, the paper uses 0")
     return Method("RLfD (HAT)", prior="hat", prior_params=(("B", bonus), ("C", rest)), initialise=True)
 
 

@@ -1,4 +1,6 @@
-"""Figures in the paper's style: learning curves with 95% confidence bands, and
+"""Figures in the paper's style.
+
+Learning curves with 95% confidence bands, and
 average/final performance against demonstration length (log x) with error bars.
 """
 
@@ -22,6 +24,7 @@ METHOD_COLOURS = {
 
 
 def colour(label: str) -> str | None:
+    """The fixed colour of a method's label in every figure (None: matplotlib's next colour)."""
     return METHOD_COLOURS.get(label)
 
 

@@ -40,6 +40,7 @@ class TileCoder(NamedTuple):
 
     @property
     def n_dims(self) -> int:
+        """The number of state variables the coder tiles."""
         return self.offsets.shape[1]
 
     @property

@@ -22,7 +22,8 @@ def _with_hint(message: str, hint: str | None) -> str:
 def check_real(name: str, value, hint: str | None = None) -> float:
     """Return ``value`` as a finite float, or raise ``TypeError``/``ValueError``."""
     if isinstance(value, bool) or not isinstance(value, (Real, np.floating, np.integer)):
-        raise TypeError(_with_hint(f"{name} must be a real number (got {value!r} of type {type(value).__name__})", hint))
+        raise TypeError(_with_hint(f"{name} must be a real number (got {value!r} of type {type(value).__name__})",
+                                   hint))
     value = float(value)
     if not math.isfinite(value):
         raise ValueError(_with_hint(f"{name} must be finite (got {value})", hint))
@@ -50,7 +51,9 @@ def check_interval(
     if too_low or too_high:
         left = "-inf" if low is None else f"{low:g}"
         right = "inf" if high is None else f"{high:g}"
-        interval = f"{'(' if low_open or low is None else '['}{left}, {right}{')' if high_open or high is None else ']'}"
+        opening = "(" if low_open or low is None else "["
+        closing = ")" if high_open or high is None else "]"
+        interval = f"{opening}{left}, {right}{closing}"
         raise ValueError(_with_hint(f"{name} must be in {interval} (got {value:g})", hint))
     return value
 
@@ -111,7 +114,8 @@ def check_array(
     try:
         array = np.asarray(value, dtype=dtype)
     except (TypeError, ValueError) as error:
-        raise TypeError(_with_hint(f"{name} must be convertible to a {np.dtype(dtype).name} array ({error})", hint)) from None
+        raise TypeError(_with_hint(f"{name} must be convertible to a {np.dtype(dtype).name} array ({error})",
+                                   hint)) from None
     if ndim is not None and array.ndim != ndim:
         raise ValueError(_with_hint(f"{name} must be {ndim}-dimensional (got shape {array.shape})", hint))
     if shape is not None:
@@ -121,3 +125,20 @@ def check_array(
     if finite and np.issubdtype(array.dtype, np.floating) and not np.all(np.isfinite(array)):
         raise ValueError(_with_hint(f"{name} contains NaN or infinite values", hint))
     return array
+
+
+def check_learning_parameters(alpha: float, gamma: float, epsilon: float, lam: float) -> None:
+    """α > 0, γ ∈ (0, 1], ε ∈ [0, 1], λ ∈ [0, 1], each a ``ValueError`` naming the argument otherwise."""
+    check_positive("alpha", alpha, hint="alpha is the step size of Q ← Q + αδ; the paper uses 0.25/16 (Cart Pole) "
+                                        "and 0.01 (Mario)")
+    check_interval("gamma", gamma, 0.0, 1.0, low_open=True, hint="gamma is the discount factor")
+    check_probability("epsilon", epsilon, hint="epsilon is the exploration probability of ε-greedy")
+    check_probability("lam", lam, hint="lam is λ, the trace-decay parameter of Q(λ)")
+
+
+def check_n_jobs(n_jobs) -> int:
+    """The number of parallel worker processes: a positive integer, or -1 for all cores."""
+    n_jobs = check_int("n_jobs", n_jobs, -1, hint="n_jobs is the number of parallel worker processes, -1 for all cores")
+    if n_jobs == 0:
+        raise ValueError("n_jobs must be a positive number of processes or -1 for all cores (got 0)")
+    return n_jobs

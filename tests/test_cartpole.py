@@ -6,7 +6,14 @@ import pytest
 
 from rlfd_teach.domains import get_domain
 from rlfd_teach.domains.cartpole import (
-    CARTPOLE, PAPER, STATE_HIGH, STATE_LOW, CartPoleParams, make_env, normalise, physics_step,
+    CARTPOLE,
+    PAPER,
+    STATE_HIGH,
+    STATE_LOW,
+    CartPoleParams,
+    make_env,
+    normalise,
+    physics_step,
 )
 
 
@@ -56,8 +63,7 @@ def test_normalise_clips_then_rescales_to_unit_cube():
 
 def test_paper_parameters():
     assert PAPER.alpha == 0.25 / 16 and PAPER.gamma == 1.0 and PAPER.epsilon == 0.05 and PAPER.lam == 0.25
-    assert (PAPER.n_tilings, PAPER.tiles_per_dim, PAPER.sigma) == (16, 10, 0.2)
-    assert (PAPER.hat_bonus, PAPER.hat_rest, PAPER.max_steps) == (1.0, 0.0, 500)
+    assert (PAPER.n_tilings, PAPER.tiles_per_dim, PAPER.max_steps) == (16, 10, 500)
     assert get_domain("cartpole") is CARTPOLE
 
 
@@ -71,7 +77,6 @@ def test_paper_parameters():
         ({"lam": 1.01}, r"lam must be in \[0, 1\] \(got 1.01\)"),
         ({"gamma": 0.0}, r"gamma must be in \(0, 1\] \(got 0\)"),
         ({"gamma": 1.2}, r"gamma must be in \(0, 1\]"),
-        ({"sigma": -0.2}, r"sigma must be in \(0, inf\) \(got -0.2\); sigma is the variance"),
     ],
 )
 def test_bad_parameters_name_the_argument(kwargs, pattern):

@@ -1,14 +1,16 @@
 """run_trials: results, confidence intervals, the on-disk cache, demonstrations per trial, bad input."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy import stats
 
 from rlfd_teach.demos import hand_coded_cartpole, record
 from rlfd_teach.domains.cartpole import CARTPOLE
-from rlfd_teach.experiments import run_trials, t_interval
-from rlfd_teach.experiments import runner
-from rlfd_teach.methods import Method, rl, rlfd_shaping
+from rlfd_teach.domains.mario.params import MARIO
+from rlfd_teach.experiments import run_trials, runner, t_interval
+from rlfd_teach.methods import PAPER_SIGMA, Method, rl, rlfd_hat, rlfd_shaping
 
 
 @pytest.fixture
@@ -83,6 +85,12 @@ def test_trial_i_uses_demonstration_i_mod_n(isolated_cache):
         ({"n_trials": 0}, ValueError, r"n_trials must be an integer in \[1, inf\] \(got 0\)"),
         ({"n_jobs": 0}, ValueError, "n_jobs must be a positive number"),
         ({"bogus": 1}, ValueError, "unknown parameter.*bogus.*allowed:.*alpha"),
+        ({"sigma": 0.5}, ValueError, r"sigma=0.5\) would be ignored: no cartpole trial reads it; .*"
+                                     r"rlfd_shaping\(sigma="),
+        ({"B": 2.0}, ValueError, r"rlfd_hat\(bonus="),
+        ({"random_move_prob": 0.1}, ValueError, r"no cartpole trial reads it; .*record\(\.\.\., random_move_prob="),
+        ({"n_jobs": -2}, ValueError, r"n_jobs must be an integer in \[-1, inf\] \(got -2\)"),
+        ({"n_jobs": 1.5}, TypeError, "n_jobs must be an integer"),
         ({"epsilon": 2.0}, ValueError, r"epsilon must be in \[0, 1\] \(got 2\)"),
         ({"domain": "mountaincar"}, ValueError, "domain must be one of"),
     ],
@@ -99,3 +107,24 @@ def test_method_validation():
         Method("broken", initialise=True)
     with pytest.raises(ValueError, match="next_action must be one of"):
         Method("x", prior="demo_potential", shape=True, next_action="random")
+
+
+def test_the_methods_own_the_priors_parameters():
+    """σ, B and C live in the method, checked where they are given; the domains' parameters have none of them."""
+    assert rlfd_shaping(PAPER_SIGMA["cartpole"]).params == {"sigma": 0.2} and PAPER_SIGMA["mario"] == 0.5
+    assert rlfd_hat().params == {"B": 1.0, "C": 0.0}
+    with pytest.raises(ValueError, match=r"sigma must be in \(0, inf\) \(got -0.2\); sigma is the variance"):
+        rlfd_shaping(-0.2)
+    with pytest.raises(TypeError, match="bonus must be a real number"):
+        rlfd_hat(bonus="1")
+    for params in (CARTPOLE.params, MARIO.params):
+        assert not {"sigma", "hat_bonus", "hat_rest", "B", "C"} & {f.name for f in dataclasses.fields(params)}
+    with pytest.raises(ValueError, match="look_ahead=True without shape=True"):
+        rlfd_shaping(0.2, shape=False, look_ahead=True)
+
+
+def test_reproduce_and_run_trials_share_one_n_jobs_rule(tmp_path):
+    from rlfd_teach.reproduce import reproduce
+
+    with pytest.raises(ValueError, match="n_jobs must be a positive number of processes or -1"):
+        reproduce("cartpole-fig1", tmp_path, n_jobs=0)

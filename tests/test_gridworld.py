@@ -11,8 +11,21 @@ import numpy as np
 import pytest
 
 from rlfd_teach.domains.gridworld import (
-    ACTIONS, LAYOUTS, Gridworld, build_gridworld, build_mdp, evaluate_policy, greedy_actions, greedy_path,
-    make_gridworld, render_layout, render_policy, render_values, sample_start, sample_step, value_iteration,
+    ACTIONS,
+    LAYOUTS,
+    Gridworld,
+    build_gridworld,
+    build_mdp,
+    evaluate_policy,
+    greedy_actions,
+    greedy_path,
+    make_gridworld,
+    render_layout,
+    render_policy,
+    render_values,
+    sample_start,
+    sample_step,
+    value_iteration,
 )
 
 # Gymnasium's action order: FrozenLake is (left, down, right, up); ours (and CliffWalking's) is (up, right, down, left).

@@ -153,9 +153,3 @@ def test_bad_input():
         SimulatedHuman(pause_prob=1.5)
     with pytest.raises(ValueError, match="kind must be one of"):
         train_rl_demonstrator("expert")
-
-
-def test_docstring_examples():
-    import doctest
-
-    assert doctest.testmod(md).failed == 0

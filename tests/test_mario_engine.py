@@ -18,7 +18,7 @@ FLAT = """
 
 
 def play(level, actions, state=None):
-    """Step through ``actions`` until the episode ends; returns the state and the (reward, terminated, truncated) list."""
+    """Step through ``actions`` until the episode ends; returns the state and a (reward, terminated, truncated) list."""
     state = e.new_game(level) if state is None else state
     steps = []
     for action in actions:

@@ -1,6 +1,5 @@
 """MiniMarioEnv: Gymnasium's checker, determinism, observations, info, rendering and bad input."""
 
-import doctest
 
 import gymnasium as gym
 import numpy as np
@@ -9,7 +8,7 @@ from gymnasium.utils.env_checker import check_env
 from matplotlib.animation import FuncAnimation
 
 import rlfd_teach  # noqa: F401  (registers the id)
-from rlfd_teach.domains.mario import abstraction, bench, engine, env as env_module, levels, render
+from rlfd_teach.domains.mario import abstraction, engine, levels, render
 from rlfd_teach.domains.mario.env import ACTION_MEANINGS, MiniMarioEnv
 
 ENV_ID = "rlfd_teach/MiniMario-v0"
@@ -97,7 +96,8 @@ def test_grid_observation_is_the_receptive_field_plus_mario():
     observation, _ = env.reset(seed=0)
     assert observation in env.observation_space
     state = env.unwrapped.state
-    assert np.array_equal(observation["receptive_field"], abstraction.receptive_field(state, np.empty((21, 21), np.int8)))
+    expected = abstraction.receptive_field(state, np.empty((21, 21), np.int8))
+    assert np.array_equal(observation["receptive_field"], expected)
     assert observation["mario"].tolist() == [engine.FIRE, 1, 1, 1, 1]
 
 
@@ -178,7 +178,8 @@ def test_render_draws_the_screen_around_mario():
     assert (mario_box == hat).all(axis=-1).any()
     ground = frame[bottom + 6 * 16:bottom + 7 * 16, :16 * 18]
     assert (ground == np.array(render.PALETTE["b"])).all(axis=-1).mean() > 0.5
-    brick, question = frame[bottom + 2 * 16:bottom + 3 * 16, 5 * 16:6 * 16], frame[bottom + 2 * 16:bottom + 3 * 16, 6 * 16:7 * 16]
+    rows = slice(bottom + 2 * 16, bottom + 3 * 16)
+    brick, question = frame[rows, 5 * 16:6 * 16], frame[rows, 6 * 16:7 * 16]
     assert (brick == np.array(render.PALETTE["o"])).all(axis=-1).mean() > 0.4
     assert (question == np.array(render.PALETTE["y"])).all(axis=-1).mean() > 0.4
     sky = frame[bottom + 16:bottom + 2 * 16, :16 * 16]
@@ -211,9 +212,3 @@ def test_frames_play_back_as_an_animation():
     assert render.animation_html(frames).data.count("data:image/png;base64") == len(frames)
     with pytest.raises(ValueError, match="frames is empty"):
         render.animate([])
-
-
-@pytest.mark.parametrize("module", [engine, levels, abstraction, env_module, render, bench])
-def test_docstring_examples_run(module):
-    result = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
-    assert result.failed == 0

@@ -17,7 +17,8 @@ N_STEPS = 3000
 SCRIPT = textwrap.dedent(f"""
     import json, sys
     import numpy as np
-    from rlfd_teach.domains.mario import bench, levels
+    from rlfd_teach import mario_bench as bench
+    from rlfd_teach.domains.mario import levels
     cramped = levels.level_from_text('''
     ........................
     ....B?!B....o.o.........

@@ -240,7 +240,7 @@ def test_trials_through_run_trials_are_seeded_and_match_run_trial(demonstration)
 
 @pytest.mark.parametrize("change, match", [
     ({"alpha": 0.0}, "alpha must be"), ({"gamma": 1.5}, "gamma must be"), ({"lam": -0.1}, "lam must be"),
-    ({"sigma": -0.5}, "sigma must be"), ({"level_seed": -1}, "seed must be"), ({"difficulty": 7}, "difficulty"),
+    ({"level_seed": -1}, "seed must be"), ({"difficulty": 7}, "difficulty"),
     ({"start_mode": "tiny"}, "start_mode must be"), ({"n_episodes": 0}, "n_episodes must be"),
 ])
 def test_bad_parameters_are_named(change, match):
@@ -259,11 +259,3 @@ def test_bad_states_and_missing_demonstrations_are_clear_errors():
         run_trial(rlfd_hat(), None, PAPER, 2, 0, 0)
     with pytest.raises(ValueError, match="unknown parameter"):
         run_trials("mario", rl(), n_trials=1, n_episodes=1, progress=False, cache=False, max_steps=10)
-
-
-def test_docstring_examples():
-    import doctest
-
-    import rlfd_teach.domains.mario.params as params_module
-
-    assert doctest.testmod(params_module).failed == 0

@@ -31,7 +31,8 @@ def test_levels_have_safe_ends_a_flag_and_the_default_time_limit():
         start, end = level.tiles[:, :lv.SAFE_START], level.tiles[:, -lv.SAFE_END:]
         assert (start[:lv.GROUND_ROW] == e.EMPTY).all() and (start[lv.GROUND_ROW:] == e.GROUND).all()
         assert set(np.unique(end[:lv.GROUND_ROW])) <= {e.EMPTY, e.FLAG} and (end[lv.GROUND_ROW:] == e.GROUND).all()
-        assert level.exit_column == 64 - lv.FLAG_FROM_END and (level.tiles[:lv.GROUND_ROW, level.exit_column] == e.FLAG).any()
+        assert level.exit_column == 64 - lv.FLAG_FROM_END
+        assert (level.tiles[:lv.GROUND_ROW, level.exit_column] == e.FLAG).any()
         enemy_columns = level.enemies[:, 1] // e.TILE
         assert (enemy_columns >= lv.SAFE_START).all() and (enemy_columns < 64 - lv.SAFE_END).all()
 

@@ -7,7 +7,11 @@ from rlfd_teach.domains.gridworld import make_gridworld
 from rlfd_teach.learners.tabular import run_q_lambda, run_q_learning
 from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 from rlfd_teach.priors.prior_step import (
-    acting_values_into, initial_q_table, shaped_target, shaping_reward, value_with_prior,
+    acting_values_into,
+    initial_q_table,
+    shaped_target,
+    shaping_reward,
+    value_with_prior,
 )
 
 TAKEN = prior_use(initialise=False, shape=True, next_action="taken")

@@ -22,11 +22,18 @@ import numpy as np
 import pytest
 
 from rlfd_teach.domains.gridworld import (
-    LAYOUTS, build_mdp, evaluate_policy, greedy_actions, greedy_path, make_gridworld, render_layout, value_iteration,
+    LAYOUTS,
+    build_mdp,
+    evaluate_policy,
+    greedy_actions,
+    greedy_path,
+    make_gridworld,
+    render_layout,
+    value_iteration,
 )
 from rlfd_teach.learners.tabular import TabularParams, q_lambda_update, q_learning_update, run_q_lambda, run_q_learning
-from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 from rlfd_teach.learners.traces import clear_traces, make_traces
+from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 
 TOL = 1e-10  # value iteration's ‖Q − Q*‖∞ bound
 TIES = 1e-8  # two values closer than this are ties (≫ 4·TOL, ≪ any real gap in these worlds)

@@ -17,10 +17,16 @@ from numba import njit
 from rlfd_teach.domains.gridworld import ACTIONS, make_gridworld, sample_start, sample_step, value_iteration
 from rlfd_teach.learners.policy import epsilon_greedy
 from rlfd_teach.learners.tabular import (
-    TabularParams, acting_values, bootstrap_action, q_lambda_update, run_q_lambda, run_q_learning, td_error,
+    TabularParams,
+    acting_values,
+    bootstrap_action,
+    q_lambda_update,
+    run_q_lambda,
+    run_q_learning,
+    td_error,
 )
-from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 from rlfd_teach.learners.traces import clear_traces, make_traces
+from rlfd_teach.methods import NO_PRIOR_USE, prior_use
 
 RIGHT = ACTIONS.index("right")
 

@@ -40,7 +40,8 @@ def test_exactly_one_active_tile_per_tiling_and_indices_dense():
 
 def test_inputs_are_clipped_to_the_bounds():
     coder = make_tile_coder(4)
-    np.testing.assert_array_equal(active_tiles(coder, [-3.0, -0.1, 0.0, 0.0]), active_tiles(coder, [0.0, 0.0, 0.0, 0.0]))
+    np.testing.assert_array_equal(active_tiles(coder, [-3.0, -0.1, 0.0, 0.0]),
+                                  active_tiles(coder, [0.0, 0.0, 0.0, 0.0]))
     np.testing.assert_array_equal(active_tiles(coder, [7.0, 1.2, 1.0, 1.0]), active_tiles(coder, [1.0, 1.0, 1.0, 1.0]))
 
 

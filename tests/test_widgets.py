@@ -11,7 +11,7 @@ import rlfd_teach.widgets as widgets
 from rlfd_teach.demos import Demonstration
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
 from rlfd_teach.experiments import run_trials
-from rlfd_teach.methods import lfd, rl, rlfd_hat, rlfd_shaping
+from rlfd_teach.methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
 from rlfd_teach.widgets import controls, curves, dashboard, demonstrations, explorer, landscape
 
 HAND_CODED = "hand-coded controller"
@@ -41,8 +41,8 @@ def brute_force_potential(demo, sigma, states, action):
 def test_the_sigma_slider_offers_exactly_the_papers_sigma_and_starts_there():
     slider = controls.sigma_slider()
     values = [value for _, value in slider.options]
-    assert 0.2 in values and PAPER.sigma in values
-    assert slider.value == PAPER.sigma == 0.2 and type(slider.value) is float
+    assert 0.2 in values and PAPER_SIGMA["cartpole"] in values
+    assert slider.value == PAPER_SIGMA["cartpole"] == 0.2 and type(slider.value) is float
     assert tuple(values) == controls.SIGMA_OPTIONS
     assert [label for label, _ in slider.options] == [repr(v) for v in values]  # the label is the exact float
     assert 0.5 in values  # Mario's σ

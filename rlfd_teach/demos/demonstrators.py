@@ -67,6 +67,7 @@ class RandomPolicy:
         self._rng = np.random.default_rng(self.seed)
 
     def __call__(self, observation) -> int:
+        """The action for ``observation``: uniformly random."""
         return int(self._rng.integers(self.n_actions))
 
     def __repr__(self) -> str:

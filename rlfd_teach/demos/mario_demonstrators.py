@@ -90,6 +90,7 @@ class HandCodedMario(MarioDemonstrator):
     ACTIONS = (RIGHT, RIGHT_JUMP, RIGHT_JUMP_RUN)
 
     def act(self, level, game) -> int:
+        """A uniformly random action among running right, jumping right and jumping right at speed."""
         return self.ACTIONS[int(self.rng.integers(len(self.ACTIONS)))]
 
 
@@ -112,6 +113,7 @@ class GreedyTabularMario(MarioDemonstrator):
     training: dict = dataclasses.field(default_factory=dict)
 
     def act(self, level, game) -> int:
+        """The greedy action of the Q-table in the current abstract state, ties broken at random."""
         values = self.q[abstraction.abstract_index(game)]
         best = np.flatnonzero(values == values.max())
         return int(best[self.rng.integers(len(best))]) if len(best) > 1 else int(best[0])
@@ -169,10 +171,12 @@ class SimulatedHuman(MarioDemonstrator):
         check_probability("run_prob", self.run_prob)
 
     def reset(self, rng) -> None:
+        """Forget the last reaction before a new run (and reseed the random moves)."""
         super().reset(rng)
         self.action, self.hold, self.seen = NONE, 0, set()
 
     def act(self, level, game) -> int:
+        """The simulated human's action: hold the last one while reacting, else react to what is ahead."""
         if self.hold > 0:  # still reacting: keep the last action
             self.hold -= 1
             return self.action
@@ -204,7 +208,7 @@ def enemies_on_screen(level: Level, game: engine.GameState) -> set:
 
 
 def hazard_ahead(level: Level, game: engine.GameState, ticks: int, margin: float) -> bool:
-    """Would Mario, for ``ticks`` ticks at the speeds of now, come within ``margin`` px of a hazard ahead?
+    """Tell whether Mario, for ``ticks`` ticks at today's speeds, comes within ``margin`` px of a hazard ahead.
 
     Hazards are a wall (a solid tile at the height of his body), a gap (no ground under a
     column) and a living enemy on his level, which walks on as it walks now.

@@ -31,6 +31,7 @@ class GreedyLinearPolicy:
     training: dict = dataclasses.field(default_factory=dict)
 
     def __call__(self, observation) -> int:
+        """The greedy action of the trained Q(λ) agent for ``observation``."""
         tiles = active_tiles(self.coder, normalise(observation))
         return int(np.argmax(self.weights[:, tiles].sum(axis=1)))
 

@@ -1,5 +1,7 @@
-"""Domains: each bundles its environment, its state bounds for normalising to [0, 1],
-its features and the paper's parameters.
+"""Domains: each bundles its environment, state bounds for normalising, features and parameters.
+
+Each domain holds its environment, its state bounds for normalising to [0, 1], its features and the
+paper's parameters of the domain (a prior's σ, B and C belong to the method: :mod:`rlfd_teach.methods`).
 
 - :mod:`rlfd_teach.domains.gridworld` -- small tabular MDPs with exact value iteration (ground truth).
 - :mod:`rlfd_teach.domains.cartpole` -- Gymnasium's CartPole-v1 with the sparse reward of section 5.1.

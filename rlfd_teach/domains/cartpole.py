@@ -23,8 +23,7 @@ import gymnasium
 import numpy as np
 from numba import njit
 
-from ..learners.parameters import check_learning_parameters
-from ..validation import check_array, check_int, check_positive, check_probability
+from ..validation import check_array, check_int, check_learning_parameters, check_probability
 
 NAME = "cartpole"
 N_ACTIONS = 2  # 0: push left, 1: push right
@@ -51,12 +50,14 @@ START_HALF_WIDTH = 0.05  # reset draws each state variable uniformly from [-0.05
 
 @dataclass(frozen=True)
 class CartPoleParams:
-    """The paper's Cart Pole parameters (section 5.1), in one place.
+    """The paper's Cart Pole parameters (section 5.1): the learner, the tiling, the episodes, the demonstrations.
 
     "Q(λ)-learning with tile-coding function approximation. Parameters are
-    α = 0.25/16, γ = 1, ε = 0.05, λ = 0.25, with 16 10×10×10×10 tilings. For the
-    shaping component, σ = 0.2, and we both initialize and shape with the potential
-    function. With HAT, parameters are B = 1 ... and C = 0."
+    α = 0.25/16, γ = 1, ε = 0.05, λ = 0.25, with 16 10×10×10×10 tilings."  The
+    prior's parameters (σ = 0.2 of Φᴰ, HAT's B = 1 and C = 0) belong to the methods:
+    :data:`rlfd_teach.methods.PAPER_SIGMA` and :func:`rlfd_teach.methods.rlfd_hat`.
+    ``random_move_prob`` is the 5% of random moves in the demonstrations (footnote 3),
+    read by :func:`rlfd_teach.demos.record`, not by a learning trial.
     """
 
     alpha: float = 0.25 / 16
@@ -65,16 +66,12 @@ class CartPoleParams:
     lam: float = 0.25
     n_tilings: int = 16
     tiles_per_dim: int = 10
-    sigma: float = 0.2
-    hat_bonus: float = 1.0
-    hat_rest: float = 0.0
     max_steps: int = 500
     n_episodes: int = 1000
     random_move_prob: float = 0.05
 
     def __post_init__(self):
         check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
-        check_positive("sigma", self.sigma, hint="sigma is the variance of Σ = σI")
         check_int("n_tilings", self.n_tilings, 1)
         check_int("tiles_per_dim", self.tiles_per_dim, 1)
         check_int("max_steps", self.max_steps, 1)
@@ -135,7 +132,8 @@ def normalise(states) -> np.ndarray:
     """Map raw states (one (4,) or a batch (n, 4)) to [0, 1] by clipping to the tiling bounds."""
     states = check_array("states", states, hint="pass Cart Pole observations (x, x_dot, theta, theta_dot)")
     if states.shape[-1:] != (STATE_DIM,) or states.ndim > 2:
-        raise ValueError(f"states must have shape (4,) or (n, 4) (got {states.shape}); a Cart Pole state is (x, x_dot, theta, theta_dot)")
+        raise ValueError(f"states must have shape (4,) or (n, 4) (got {states.shape}); a Cart Pole state is "
+                         "(x, x_dot, theta, theta_dot)")
     return (np.clip(states, STATE_LOW, STATE_HIGH) - STATE_LOW) / (STATE_HIGH - STATE_LOW)
 
 
@@ -158,10 +156,12 @@ class CartPoleDomain:
     params: CartPoleParams = PAPER
 
     def make_env(self, max_steps: int | None = None, render_mode: str | None = None) -> gymnasium.Env:
+        """Gymnasium's ``CartPole-v1`` with the sparse reward (see :func:`make_env`)."""
         return make_env(self.params.max_steps if max_steps is None else max_steps, render_mode)
 
     @staticmethod
     def normalise(states) -> np.ndarray:
+        """Raw states to [0, 1] (see :func:`normalise`)."""
         return normalise(states)
 
 

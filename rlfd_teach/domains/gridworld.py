@@ -428,10 +428,12 @@ class Gridworld:
 
     @property
     def n_states(self) -> int:
+        """The number of states (cells, the terminal ones included)."""
         return self.cells.shape[0]
 
     @property
     def n_actions(self) -> int:
+        """The number of actions (up, right, down, left)."""
         return len(ACTIONS)
 
     def state_at(self, row: int, col: int) -> int:

@@ -3,21 +3,20 @@
 A trial's key is the SHA-256 of its full configuration (domain, method,
 parameters, episodes, seed, the demonstration's content) and of the library's
 source, so a result is never reused after the code that produced it changed.
-Files are written to a temporary name and renamed, so an interrupted run never
-leaves half a file; a file that does not load is recomputed, not trusted.
+Files are written by the package's one atomic writer (:mod:`rlfd_teach.atomic`), so an
+interrupted run never leaves half a file; a file that does not load is recomputed, not trusted.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from .._numba_cache import cache_root, source_digest
+from ..atomic import writing
 
 
 def config_key(config: dict) -> str:
@@ -27,6 +26,7 @@ def config_key(config: dict) -> str:
 
 
 def results_dir() -> Path:
+    """Where trial results are kept: ``results/`` under the package's cache root (``$RLFD_TEACH_CACHE``)."""
     return cache_root() / "results"
 
 
@@ -43,19 +43,7 @@ def load(key: str, expected: dict[str, tuple]) -> dict[str, np.ndarray] | None:
     return arrays
 
 
-def atomic_save_npz(path: Path, **arrays: np.ndarray) -> None:
-    """``np.savez_compressed`` to a temporary file in the same folder, then rename over ``path``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "wb") as file:
-            np.savez_compressed(file, **arrays)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
 def store(key: str, arrays: dict[str, np.ndarray]) -> None:
-    atomic_save_npz(results_dir() / f"{key}.npz", **arrays)
+    """Keep ``arrays`` under ``key`` (a compressed ``.npz``, written atomically by :mod:`rlfd_teach.atomic`)."""
+    with writing(results_dir() / f"{key}.npz") as file:
+        np.savez_compressed(file, **arrays)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import numpy as np
 
 from ..domains.cartpole import N_ACTIONS, STATE_DIM, CartPoleParams, normalise
@@ -82,6 +83,8 @@ def run_trial(method: Method, demonstration, params: CartPoleParams, n_episodes:
     curve = agent.episodes(n_episodes, learn_seed, epsilon=None if method.learn else 0.0)
 
     def evaluate(epsilon, kernel_seed):
-        return float(agent.episodes(eval_episodes, kernel_seed, learn=False, epsilon=epsilon).mean()) if eval_episodes else np.nan
+        if not eval_episodes:
+            return np.nan
+        return float(agent.episodes(eval_episodes, kernel_seed, learn=False, epsilon=epsilon).mean())
 
     return {"curve": curve, "final": evaluate(0.0, eval_seed), "final_explore": evaluate(params.epsilon, explore_seed)}

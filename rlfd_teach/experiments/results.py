@@ -13,7 +13,8 @@ import numpy as np
 from scipy import stats
 
 
-def t_interval(samples: np.ndarray, confidence: float = 0.95, axis: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def t_interval(samples: np.ndarray, confidence: float = 0.95,
+               axis: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Mean and the (low, high) Student-t confidence interval along ``axis``.
 
     With a single sample the interval is undefined and returned as NaN.
@@ -59,10 +60,12 @@ class Results:
 
     @property
     def n_trials(self) -> int:
+        """The number of trials (rows of ``curves``)."""
         return self.curves.shape[0]
 
     @property
     def n_episodes(self) -> int:
+        """The number of learning episodes per trial (columns of ``curves``)."""
         return self.curves.shape[1]
 
     def mean_curve(self, confidence: float = 0.95):

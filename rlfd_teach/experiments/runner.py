@@ -20,7 +20,7 @@ from tqdm.auto import tqdm
 
 from ..domains import get_domain
 from ..methods import Method
-from ..validation import check_int
+from ..validation import check_int, check_n_jobs
 from . import cache as result_cache
 from .results import Results
 
@@ -32,6 +32,7 @@ TRIAL_RUNNERS = {
 
 
 def trial_runner(domain_name: str):
+    """The function that runs one trial of ``domain_name``, imported on first use."""
     module, _, function = TRIAL_RUNNERS[domain_name].partition(":")
     return getattr(importlib.import_module(module), function)
 
@@ -113,7 +114,10 @@ def run_trials(
         Show a tqdm progress bar; or pass an open bar (anything with ``update()``)
         to count these trials in a larger run.
     **params:
-        Overrides of the domain's parameters, e.g. ``alpha=0.1`` or ``max_steps=200``.
+        Overrides of the domain's learning parameters, e.g. ``alpha=0.1`` or ``max_steps=200``.
+        The prior's parameters belong to the method (``rlfd_shaping(sigma=0.5)``,
+        ``rlfd_hat(bonus=1.0, rest=0.0)``) and the demonstrations' random moves to
+        :func:`rlfd_teach.demos.record`: overriding them here is an error, since no trial reads them.
 
     Returns
     -------
@@ -133,15 +137,14 @@ def run_trials(
                         "use e.g. rlfd_teach.methods.rl() or rlfd_shaping(sigma=0.2)")
     n_trials = check_int("n_trials", n_trials, 1)
     eval_episodes = check_int("eval_episodes", eval_episodes, 0)
-    n_jobs = check_int("n_jobs", n_jobs, -1)
-    if n_jobs == 0:
-        raise ValueError("n_jobs must be a positive number of processes or -1 for all cores (got 0)")
-    params = _override(domain.params, params)
+    n_jobs = check_n_jobs(n_jobs)
+    params = _override(domain, params)
     n_episodes = check_int("n_episodes", params.n_episodes if n_episodes is None else n_episodes, 1)
     demos = _demonstration_list(method, demonstrations)
 
     jobs = [
-        delayed(_run_one)(domain.name, method, demos[i % len(demos)], params, n_episodes, eval_episodes, trial_seed, cache)
+        delayed(_run_one)(domain.name, method, demos[i % len(demos)], params, n_episodes, eval_episodes, trial_seed,
+                          cache)
         for i, trial_seed in enumerate(trial_seeds(seed, n_trials))
     ]
     bar = progress if hasattr(progress, "update") else tqdm(
@@ -169,12 +172,28 @@ def run_trials(
     )
 
 
-def _override(params, overrides: dict):
-    fields = {f.name for f in dataclasses.fields(params)}
+#: Names a trial does not read, and where each belongs instead.
+NOT_TRIAL_PARAMETERS = {
+    "sigma": "sigma is Σ = σI of the method's prior: pass the method rlfd_shaping(sigma=...)",
+    "B": "B is HAT's bonus, a parameter of the method: pass rlfd_hat(bonus=...)",
+    "C": "C is HAT's value of the other actions, a parameter of the method: pass rlfd_hat(rest=...)",
+    "random_move_prob": "random_move_prob is the demonstrations' share of random moves: pass it to "
+                        "rlfd_teach.demos.record(..., random_move_prob=...) when recording them",
+}
+
+
+def _override(domain, overrides: dict):
+    """The domain's parameters with ``overrides``; a name no trial reads is a ``ValueError`` saying where it belongs."""
+    for name in sorted(overrides):
+        if name in NOT_TRIAL_PARAMETERS:
+            raise ValueError(f"run_trials(..., {name}={overrides[name]!r}) would be ignored: no {domain.name} trial "
+                             f"reads it; {NOT_TRIAL_PARAMETERS[name]}")
+    fields = {f.name for f in dataclasses.fields(domain.params)} - set(NOT_TRIAL_PARAMETERS)
     unknown = sorted(set(overrides) - fields)
     if unknown:
-        raise ValueError(f"unknown parameter(s) {', '.join(unknown)}; allowed: {', '.join(sorted(fields))}")
-    return dataclasses.replace(params, **overrides) if overrides else params
+        raise ValueError(f"unknown parameter(s) {', '.join(unknown)} of the {domain.name} domain; "
+                         f"allowed: {', '.join(sorted(fields))}")
+    return dataclasses.replace(domain.params, **overrides) if overrides else domain.params
 
 
 def _demonstration_list(method: Method, demonstrations) -> list:

@@ -40,7 +40,7 @@ from .traces import Traces, apply_traces, clear_traces, visit
 
 @njit(cache=True)
 def linear_q(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: PriorUse, action: int) -> float:
-    """Q(s, a) = Σ_{i∈F(s)} θ[a, i] (+ b(s, a) when initialising, :func:`~rlfd_teach.priors.prior_step.value_with_prior`)."""
+    """Q(s, a) = Σ_{i∈F(s)} θ[a, i], + b(s, a) when initialising (:func:`.prior_step.value_with_prior`)."""
     total = 0.0
     for i in tiles:
         total += weights[action, i]

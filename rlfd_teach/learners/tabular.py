@@ -82,8 +82,7 @@ from numba import njit
 from ..domains.gridworld import TabularMDP, as_mdp, sample_start, sample_step
 from ..methods import PriorUse, prior_use
 from ..priors.prior_step import acting_values_into, initial_q_table, shaped_target
-from ..validation import check_array, check_int, check_interval
-from .parameters import check_learning_parameters
+from ..validation import check_array, check_int, check_interval, check_learning_parameters
 from .policy import epsilon_greedy, is_greedy, target_action
 from .traces import Traces, apply_traces, clear_traces, make_traces, visit
 

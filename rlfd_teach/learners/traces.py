@@ -60,7 +60,7 @@ def make_traces(n_actions: int, n_features: int, n_active: int, gamma_lambda: fl
 
 @njit(cache=True)
 def clear_traces(traces: Traces) -> None:
-    """e ← 0 (a cut after a non-greedy action, or a new episode)."""
+    """E ← 0 (a cut after a non-greedy action, or a new episode)."""
     traces.cursor[0] = 0
     traces.cursor[2] = traces.cursor[1]
 

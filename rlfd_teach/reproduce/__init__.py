@@ -24,17 +24,18 @@ REPRODUCTIONS = {
 def reproduce(name: str, out, *, n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2, seed: int = 2015,
               progress: bool = True) -> dict:
     """Run one reproduction and write its files into ``out``; returns its summary."""
-    from ..validation import check_choice, check_int
+    from ..validation import check_choice, check_int, check_n_jobs
     from .cartpole import Scale
 
     check_choice("name", name, REPRODUCTIONS, hint="see `rlfd-teach reproduce --help`")
     scale = Scale(n_trials=check_int("n_trials", n_trials, 1), n_episodes=check_int("n_episodes", n_episodes, 1),
-                  n_jobs=check_int("n_jobs", n_jobs, -1), seed=check_int("seed", seed, 0))
+                  n_jobs=check_n_jobs(n_jobs), seed=check_int("seed", seed, 0))
     module, _, function = REPRODUCTIONS[name].partition(":")
     return getattr(importlib.import_module(module), function)(Path(out), scale, progress=progress)
 
 
 def register(subparsers) -> None:
+    """Add the ``reproduce`` command to the ``rlfd-teach`` command line."""
     parser = subparsers.add_parser("reproduce", help="reproduce a figure of the paper and test its claims")
     parser.add_argument("name", choices=sorted(REPRODUCTIONS), help="which figure")
     parser.add_argument("--trials", type=int, default=100, help="trials per method and point (paper: 100)")
@@ -49,6 +50,7 @@ def register(subparsers) -> None:
 
 
 def main(args) -> int:
+    """``rlfd-teach reproduce NAME``: run it, print each claim's verdict, optionally ship the results."""
     import matplotlib
 
     matplotlib.use("Agg")  # the command line draws into files only; notebooks keep their inline backend

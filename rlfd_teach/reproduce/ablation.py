@@ -15,14 +15,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..domains.cartpole import PAPER
-from ..methods import rl, rlfd_shaping
+from ..methods import PAPER_SIGMA, rl, rlfd_shaping
 from ..plots import plot_learning_curves
-from .cartpole import (FIGURE1_LENGTH, TRIAL_HEADER, Scale, _ci, _scale_note, _trial_rows, look_ahead_method,
-                       run_with_figure1_demonstrations)
-from .report import write_reproduction
+from .cartpole import FIGURE1_LENGTH, TRIAL_HEADER, look_ahead_method, run_with_figure1_demonstrations
 from .claims import Claim, welch_greater
+from .report import write_reproduction
+from .summaries import Scale, ci_summary, scale_note, trial_rows
 
-SIGMA = PAPER.sigma
+SIGMA = PAPER_SIGMA["cartpole"]
 
 
 def variants() -> dict:
@@ -40,6 +40,7 @@ def variants() -> dict:
 
 
 def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
+    """The ablation of how Φᴰ is used: initialise, shape (a' taken or greedy), both, look-ahead advice."""
     results = run_with_figure1_demonstrations(variants(), scale, "cartpole-ablation", progress)
 
     figure, ax = plt.subplots(figsize=(7.5, 4.5))
@@ -60,7 +61,8 @@ def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
         Claim(2, "The paper's init + shape learns more slowly than plain RL (the 'plateau').",
               "mean performance over learning: RL > paper's init + shape, one-sided Welch t-test at α = 0.05",
               welch_greater(speed["RL"], speed["init + shape, a' taken (paper)"])["significant"],
-              {"RL vs paper (average steps per episode)": welch_greater(speed["RL"], speed["init + shape, a' taken (paper)"])}),
+              {"RL vs paper (average steps per episode)":
+               welch_greater(speed["RL"], speed["init + shape, a' taken (paper)"])}),
         Claim(3, "The plateau is fragility, not a bad greedy policy: the paper's final greedy policy balances, "
                  "but fails under the 5% exploratory moves it makes while learning.",
               "greedy final ≥ 95% of the step cap, and greedy final > final with ε = 0.05 (one-sided Welch, α = 0.05)",
@@ -69,7 +71,8 @@ def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
               {"paper greedy final vs final with ε": welch_greater(paper.final, paper.final_explore),
                "RL greedy final vs final with ε": welch_greater(rl_results.final, rl_results.final_explore)}),
         Claim(4, "Look-ahead advice removes the plateau.",
-              "mean performance over learning: init + shape + look-ahead > paper's init + shape (one-sided Welch, α = 0.05)",
+              "mean performance over learning: init + shape + look-ahead > paper's init + shape "
+              "(one-sided Welch, α = 0.05)",
               welch_greater(speed["init + shape + look-ahead"], speed["init + shape, a' taken (paper)"])["significant"],
               {"look-ahead vs paper": welch_greater(speed["init + shape + look-ahead"],
                                                      speed["init + shape, a' taken (paper)"]),
@@ -77,17 +80,17 @@ def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     ]
     table = ["| variant | average over learning | greedy final | final with ε = 0.05 |", "|---|---|---|---|"]
     for label, r in results.items():
-        cells = [_ci(speed[label]), _ci(r.final), _ci(r.final_explore)]
+        cells = [ci_summary(speed[label]), ci_summary(r.final), ci_summary(r.final_explore)]
         table.append(f"| {label} | " + " | ".join(f"{c['mean']:.1f} [{c['ci95'][0]:.1f}, {c['ci95'][1]:.1f}]"
                                                   for c in cells) + " |")
     summary = {"figure": "cartpole-ablation", "scale": scale.__dict__, "demonstration_length": FIGURE1_LENGTH,
-               "variants": {label: {"average": _ci(speed[label]), "final": _ci(r.final),
-                                    "final_explore": _ci(r.final_explore)} for label, r in results.items()}}
+               "variants": {label: {"average": ci_summary(speed[label]), "final": ci_summary(r.final),
+                                    "final_explore": ci_summary(r.final_explore)} for label, r in results.items()}}
     arrays = {f"{label}/{kind}": getattr(r, kind) for label, r in results.items()
               for kind in ("curves", "final", "final_explore")}
-    trial_rows = [row for label, r in results.items() for row in _trial_rows(label, FIGURE1_LENGTH, r)]
-    write_reproduction(out, "ablation", figure, arrays, TRIAL_HEADER, trial_rows, None, summary, claims,
+    rows = [row for label, r in results.items() for row in trial_rows(label, FIGURE1_LENGTH, r)]
+    write_reproduction(out, "ablation", figure, arrays, TRIAL_HEADER, rows, None, summary, claims,
                        "Cart Pole: how Φᴰ enters Q(λ) (ablation)",
-                       _scale_note(scale) + "\n\nMean and 95% CI over trials (steps balanced, cap 500).\n\n"
+                       scale_note(scale) + "\n\nMean and 95% CI over trials (steps balanced, cap 500).\n\n"
                        + "\n".join(table))
     return summary

@@ -29,6 +29,7 @@ class Claim:
     evidence: dict = field(default_factory=dict)
 
     def as_dict(self) -> dict:
+        """The claim as plain JSON-ready values."""
         return asdict(self)
 
 

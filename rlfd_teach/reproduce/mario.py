@@ -23,14 +23,19 @@ from tqdm.auto import tqdm
 
 from ..demos import Demonstration
 from ..demos.mario_demonstrators import (
-    demonstrations, mean_points, paper_demonstrators, replay_points, train_rl_demonstrator)
+    demonstrations,
+    mean_points,
+    paper_demonstrators,
+    replay_points,
+    train_rl_demonstrator,
+)
 from ..domains.mario.params import MARIO, PAPER
 from ..experiments import run_trials
-from ..methods import lfd, rl, rlfd_hat, rlfd_shaping
+from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
 from ..plots import colour, plot_learning_curves
-from .cartpole import Scale, _ci, _rl_band, _scale_note
 from .claims import Claim, welch_greater
 from .report import write_reproduction
+from .summaries import Scale, ci_summary, rl_band, scale_note, trial_rows
 
 #: Runs that measure each demonstrator's mean points (the numbers in brackets of section 5.2).
 DEMONSTRATOR_RUNS = 100
@@ -45,8 +50,8 @@ def paper_methods() -> dict:
     """The four methods with the paper's MiniMario parameters: shaping *initialises only* (section 5.2)."""
     return {
         "RL": rl(),
-        "RLfD (shaping)": rlfd_shaping(PAPER.sigma, initialise=True, shape=False),
-        "RLfD (HAT)": rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest),
+        "RLfD (shaping)": rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False),
+        "RLfD (HAT)": rlfd_hat(),
         "LfD": lfd(),
     }
 
@@ -78,14 +83,9 @@ def _human_row(human_demonstrations) -> dict:
 
 
 def _describe(row: dict) -> dict:
-    return {"points": _ci(row["points"]), "runs": len(row["points"]),
+    return {"points": ci_summary(row["points"]), "runs": len(row["points"]),
             "demonstration_points": row["demonstration_points"], "outcomes": row["outcomes"],
             "demonstration_steps": [len(d) for d in row["demonstrations"]]}
-
-
-def _trial_rows(method: str, demonstrator: str, results) -> list:
-    return [[method, demonstrator, i, float(results.curves[i].mean()), float(results.final[i]),
-             float(results.final_explore[i])] for i in range(results.n_trials)]
 
 
 TRIAL_HEADER = ["method", "demonstrator"]
@@ -97,11 +97,11 @@ def _arrays(results: dict) -> dict:
 
 
 def _preamble(scale: Scale, rows: list[dict]) -> str:
-    lines = [_scale_note(scale), "", f"Level: MiniMario level seed {PAPER.level_seed}, difficulty {PAPER.difficulty}. "
+    lines = [scale_note(scale), "", f"Level: MiniMario level seed {PAPER.level_seed}, difficulty {PAPER.difficulty}. "
              "Demonstrators' points, mean and 95% CI over their runs (the paper's numbers are for the Mario AI "
              "benchmark, a different game):", "", "| demonstrator | runs | points | paper |", "|---|---|---|---|"]
     for row in rows:
-        ci = _ci(row["points"])
+        ci = ci_summary(row["points"])
         paper = PAPER_POINTS.get(row["label"].replace("simulated ", ""), float("nan"))
         lines.append(f"| {row['label']} | {len(row['points'])} | {ci['mean']:.1f} "
                      f"[{ci['ci95'][0]:.1f}, {ci['ci95'][1]:.1f}] | {paper} |")
@@ -112,8 +112,10 @@ def _preamble(scale: Scale, rows: list[dict]) -> str:
 # Figure 3
 # ================================================================================
 def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
-    """Figure 3: learning curves of RL, RLfD (shaping), RLfD (HAT) and the LfD level, single-run demonstrations
-    of the suboptimal RL agent."""
+    """Figure 3: learning curves of RL, RLfD (shaping), RLfD (HAT) and the LfD level.
+
+    The demonstrations are single runs of the suboptimal RL agent.
+    """
     row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", PAPER, scale.seed), scale, 0)
     methods = paper_methods()
     with tqdm(total=len(methods) * scale.n_trials, desc="mario-fig3", unit="trial", disable=not progress) as bar:
@@ -155,18 +157,18 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
               f"LfD's mean points < RL's mean points over its last {EARLY_FRACTION:.0%} of learning episodes "
               "(one-sided Welch, α = 0.05)",
               lfd_poor["significant"],
-              {f"RL's last {early} episodes vs LfD": lfd_poor, "demonstrator's points": _ci(row["points"])}),
+              {f"RL's last {early} episodes vs LfD": lfd_poor, "demonstrator's points": ci_summary(row["points"])}),
     ]
     curve_rows = []
     for label, r in results.items():
         mean, low, high = r.mean_curve()
         curve_rows += [[label, e + 1, float(mean[e]), float(low[e]), float(high[e])] for e in range(r.n_episodes)]
-    trial_rows = [trial for label, r in results.items() for trial in _trial_rows(label, row["label"], r)]
+    trials = [trial for label, r in results.items() for trial in trial_rows(label, row["label"], r)]
     summary = {"figure": "mario-fig3", "scale": scale.__dict__, "level_seed": PAPER.level_seed,
                "difficulty": PAPER.difficulty, "demonstrator": _describe(row),
-               "methods": {label: {"average": _ci(speed[label]), "final": _ci(r.final),
-                                   "final_explore": _ci(r.final_explore)} for label, r in results.items()}}
-    write_reproduction(out, "figure3", figure, _arrays(results), TRIAL_HEADER, trial_rows, curve_rows, summary,
+               "methods": {label: {"average": ci_summary(speed[label]), "final": ci_summary(r.final),
+                                   "final_explore": ci_summary(r.final_explore)} for label, r in results.items()}}
+    write_reproduction(out, "figure3", figure, _arrays(results), TRIAL_HEADER, trials, curve_rows, summary,
                        claims, "MiniMario, Figure 3: the paper's claims tested", _preamble(scale, [row]))
     return summary
 
@@ -178,7 +180,7 @@ def _bars(ax, types: list[str], results: dict, learners, metric: str, rl_values,
     """Grouped bars (mean, 95% CI) per demonstrator type; RL as a band; demonstrators' points as diamonds."""
     width = 0.8 / len(learners)
     for k, label in enumerate(learners):
-        stats = [_ci(results[label][t].curves.mean(axis=1) if metric == "average" else results[label][t].final)
+        stats = [ci_summary(results[label][t].curves.mean(axis=1) if metric == "average" else results[label][t].final)
                  for t in types]
         mean = np.array([s["mean"] for s in stats])
         error = np.abs(np.array([s["ci95"] for s in stats]).T - mean)
@@ -186,7 +188,7 @@ def _bars(ax, types: list[str], results: dict, learners, metric: str, rl_values,
                capsize=3, label=label, color=colour(label), alpha=0.85)
     if points is not None:
         ax.plot(np.arange(len(types)), [p.mean() for p in points], "kD", ms=5, label="demonstrator")
-    _rl_band(ax, rl_values)
+    rl_band(ax, rl_values)
     ax.set_xticks(np.arange(len(types)), types, fontsize=8)
     ax.set_ylabel("points")
     ax.set_title(title)
@@ -268,17 +270,17 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
         arrays.update(_arrays({f"{label}/{t}": r for t, r in per_type.items()}))
     for row in rows:
         arrays[f"demonstrator/{row['label']}/points"] = row["points"]
-    trial_rows = _trial_rows("RL", "none", rl_results) + [
-        trial for label, per_type in results.items() for t, r in per_type.items() for trial in _trial_rows(label, t, r)]
+    trials = trial_rows("RL", "none", rl_results) + [
+        trial for label, per_type in results.items() for t, r in per_type.items() for trial in trial_rows(label, t, r)]
     summary = {"figure": "mario-fig4", "scale": scale.__dict__, "level_seed": PAPER.level_seed,
                "difficulty": PAPER.difficulty, "demonstrator_order": types,
                "demonstrators": {row["label"]: _describe(row) for row in rows},
-               "RL": {"average": _ci(rl_average), "final": _ci(rl_final),
-                      "final_explore": _ci(rl_results.final_explore)},
-               "methods": {label: {t: {"average": _ci(average[label][t]), "final": _ci(final[label][t]),
-                                       "final_explore": _ci(r.final_explore)} for t, r in per_type.items()}
+               "RL": {"average": ci_summary(rl_average), "final": ci_summary(rl_final),
+                      "final_explore": ci_summary(rl_results.final_explore)},
+               "methods": {label: {t: {"average": ci_summary(average[label][t]), "final": ci_summary(final[label][t]),
+                                       "final_explore": ci_summary(r.final_explore)} for t, r in per_type.items()}
                            for label, per_type in results.items()}}
-    write_reproduction(out, "figure4", figure, arrays, TRIAL_HEADER, trial_rows, None, summary, claims,
+    write_reproduction(out, "figure4", figure, arrays, TRIAL_HEADER, trials, None, summary, claims,
                        "MiniMario, Figure 4: the paper's claims tested", _preamble(scale, rows))
     return summary
 

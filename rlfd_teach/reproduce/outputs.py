@@ -1,6 +1,6 @@
 """Result files that are identical byte for byte when the numbers are: figures, arrays, tables, summaries.
 
-Every file is written to a temporary name in the output folder and renamed, so an
+Every file goes through the package's one atomic writer, :mod:`rlfd_teach.atomic`, so an
 interrupted run never leaves half a file.  NumPy's ``savez`` stamps the current
 time into its zip members and matplotlib stamps dates into SVG, so we write the
 zip ourselves with a fixed timestamp and strip the dates from the figures.
@@ -11,35 +11,15 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
-import tempfile
 import zipfile
 from pathlib import Path
 
 import matplotlib
 import numpy as np
 
+from ..atomic import write_bytes
+
 FIXED_ZIP_TIME = (1980, 1, 1, 0, 0, 0)
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "wb") as file:
-            file.write(data)
-        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp's 0600 would make result files private
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
@@ -52,7 +32,7 @@ def write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
             info = zipfile.ZipInfo(f"{name}.npy", date_time=FIXED_ZIP_TIME)
             info.compress_type = zipfile.ZIP_DEFLATED
             archive.writestr(info, member.getvalue())
-    atomic_write_bytes(path, buffer.getvalue())
+    write_bytes(path, buffer.getvalue())
 
 
 def write_csv(path: Path, header: list[str], rows: list[list]) -> None:
@@ -62,15 +42,17 @@ def write_csv(path: Path, header: list[str], rows: list[list]) -> None:
     writer.writerow(header)
     for row in rows:
         writer.writerow([f"{value:.6g}" if isinstance(value, float) else value for value in row])
-    atomic_write_bytes(path, text.getvalue().encode())
+    write_bytes(path, text.getvalue().encode())
 
 
 def write_json(path: Path, data) -> None:
-    atomic_write_bytes(path, (json.dumps(data, indent=2, sort_keys=True, default=_jsonable) + "\n").encode())
+    """``data`` as indented JSON with sorted keys (NumPy numbers and arrays as plain JSON)."""
+    write_bytes(path, (json.dumps(data, indent=2, sort_keys=True, default=_jsonable) + "\n").encode())
 
 
 def write_text(path: Path, text: str) -> None:
-    atomic_write_bytes(path, text.encode())
+    """``text`` as UTF-8."""
+    write_bytes(path, text.encode())
 
 
 def write_figure(figure, stem: Path) -> list[Path]:
@@ -81,7 +63,7 @@ def write_figure(figure, stem: Path) -> list[Path]:
             buffer = io.BytesIO()
             figure.savefig(buffer, format=suffix[1:], dpi=110, metadata=metadata, bbox_inches="tight")
             path = Path(f"{stem}{suffix}")
-            atomic_write_bytes(path, buffer.getvalue())
+            write_bytes(path, buffer.getvalue())
             paths.append(path)
     return paths
 

@@ -41,6 +41,7 @@ def compact(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, np.ndarra
 
 
 def shipped_path(name: str) -> Path:
+    """Where the package keeps the shipped results of reproduction ``name``."""
     return Path(str(resources.files(DATA_PACKAGE))) / f"{name}.npz"
 
 

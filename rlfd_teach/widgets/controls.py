@@ -23,7 +23,7 @@ import ipywidgets as widgets
 from IPython.display import display
 from matplotlib.figure import Figure
 
-from ..domains.cartpole import PAPER
+from ..methods import PAPER_SIGMA
 
 #: σ values offered by the σ sliders: a 1-2-5 sequence around the paper's σ = 0.2 (Cart Pole)
 #: and 0.5 (Mario).  Written out as literals so that 0.2 here *is* the float 0.2.
@@ -61,7 +61,7 @@ def selection_slider(description: str, options, value, css_class: str, **layout)
     return slider
 
 
-def sigma_slider(value: float = PAPER.sigma) -> widgets.SelectionSlider:
+def sigma_slider(value: float = PAPER_SIGMA["cartpole"]) -> widgets.SelectionSlider:
     """σ of Σ = σI, a variance (CSS class ``rlfd-sigma-slider``); default the paper's Cart Pole σ = 0.2."""
     return selection_slider("σ (variance of Σ = σI)", SIGMA_OPTIONS, value, "rlfd-sigma-slider")
 

@@ -19,9 +19,9 @@ from collections.abc import Callable, Mapping
 import ipywidgets as widgets
 
 from ..demos import Demonstration
-from ..domains.cartpole import CARTPOLE, PAPER
+from ..domains.cartpole import CARTPOLE
 from ..experiments import Results, run_trials
-from ..methods import lfd, rl, rlfd_hat, rlfd_shaping
+from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
 from ..validation import check_choice, check_int
 from . import controls
 from .curves import learning_curves_figure
@@ -31,7 +31,7 @@ from .demonstrations import DEFAULT_DEMONSTRATOR, DEMONSTRATORS, demonstration
 METHODS = {
     "RL": lambda sigma: rl(),
     "RLfD (shaping)": lambda sigma: rlfd_shaping(sigma),
-    "RLfD (HAT)": lambda sigma: rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest),
+    "RLfD (HAT)": lambda sigma: rlfd_hat(),
     "LfD": lambda sigma: lfd(),
 }
 MAX_DISTINCT_DEMONSTRATIONS = 10
@@ -77,7 +77,7 @@ def trial_demonstrations(demonstrator, length: int, n_trials: int, seed: int = 0
 
 
 def run_learning_curves(methods, demonstrator=DEFAULT_DEMONSTRATOR, length: int = controls.DEFAULT_LENGTH,
-                        sigma: float = PAPER.sigma, n_trials: int = DEFAULT_TRIALS, n_episodes: int = DEFAULT_EPISODES,
+                        sigma: float = PAPER_SIGMA["cartpole"], n_trials: int = DEFAULT_TRIALS, n_episodes: int = DEFAULT_EPISODES,
                         seed: int = 0, recorded: Mapping[str, Demonstration] | None = None,
                         on_progress: Callable[[str], None] | None = None) -> dict[str, Results]:
     """Run ``n_trials`` trials of each method of ``methods`` on Cart Pole.

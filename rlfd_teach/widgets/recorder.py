@@ -27,6 +27,7 @@ import numpy as np
 
 from ..demos import Demonstration
 from ..domains.cartpole import CARTPOLE, N_ACTIONS, PAPER, START_HALF_WIDTH, STATE_DIM, X_THRESHOLD, physics_step
+from ..methods import PAPER_SIGMA
 from ..priors import DemoPotential
 from ..validation import check_int
 from . import controls
@@ -328,7 +329,7 @@ class DemonstrationRecorder(controls.Dashboard):
         """The recording so far as a Demonstration (see :func:`recorder_demonstration`)."""
         return recorder_demonstration(self.state)
 
-    def potential_function(self, sigma: float = PAPER.sigma) -> DemoPotential:
+    def potential_function(self, sigma: float = PAPER_SIGMA["cartpole"]) -> DemoPotential:
         """Φᴰ built from the recording, Σ = σI (states normalised with ``CARTPOLE.normalise``)."""
         return demo_potential(self.demonstration(), sigma)
 
@@ -342,7 +343,7 @@ class DemonstrationRecorder(controls.Dashboard):
         self.save_status.value = f"saved {self.state.n_steps} steps to {saved}"
         return saved
 
-    def show_potential(self, sigma: float = PAPER.sigma) -> None:
+    def show_potential(self, sigma: float = PAPER_SIGMA["cartpole"]) -> None:
         """Draw Φᴰ of the recording on the (θ, θ̇) slice (or say why not)."""
         if self.state.n_steps == 0:
             self.save_status.value = "make some moves first: Φᴰ needs at least one demonstrated pair"

@@ -78,6 +78,7 @@ def sprite_cell(x, y, width, height):
 
 @e.inlined
 def mario_cell(state):
+    """The tile (column, row) Mario's sprite occupies."""
     mario = state.mario
     return sprite_cell(mario[e.X], mario[e.Y], e.MARIO_WIDTH, e.mario_height(mario[e.MODE]))
 

@@ -442,6 +442,7 @@ def collect_items(state):
 # ================================================================================
 @inlined
 def fireballs_on_screen(fireballs):
+    """The number of Mario's fireballs in flight."""
     count = 0
     for i in range(fireballs.shape[0]):
         count += fireballs[i, F_ACTIVE]
@@ -570,6 +571,7 @@ def touch_enemies(state):
 # ================================================================================
 @inlined
 def die(game):
+    """End the game by death; returns the points it costs."""
     game[OUTCOME] = DEATH
     return DEATH_POINTS
 

@@ -128,6 +128,7 @@ class MiniMarioEnv(gym.Env):
             })
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """Start a new game (a new level when the env draws levels); returns the observation and info."""
         super().reset(seed=seed)
         if self.level_seed is None and not self._fixed_level:
             self.level = levels.make_level(int(self.np_random.integers(2**31 - 1)), **self._settings)
@@ -135,6 +136,7 @@ class MiniMarioEnv(gym.Env):
         return self._observe(), self._info()
 
     def step(self, action):
+        """Play ``action`` for one tick; returns observation, reward, terminated, truncated and info."""
         if self.state is None:
             raise RuntimeError("call reset() before step()")
         if self.state.game[engine.OUTCOME] != engine.RUNNING:
@@ -147,6 +149,7 @@ class MiniMarioEnv(gym.Env):
         return self._observe(), reward, bool(terminated), bool(truncated), self._info()
 
     def render(self):
+        """The current frame as an RGB array (``render_mode='rgb_array'``), else None with a warning."""
         if self.render_mode is None:
             gym.logger.warn("render() needs render_mode='rgb_array', e.g. gym.make(..., render_mode='rgb_array')")
             return None

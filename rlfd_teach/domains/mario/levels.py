@@ -49,6 +49,8 @@ DIFFICULTIES = (0, 1, 2, 3)
 
 
 class Difficulty(NamedTuple):
+    """How hard a generated level is: the weights and sizes of its gaps, pipes and enemies."""
+
     gap_weight: float
     max_gap: int
     max_pipe: int

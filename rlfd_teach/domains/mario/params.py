@@ -16,8 +16,8 @@ becomes a Q-table with ``prior.table(MARIO.state_vectors())``.
 Examples
 --------
 >>> from rlfd_teach.domains.mario.params import MARIO
->>> MARIO.params.alpha, MARIO.params.lam, MARIO.params.sigma
-(0.01, 0.5, 0.5)
+>>> MARIO.params.alpha, MARIO.params.lam
+(0.01, 0.5)
 >>> MARIO.state_vectors().shape
 (7072, 6)
 """
@@ -30,8 +30,7 @@ from dataclasses import dataclass
 import gymnasium
 import numpy as np
 
-from ...learners.parameters import check_learning_parameters
-from ...validation import check_array, check_choice, check_int, check_positive, check_probability, check_real
+from ...validation import check_array, check_choice, check_int, check_learning_parameters, check_probability
 from . import abstraction, engine, levels
 
 NAME = "mario"
@@ -41,14 +40,13 @@ NAME = "mario"
 class MarioParams:
     """The paper's MiniMario parameters (section 5.2) and the level the agent learns.
 
+    The prior's parameters (σ = 0.5 of Φᴰ, HAT's B = 1 and C = 0) belong to the
+    methods: :data:`rlfd_teach.methods.PAPER_SIGMA` and :func:`rlfd_teach.methods.rlfd_hat`.
+
     Parameters
     ----------
     alpha, gamma, epsilon, lam : float
         Tabular Q(λ): α = 0.01, γ = 0.9, ε = 0.05, λ = 0.5.
-    sigma : float
-        Σ = σI of Φᴰ (a variance, on the [0, 1]⁶ state vectors): 0.5.
-    hat_bonus, hat_rest : float
-        HAT's B = 1 (value of the action the tree suggests) and C = 0 (the others).
     n_episodes : int
         Learning episodes per trial: 1000.
     level_seed, difficulty, length : int
@@ -66,9 +64,6 @@ class MarioParams:
     gamma: float = 0.9
     epsilon: float = 0.05
     lam: float = 0.5
-    sigma: float = 0.5
-    hat_bonus: float = 1.0
-    hat_rest: float = 0.0
     n_episodes: int = 1000
     level_seed: int = 0
     difficulty: int = 1
@@ -79,9 +74,6 @@ class MarioParams:
 
     def __post_init__(self):
         check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
-        check_positive("sigma", self.sigma, hint="sigma is the variance of Σ = σI; the paper uses 0.5 in Mario")
-        check_real("hat_bonus", self.hat_bonus, hint="hat_bonus is HAT's B, the paper uses 1")
-        check_real("hat_rest", self.hat_rest, hint="hat_rest is HAT's C, the paper uses 0")
         check_int("n_episodes", self.n_episodes, 1)
         check_probability("random_move_prob", self.random_move_prob)
         check_choice("start_mode", self.start_mode, engine.MODE_NAMES)
@@ -174,10 +166,12 @@ class MarioDomain:
     params: MarioParams = PAPER
 
     def make_env(self, render_mode: str | None = None, observation: str = "abstract") -> gymnasium.Env:
+        """The Gymnasium MiniMario env on the paper's level (``observation``: ``abstract`` or ``game``)."""
         return make_env(self.params, render_mode, observation)
 
     @staticmethod
     def normalise(states) -> np.ndarray:
+        """Abstract states to the [0, 1]⁶ vectors Φᴰ and C4.5 work on (see :func:`normalise`)."""
         return normalise(states)
 
     @staticmethod

@@ -20,9 +20,9 @@ import gymnasium as gym
 import numpy as np
 from numba import njit
 
-from ...learners.policy import random_action
-from ...validation import check_int
-from . import abstraction, engine, levels
+from .domains.mario import abstraction, engine, levels
+from .learners.policy import random_action
+from .validation import check_int
 
 TRACE_FIELDS = ("reward", "terminated", "truncated", "abstract_index", "x", "y")
 

@@ -1,0 +1,56 @@
+"""What every reproduction reports besides its claims: its scale, mean ± 95% CI, one row per trial, RL's band."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..experiments.results import t_interval
+
+
+@dataclass(frozen=True)
+class Scale:
+    """How big a reproduction is: the paper's scale by default."""
+
+    n_trials: int = 100
+    n_demos: int = 10
+    n_episodes: int = 1000
+    n_jobs: int = 2
+    seed: int = 2015
+
+    @property
+    def demos_used(self) -> int:
+        """Distinct demonstrations: ``n_demos``, or fewer when there are fewer trials."""
+        return min(self.n_demos, self.n_trials)
+
+
+def ci_summary(values) -> dict:
+    """The mean of ``values`` and its 95% confidence interval (Student's t), as plain floats for JSON."""
+    mean, low, high = t_interval(np.asarray(values, dtype=float))
+    return {"mean": float(mean), "ci95": [float(low), float(high)]}
+
+
+def trial_rows(label: str, group, results) -> list:
+    """One CSV row per trial: label, group (length or demonstrator), trial, average, final, final_explore."""
+    return [[label, group, i, float(results.curves[i].mean()), float(results.final[i]),
+             float(results.final_explore[i])] for i in range(results.n_trials)]
+
+
+def rl_band(ax, values) -> None:
+    """RL's mean (dotted line) and 95% CI (band) across ``ax``: the level a method must beat."""
+    mean, low, high = t_interval(np.asarray(values, dtype=float))
+    ax.axhline(mean, color="#4c4c4c", ls=":", lw=1.4, label="RL")
+    if not np.isnan(low):
+        ax.axhspan(low, high, color="#4c4c4c", alpha=0.1, lw=0)
+    ax.legend(frameon=False)
+
+
+def scale_note(scale: Scale) -> str:
+    """The sentence that opens summary.md: the scale, and a warning when it is not the paper's."""
+    paper = scale == Scale(n_jobs=scale.n_jobs)
+    return (f"Scale: {scale.n_trials} trials ({scale.demos_used} demonstrations), {scale.n_episodes} episodes, "
+            f"seed {scale.seed}" + (" — the paper's scale." if paper else " — REDUCED scale: treat verdicts as "
+                                    "indicative only.")
+            + " Criteria are fixed in advance and identical at every scale (see rlfd_teach/reproduce/claims.py); "
+              "see docs/reproduction.md for what reproduces and why.")
