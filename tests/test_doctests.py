@@ -24,7 +24,7 @@ def modules_with_examples() -> list[str]:
 
 
 def test_examples_are_found():
-    expected = {"rlfd_teach.priors.prior_step", "rlfd_teach.methods", "rlfd_teach.learners.tabular"}
+    expected = {"rlfd_teach", "rlfd_teach.priors.prior_step", "rlfd_teach.methods", "rlfd_teach.learners.tabular"}
     assert expected <= set(modules_with_examples())
 
 
