@@ -19,6 +19,9 @@ from ...methods import prior_use
 from ...priors.prior_step import acting_values_into, shaped_target
 from ..task import Check, Mistake, Task
 
+#: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
+EXERCISE = "05_rlfd_shaping"
+
 # -- q_value_reuse ------------------------------------------------------------------------------------
 
 
