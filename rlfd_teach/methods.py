@@ -24,19 +24,65 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from .validation import check_choice
+from .validation import check_choice, check_flag, check_positive, check_real
 
 PRIOR_KINDS = (None, "demo_potential", "hat")
 NEXT_ACTION_RULES = ("taken", "greedy")
 
+#: σ of Φᴰ (Σ = σI, a variance on states normalised to [0, 1]) in the paper's experiments:
+#: "For the shaping component, σ = 0.2" (Cart Pole, section 5.1) and "σ = 0.5" (Mario, section 5.2).
+#: HAT's B = 1 and C = 0 of both are the defaults of :func:`rlfd_hat`.
+PAPER_SIGMA = {"cartpole": 0.2, "mario": 0.5}
+
 
 class PriorUse(NamedTuple):
-    """How a learner's kernel uses the prior b(s, a) (the flags of a :class:`Method`)."""
+    """How a learner's kernel uses the prior b(s, a) (the flags of a :class:`Method`).
 
-    initialise: bool  # Q(s, a) = θᵀφ(s, a) + b(s, a)
+    :mod:`rlfd_teach.priors.prior_step` reads it; build one with :func:`prior_use`, which
+    checks the flags.
+    """
+
+    initialise: bool  # Q₀(s, a) = b(s, a): a table starts at b, a linear Q is θᵀφ(s, a) + b(s, a)
     shape: bool  # add F = γ b(s', a') − b(s, a) to the reward
     greedy_next: bool  # a' in F is the greedy action (else the action taken next)
     look_ahead: bool  # act (and pick the target's greedy action) on Q + b: Wiewiora's look-ahead advice
+
+
+def prior_use(*, initialise: bool, shape: bool, next_action: str = "taken", look_ahead: bool = False) -> PriorUse:
+    """Check the ways a prior enters learning and bundle them as a :class:`PriorUse`.
+
+    Parameters
+    ----------
+    initialise : bool
+        Q₀(s, a) = b(s, a) (paper, section 3).
+    shape : bool
+        Add F(s, a, s', a') = γ b(s', a') − b(s, a) to the reward (paper, section 3).
+    next_action : {"taken", "greedy"}
+        Which a' enters F: the action taken next, or the greedy a*.
+    look_ahead : bool
+        Act on Q + b (Wiewiora et al. 2003); only meaningful when shaping.
+
+    Returns
+    -------
+    PriorUse
+
+    Examples
+    --------
+    >>> prior_use(initialise=True, shape=True)
+    PriorUse(initialise=True, shape=True, greedy_next=False, look_ahead=False)
+    """
+    for name, value in (("initialise", initialise), ("shape", shape), ("look_ahead", look_ahead)):
+        check_flag(name, value)
+    check_choice("next_action", next_action, NEXT_ACTION_RULES, hint="which a' enters F = γ b(s', a') − b(s, a)")
+    if look_ahead and not shape:
+        raise ValueError("look_ahead=True without shape=True; look-ahead advice corrects the action choice of a "
+                         "shaped learner (set shape=True or look_ahead=False)")
+    return PriorUse(initialise=bool(initialise), shape=bool(shape), greedy_next=next_action == "greedy",
+                    look_ahead=bool(look_ahead))
+
+
+#: The prior does not enter learning (plain RL).
+NO_PRIOR_USE = PriorUse(initialise=False, shape=False, greedy_next=False, look_ahead=False)
 
 
 @dataclass(frozen=True)
@@ -80,24 +126,27 @@ class Method:
 
     def __post_init__(self):
         check_choice("prior", self.prior, PRIOR_KINDS)
-        check_choice("next_action", self.next_action, NEXT_ACTION_RULES)
+        try:
+            prior_use(initialise=self.initialise, shape=self.shape, next_action=self.next_action,
+                      look_ahead=self.look_ahead)
+        except ValueError as error:
+            raise ValueError(f"method {self.name!r}: {error}") from None
+        check_flag("learn", self.learn)
         if (self.initialise or self.shape) and self.prior is None:
             raise ValueError(
                 f"method {self.name!r} initialises or shapes but has prior=None; "
                 "give a prior ('demo_potential' or 'hat') or set initialise=shape=False"
             )
-        if self.look_ahead and not self.shape:
-            raise ValueError(f"method {self.name!r} has look_ahead=True without shape=True; look-ahead advice "
-                             "corrects the action choice of a shaped learner (set shape=True or look_ahead=False)")
         if not self.learn and self.prior != "hat":
-            raise ValueError(f"method {self.name!r} has learn=False, which only makes sense for the LfD policy (prior='hat')")
+            raise ValueError(f"method {self.name!r} has learn=False, which only makes sense for the LfD policy "
+                             "(prior='hat')")
         object.__setattr__(self, "prior_params", tuple(sorted(dict(self.prior_params).items())))
 
     @property
     def prior_use(self) -> PriorUse:
         """The flags a kernel needs; LfD acts on the prior alone (argmax_a b(s, a) = π_tree(s))."""
-        return PriorUse(initialise=self.initialise or not self.learn, shape=self.shape,
-                        greedy_next=self.next_action == "greedy", look_ahead=self.look_ahead)
+        return prior_use(initialise=self.initialise or not self.learn, shape=self.shape,
+                         next_action=self.next_action, look_ahead=self.look_ahead)
 
     @property
     def params(self) -> dict:
@@ -106,6 +155,7 @@ class Method:
 
     @property
     def uses_demonstration(self) -> bool:
+        """Whether the method builds a prior from a demonstration."""
         return self.prior is not None
 
 
@@ -116,7 +166,27 @@ def rl() -> Method:
 
 def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next_action: str = "taken",
                  look_ahead: bool = False) -> Method:
-    """RLfD (shaping): Φᴰ with Σ = σI, used to initialise and/or shape."""
+    """RLfD (shaping): Φᴰ with Σ = σI, used to initialise and/or shape.
+
+    Parameters
+    ----------
+    sigma : float
+        σ > 0, the variance of Σ = σI in g(s, sᵈ) = exp(−‖s − sᵈ‖² / 2σ) (paper, section 3);
+        the paper's values are :data:`PAPER_SIGMA`.
+    initialise, shape, next_action, look_ahead
+        See :class:`Method`.
+
+    Returns
+    -------
+    Method
+
+    Examples
+    --------
+    >>> rlfd_shaping(PAPER_SIGMA["cartpole"]).params
+    {'sigma': 0.2}
+    """
+    sigma = check_positive("sigma", sigma, hint="sigma is the variance of Σ = σI; the paper uses "
+                                                "0.2 (Cart Pole) and 0.5 (Mario)")
     return Method(
         "RLfD (shaping)", prior="demo_potential", prior_params=(("sigma", sigma),),
         initialise=initialise, shape=shape, next_action=next_action, look_ahead=look_ahead,
@@ -124,7 +194,21 @@ def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next
 
 
 def rlfd_hat(bonus: float = 1.0, rest: float = 0.0) -> Method:
-    """RLfD (HAT): Q₀ = B for the action the C4.5 policy suggests, C for the others."""
+    """RLfD (HAT): Q₀ = B for the action the C4.5 policy suggests, C for the others.
+
+    Parameters
+    ----------
+    bonus : float
+        B, the initial value of the action the tree suggests (the paper: 1).
+    rest : float
+        C, the initial value of the other actions (the paper: 0).
+
+    Returns
+    -------
+    Method
+    """
+    bonus = check_real("bonus", bonus, hint="bonus is HAT's B, the paper uses 1")
+    rest = check_real("rest", rest, hint="rest is HAT's C, the paper uses 0")
     return Method("RLfD (HAT)", prior="hat", prior_params=(("B", bonus), ("C", rest)), initialise=True)
 
 
