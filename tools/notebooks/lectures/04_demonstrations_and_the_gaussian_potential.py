@@ -43,6 +43,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from sklearn.neighbors import KDTree
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach.demos import Demonstration, RandomPolicy, episode_lengths, hand_coded_cartpole, record
 from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER, STATE_NAMES
@@ -168,7 +169,7 @@ plt.show()
 # n_actions)`, on normalised states:
 
 # %%
-phi_d = DemoPotential(normalised, demo.actions, sigma=PAPER.sigma, n_actions=2)
+phi_d = DemoPotential(normalised, demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
 print(phi_d)
 first = normalised[0]
 print(f"Φᴰ(s₀, a₀ = {demo.actions[0]}) = {phi_d(first, demo.actions[0]):.4f}   (a demonstrated pair)")
@@ -277,7 +278,7 @@ print(f"\nthe action Φᴰ prefers is the same for σ = 0.2, 0.04 and 0.0005: {s
 # of initial bias (notebook 03, section 6). The methods, as data:
 
 # %%
-for method in (rl(), rlfd_shaping(sigma=PAPER.sigma)):
+for method in (rl(), rlfd_shaping(sigma=PAPER_SIGMA["cartpole"])):
     print(method)
 
 # %% [markdown]
@@ -298,13 +299,13 @@ for method in (rl(), rlfd_shaping(sigma=PAPER.sigma)):
 # %%
 long_demo = record(CARTPOLE, teacher, n_steps=4096, random_move_prob=PAPER.random_move_prob, seed=1)
 long_states = CARTPOLE.normalise(long_demo.states)
-potential = DemoPotential(long_states, long_demo.actions, sigma=PAPER.sigma, n_actions=2)
+potential = DemoPotential(long_states, long_demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
 queries = np.random.default_rng(0).random((10_000, 4))
 
 by_formula = potential.values(queries)  # every sample, as in section 3
 by_tree = potential.table(queries)  # one k-d tree search per action, as in section 6
 by_sklearn = np.column_stack([
-    np.exp(-KDTree(long_states[long_demo.actions == a]).query(queries)[0][:, 0] ** 2 / (2 * PAPER.sigma))
+    np.exp(-KDTree(long_states[long_demo.actions == a]).query(queries)[0][:, 0] ** 2 / (2 * PAPER_SIGMA["cartpole"]))
     for a in (0, 1)])
 print(f"max |formula − k-d tree| = {np.abs(by_formula - by_tree).max():.1e}")
 print(f"max |k-d tree − scikit-learn KDTree| = {np.abs(by_tree - by_sklearn).max():.1e}")

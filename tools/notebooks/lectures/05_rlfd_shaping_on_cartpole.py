@@ -45,6 +45,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach.demos import record
 from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
@@ -135,7 +136,7 @@ print("...")
 # %%
 demo = demonstrations[0]
 demo_states = CARTPOLE.normalise(demo.states)
-potential = DemoPotential(demo_states, demo.actions, sigma=PAPER.sigma, n_actions=2)
+potential = DemoPotential(demo_states, demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
 phi_d = potential.values(demo_states)
 teacher_q = np.array([teacher.weights[:, active_tiles(teacher.coder, s)].sum(axis=1) for s in demo_states])
 
@@ -169,7 +170,7 @@ def live(method):
                       demonstrations=demonstrations, progress=False)
 
 
-live_results = {"RL": live(rl()), "RLfD (shaping)": live(rlfd_shaping(PAPER.sigma))}
+live_results = {"RL": live(rl()), "RLfD (shaping)": live(rlfd_shaping(PAPER_SIGMA["cartpole"]))}
 fig, ax = plt.subplots(figsize=(7, 3.8))
 plot_learning_curves(live_results, ax,
                      title=f"live: {LIVE.n_trials} trials, 95% CI (curves smoothed over 10 episodes)")
@@ -406,7 +407,7 @@ else:
     print(f"learning from your {len(mine)}-step demonstration ({mine.n_episodes} episode(s))")
 
 yours = {"RL": live_results["RL"]}
-for label, method in (("RLfD (shaping)", rlfd_shaping(PAPER.sigma)),
+for label, method in (("RLfD (shaping)", rlfd_shaping(PAPER_SIGMA["cartpole"])),
                       ("RLfD (shaping, look-ahead)", ablation["init + shape + look-ahead"])):
     yours[label] = run_trials(CARTPOLE, method, n_trials=LIVE.n_trials, n_episodes=LIVE.n_episodes,
                               seed=LIVE.seed, demonstrations=mine, progress=False)

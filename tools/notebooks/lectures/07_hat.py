@@ -44,6 +44,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.demos import episode_lengths, record
 from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
@@ -109,7 +110,7 @@ print(f"it reproduces {np.mean(tree.predict(demo_states) == demo.actions):.0%} o
 teacher = train_cartpole_demonstrator(seed=LIVE.seed)
 fresh = record(CARTPOLE, teacher, n_steps=2000, random_move_prob=0.0, seed=99)  # the teacher's own choices
 fresh_states = CARTPOLE.normalise(fresh.states)
-nearest = DemoPotential(demo_states, demo.actions, sigma=PAPER.sigma, n_actions=2)
+nearest = DemoPotential(demo_states, demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
 rules = {"C4.5 tree (global)": tree.predict(fresh_states),
          "nearest sample, argmax Φᴰ (local)": nearest.values(fresh_states).argmax(axis=1)}
 for name, choices in rules.items():
@@ -119,7 +120,7 @@ for name, choices in rules.items():
 
 def nearest_sample_rule(demonstration):
     # The policy "do what the nearest demonstrated sample did": argmax_a Φᴰ(s, a).
-    potential = DemoPotential(CARTPOLE.normalise(demonstration.states), demonstration.actions, PAPER.sigma, 2)
+    potential = DemoPotential(CARTPOLE.normalise(demonstration.states), demonstration.actions, PAPER_SIGMA["cartpole"], 2)
     return lambda observation: int(np.argmax(potential.values(CARTPOLE.normalise(observation)[np.newaxis])))
 
 
@@ -159,7 +160,7 @@ for name, steps in (("C4.5 tree (LfD)", lfd_results.curves.mean(axis=1)), ("near
 # method and a demonstration, fitting the tree itself:
 
 # %%
-hat = rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest)
+hat = rlfd_hat()
 print(hat)
 prior = build_prior(hat, demo, CARTPOLE.normalise)
 print(prior)
@@ -187,7 +188,7 @@ for state, b, phi in zip(some_states, prior.values(some_states), nearest.values(
 # %%
 hat_variants = {"RL": rl(), "HAT, B = 1, C = 0 (paper)": hat, "HAT, B = 0.01": rlfd_hat(0.01, 0.0),
                 "HAT, B = 2": rlfd_hat(2.0, 0.0), "HAT, B = C = 1 (no advice)": rlfd_hat(1.0, 1.0),
-                "Φᴰ, initialise only": rlfd_shaping(PAPER.sigma, shape=False)}
+                "Φᴰ, initialise only": rlfd_shaping(PAPER_SIGMA["cartpole"], shape=False)}
 hat_results = {label: live(method) for label, method in hat_variants.items()}
 print(TABLE_HEADER)
 for label, results in hat_results.items():
@@ -212,7 +213,7 @@ for label, results in hat_results.items():
 # graph." Live first (the same ten trials; RL and HAT are reused from above):
 
 # %%
-figure1_live = {"RL": hat_results["RL"], "RLfD (shaping)": live(rlfd_shaping(PAPER.sigma)),
+figure1_live = {"RL": hat_results["RL"], "RLfD (shaping)": live(rlfd_shaping(PAPER_SIGMA["cartpole"])),
                 "RLfD (HAT)": hat_results["HAT, B = 1, C = 0 (paper)"]}
 fig, ax = plt.subplots(figsize=(7.5, 4))
 plot_learning_curves(figure1_live, ax, levels={"LfD": lfd_results},

@@ -46,6 +46,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.demos import record
 from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
@@ -88,7 +89,7 @@ for length, demos in demonstrations.items():
     both, gap, leaves, local, global_ = [], [], [], [], []
     for demo in demos:
         states = CARTPOLE.normalise(demo.states)
-        advice = DemoPotential(states, demo.actions, PAPER.sigma, n_actions=2).values(fresh_states)
+        advice = DemoPotential(states, demo.actions, PAPER_SIGMA["cartpole"], n_actions=2).values(fresh_states)
         tree = C45Classifier().fit(states, demo.actions)
         both.append(len(np.unique(demo.actions)) == 2)
         gap.append(np.median(np.abs(advice[:, 1] - advice[:, 0])))
@@ -119,8 +120,8 @@ for length, demos in demonstrations.items():
 # LfD tree's policy (which does not learn; 20 episodes measure it). About 15 seconds:
 
 # %%
-live_methods = {"RLfD (shaping)": rlfd_shaping(PAPER.sigma), LOOK_AHEAD: look_ahead_method(),
-                "RLfD (HAT)": rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest), "LfD": lfd()}
+live_methods = {"RLfD (shaping)": rlfd_shaping(PAPER_SIGMA["cartpole"]), LOOK_AHEAD: look_ahead_method(),
+                "RLfD (HAT)": rlfd_hat(), "LfD": lfd()}
 live_results = {label: [run_trials(CARTPOLE, method, n_trials=LIVE.n_trials,
                                    n_episodes=LIVE.n_episodes if method.learn else 20, seed=LIVE.seed,
                                    demonstrations=demonstrations[length], progress=False)

@@ -47,6 +47,7 @@ import time
 import matplotlib.pyplot as plt
 import numpy as np
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach.demos import hand_coded_cartpole, record
 from rlfd_teach.demos.mario_demonstrators import demonstrations, paper_demonstrators, play_run
 from rlfd_teach.domains.cartpole import CARTPOLE
@@ -61,7 +62,7 @@ from rlfd_teach.priors import DemoPotential
 plt.rcParams.update({"figure.dpi": 80})
 LEVEL = PAPER.level()
 N_TRIALS, N_EPISODES, SEED = 10, 300, 2015
-PAPER_SHAPING = rlfd_shaping(PAPER.sigma, initialise=True, shape=False)  # Mario: initialise only (section 5.2)
+PAPER_SHAPING = rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False)  # Mario: initialise only (section 5.2)
 
 
 def ci_text(values):

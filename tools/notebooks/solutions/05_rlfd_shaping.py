@@ -36,6 +36,7 @@
 # %%
 import numpy as np
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach import checks as check
 from rlfd_teach.demos import hand_coded_cartpole, record
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
@@ -83,7 +84,7 @@ check.q_value_reuse(q_value_reuse)
 # %%
 demo = record(CARTPOLE, hand_coded_cartpole, n_steps=128, random_move_prob=PAPER.random_move_prob, seed=0)
 states = CARTPOLE.normalise(demo.states)
-potential = DemoPotential(states, demo.actions, sigma=PAPER.sigma, n_actions=2)
+potential = DemoPotential(states, demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
 coder = make_tile_coder(4, PAPER.n_tilings, PAPER.tiles_per_dim)
 theta = np.zeros((2, coder.n_features))
 
@@ -197,6 +198,6 @@ print(f"acting on Q*_F + Φ:      an optimal action in {on_advice} of {live.size
 # * Shaped values tend to $Q^* - \Phi$; acting on $Q + \Phi$ (look-ahead advice) recovers the optimal choice,
 #   acting on $Q$ alone can avoid exactly the advised actions.
 #
-# The library's versions are `rlfd_teach.learners.linear.acting_values_into` (the Cart Pole kernel's values),
-# `rlfd_teach.learners.tabular.td_error` and `rlfd_teach.methods.rlfd_shaping(..., look_ahead=True)`.
+# The library's versions are `rlfd_teach.priors.prior_step.acting_values_into` (the values every learner acts on),
+# `rlfd_teach.priors.prior_step.shaped_target` and `rlfd_teach.methods.rlfd_shaping(..., look_ahead=True)`.
 # Next: [exercises/07_hat](07_hat.ipynb), the HAT prior and the confidence intervals of Figure 1.

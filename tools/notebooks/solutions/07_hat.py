@@ -33,6 +33,7 @@
 # %%
 import numpy as np
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach import checks as check
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.demos import hand_coded_cartpole, record
@@ -88,7 +89,7 @@ new = record(CARTPOLE, hand_coded_cartpole, n_steps=2000, random_move_prob=0.0, 
 demo_states, new_states = CARTPOLE.normalise(demo.states), CARTPOLE.normalise(new.states)
 
 global_choice = hat_prior(demo_states, demo.actions, new_states, 1.0, 0.0, 2).argmax(axis=1)
-local_choice = DemoPotential(demo_states, demo.actions, PAPER.sigma, 2).values(new_states).argmax(axis=1)
+local_choice = DemoPotential(demo_states, demo.actions, PAPER_SIGMA["cartpole"], 2).values(new_states).argmax(axis=1)
 print(f"the HAT prior's suggestion agrees with the controller in {np.mean(global_choice == new.actions):.0%} "
       "of the new states")
 print(f"Φᴰ's preferred action agrees with it in {np.mean(local_choice == new.actions):.0%}")

@@ -35,6 +35,7 @@
 # %%
 import numpy as np
 
+from rlfd_teach import PAPER_SIGMA
 from rlfd_teach import checks as check
 from rlfd_teach.demos.mario_demonstrators import demonstrations, train_rl_demonstrator
 from rlfd_teach.domains.mario.params import MARIO, PAPER, abstract_features_of_index
@@ -165,8 +166,8 @@ check.mario_initial_q(mario_initial_q, seed=919)
 # %%
 suboptimal = train_rl_demonstrator("suboptimal", PAPER)
 demos = [run.demonstration for run in demonstrations(suboptimal, PAPER.level(), 10, seed=2015)]
-shaping = rlfd_shaping(PAPER.sigma, initialise=True, shape=False)
-tables = [mario_initial_q(d.states, d.actions, all_features, PAPER.sigma) for d in demos]
+shaping = rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False)
+tables = [mario_initial_q(d.states, d.actions, all_features, PAPER_SIGMA["mario"]) for d in demos]
 difference = max(np.abs(t - prior_table(shaping, d)).max() for t, d in zip(tables, demos))
 print(f"your table has shape {tables[0].shape}; largest difference from the library's over the ten: {difference:.1e}")
 
