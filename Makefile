@@ -1,26 +1,47 @@
 # Two commands: `make lab` opens the course, `make test` runs every test.
-# Both create .venv and install the package with its extras when needed, and are
-# quick when everything is already installed (the stamp file tracks pyproject.toml).
+# Both create .venv and install exactly the lock (requirements/lock.txt, every file checked against its
+# hash), then the package itself without dependencies; they are quick when everything is already
+# installed (the stamp file tracks the lock and pyproject.toml).  `make lock` refreshes the lock.
 
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+LOCK   := requirements/lock.txt
 
-.PHONY: setup lab test test-fast release bench clean
+.PHONY: setup lock lab test test-fast release bench clean
 
 setup: $(STAMP)
 
-$(STAMP): pyproject.toml
+$(STAMP): $(LOCK) pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -c 'import sys; sys.exit(not (3, 11) <= sys.version_info[:2] <= (3, 13))' || \
+		{ echo "PYTHON=$(PYTHON) is $$($(PYTHON) -V 2>&1); the course supports Python 3.11 to 3.13:" \
+		       "run e.g. make $(MAKECMDGOALS) PYTHON=python3.12" >&2; exit 1; }
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet --require-hashes --only-binary :all: -r $(LOCK)
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	@touch $(STAMP)
 
+# The newest versions pyproject.toml allows, for every supported Python (3.11-3.13), with hashes;
+# one version of each package for all of them where one fits (--fork-strategy fewest).
+# The build backend (requirements/build.in) is locked too.
+lock:
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet 'uv>=0.5'
+	$(BIN)/uv pip compile pyproject.toml requirements/build.in --extra test --universal --python-version 3.11 \
+		--fork-strategy fewest --generate-hashes --upgrade --no-python-downloads \
+		--custom-compile-command 'make lock' -o $(LOCK)
+
+# `make lab`: the course as a student needs it.  The server's root is the repository, so the lectures'
+# links to ../exercises/ and ../solutions/ open; the first page is the welcome notebook; the settings
+# defaults in jupyter/overrides.json switch off JupyterLab's news prompt and update check (read from the
+# repository: nothing is written to the home folder).  tests/browser starts its server with these options.
+LAB_OPTIONS := '--ServerApp.root_dir=$(CURDIR)' --LabApp.default_url=/lab/tree/notebooks/00_welcome.ipynb \
+               '--LabApp.app_settings_dir=$(CURDIR)/jupyter'
 # JupyterLab refuses to run as root unless told to (containers, CI machines).
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root,)
 lab: setup
-	$(BIN)/jupyter lab notebooks/ $(ALLOW_ROOT)
+	$(BIN)/jupyter lab $(LAB_OPTIONS) $(ALLOW_ROOT)
 
 # Every test: unit, theory, reproduction (reduced scale), notebooks (nbval), grading, browser.
 # --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).

@@ -8,17 +8,21 @@ a test fails.  Each notebook's page is saved as a PNG under ``test-artifacts/bro
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
 
 from .availability import require_chromium
-from .notebooks import ARTIFACTS, COURSE_FOLDERS, ROOT, artifact_name, throwaway_copy, write_scratch
+from .notebooks import ARTIFACTS, ROOT, artifact_name, throwaway_copy, write_scratch
 from .server import JupyterLab
 
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
                  "--disable-sync", "--no-first-run"]
 VIEWPORT = {"width": 1280, "height": 1400}
+#: What ``make lab`` serves and reads, copied for the tests (notebook folders with their outputs cleared).
+NOTEBOOK_FOLDERS = ("notebooks", "exercises", "solutions")
+LAB_FILES = ("Makefile", "jupyter")
 
 
 @pytest.fixture(scope="module")
@@ -42,18 +46,19 @@ def browser():
 
 @pytest.fixture(scope="module")
 def lab_root(tmp_path_factory) -> Path:
-    """A throwaway copy of the course's notebook folders, plus ``scratch/`` with our own notebooks."""
+    """A throwaway copy of the repository as ``make lab`` serves it, plus ``scratch/`` with our own notebooks."""
     root = tmp_path_factory.mktemp("lab") / "root"
-    for folder in COURSE_FOLDERS:
-        if (ROOT / folder).is_dir():
-            throwaway_copy(ROOT / folder, root / folder)
+    for folder in NOTEBOOK_FOLDERS:
+        throwaway_copy(ROOT / folder, root / folder)
+    for name in LAB_FILES:
+        (shutil.copytree if (ROOT / name).is_dir() else shutil.copy2)(ROOT / name, root / name)
     write_scratch(root)
     return root
 
 
 @pytest.fixture(scope="module")
 def jupyter_lab(browser, lab_root):
-    """JupyterLab serving :func:`lab_root` (started only once a browser is there to use it)."""
+    """JupyterLab as ``make lab`` starts it, serving :func:`lab_root` (started once a browser is there to use it)."""
     server = JupyterLab(lab_root, home=lab_root.parent / "jupyter", log=lab_root.parent / "jupyter-lab.log")
     yield server
     server.stop()

@@ -1,8 +1,11 @@
-"""One notebook open in JupyterLab, driven as a student drives it: menus, clicks, keys.
+"""One notebook open in JupyterLab, driven as a student drives it: the command palette, clicks, keys.
 
 The page's JupyterLab application is exposed (``--LabApp.expose_app_in_browser``) only to
 *read* state -- is the kernel idle, which cells have run, which outputs are errors.  Every
-action goes through the UI: the Kernel menu, clicks on cells, the keyboard.
+action goes through the UI, by what JupyterLab 4.x keeps stable from one minor release to the
+next: the command palette (Ctrl+Shift+C, type a command's label, Enter), keyboard shortcuts
+and clicks on cells.  Menus are not used: JupyterLab 4.7 changed the ARIA role of the Kernel
+menu's items (``menuitem`` -> ``menuitemcheckbox``), which broke every test that looked them up.
 """
 
 from __future__ import annotations
@@ -10,7 +13,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from playwright.sync_api import Locator, Page
+from playwright.sync_api import Locator, Page, expect
 
 RUN_ALL_TIMEOUT_MS = 600_000
 ACTION_TIMEOUT_MS = 120_000
@@ -57,6 +60,23 @@ _CELL_TEXT = """(index) => {
       : (o.data && o.data['text/plain']) || '').map(t => Array.isArray(t) ? t.join('') : t).join('');
 }"""
 
+# The document shown in the main area: its path relative to the server's root, or null.
+_CURRENT_PATH = """() => {
+  const widget = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+  return (widget && widget.context && widget.context.path) || null;
+}"""
+
+
+def current_path(page: Page) -> str | None:
+    """The path of the document JupyterLab shows (``notebooks/00_welcome.ipynb``), or None."""
+    return page.evaluate(_CURRENT_PATH)
+
+
+def wait_for_document(page: Page, path: str, timeout_ms: float = ACTION_TIMEOUT_MS) -> None:
+    """Wait until JupyterLab shows the document ``path`` (relative to the server's root)."""
+    page.wait_for_function(f"(path) => ({_CURRENT_PATH})() === path", arg=path, timeout=timeout_ms)
+
+
 # What ipywidgets shows instead of a widget that failed to render.
 WIDGET_FAILURES = re.compile(r"Error displaying widget|Failed to (load|create) (model|view)|Loading widget\.\.\.")
 
@@ -95,11 +115,27 @@ class NotebookPage:
     def wait_until_idle(self, timeout_ms: float = ACTION_TIMEOUT_MS) -> None:
         self.page.wait_for_function(_KERNEL_IDLE, timeout=timeout_ms)
 
+    def run_command(self, label: str) -> None:
+        """Run a command from the palette: Ctrl+Shift+C, type ``label``, check it is the first match, Enter."""
+        self.page.keyboard.press("Control+Shift+C")
+        search = self.page.locator(".lm-CommandPalette-input")
+        expect(search).to_be_focused(timeout=ACTION_TIMEOUT_MS)
+        search.fill(label)
+        first = self.page.locator(".lm-CommandPalette-item.lm-mod-active .lm-CommandPalette-itemLabel")
+        expect(first).to_have_text(re.compile(rf"^{re.escape(label)}"), timeout=ACTION_TIMEOUT_MS)
+        self.page.keyboard.press("Enter")
+
+    def confirm(self) -> None:
+        """Press Enter in the dialog that opens (its default button), and wait until it has closed."""
+        dialog = self.page.get_by_role("dialog")
+        expect(dialog).to_be_visible(timeout=ACTION_TIMEOUT_MS)
+        self.page.keyboard.press("Enter")
+        expect(dialog).to_have_count(0, timeout=ACTION_TIMEOUT_MS)
+
     def restart_and_run_all(self, timeout_ms: float = RUN_ALL_TIMEOUT_MS) -> None:
-        """Kernel ▸ Restart Kernel and Run All Cells…, confirm, and wait until every cell has run."""
-        self.page.get_by_role("menuitem", name="Kernel", exact=True).click()
-        self.page.get_by_role("menuitem", name=re.compile(r"^Restart Kernel and Run All Cells")).click()
-        self.page.locator(".jp-Dialog .jp-mod-accept").click()
+        """Restart Kernel and Run All Cells… from the palette, confirm, and wait until every cell has run."""
+        self.run_command("Restart Kernel and Run All Cells")
+        self.confirm()
         self.page.wait_for_function(_RUN_ALL_FINISHED, timeout=timeout_ms)
 
     def error_outputs(self) -> list[str]:

@@ -1,6 +1,11 @@
-"""A JupyterLab server for the browser tests: loopback only, a free port, no token, its own settings.
+"""A JupyterLab server for the browser tests, started the way ``make lab`` starts it.
 
-Everything the server reads or writes besides the notebooks lives in one throwaway folder
+The course's options come from the Makefile itself (``LAB_OPTIONS``: the repository as the root,
+the welcome notebook first, ``jupyter/overrides.json``), read with ``make`` in a throwaway copy of
+the repository, so the tests see what a student sees.  Added for the tests only: loopback, a free
+port, no token, no browser, the application exposed to the page for reading state.
+
+Everything else the server reads or writes besides the notebooks lives in one throwaway folder
 (``JUPYTER_CONFIG_DIR``, ``JUPYTERLAB_SETTINGS_DIR``, ``JUPYTERLAB_WORKSPACES_DIR``,
 ``JUPYTER_RUNTIME_DIR``, ``IPYTHONDIR``), so a student's own settings neither leak in nor get
 changed.  The server runs in its own process group; :meth:`JupyterLab.stop` shuts the
@@ -20,10 +25,9 @@ import time
 import urllib.request
 from pathlib import Path
 
-#: Lab settings that keep the page quiet and complete: no news or update checks (no network),
-#: every cell attached to the DOM (no windowing), no autosave racing the tests.
+#: Lab settings for the tests only: every cell attached to the DOM (no windowing), no autosave racing
+#: the tests.  (No news prompt and no update check is the course's own setting, from ``make lab``.)
 LAB_SETTINGS = {
-    "@jupyterlab/apputils-extension/notification": {"fetchNews": "false", "checkForUpdates": False},
     "@jupyterlab/notebook-extension/tracker": {"windowingMode": "none"},
     "@jupyterlab/docmanager-extension/plugin": {"autosave": False},
 }
@@ -54,6 +58,14 @@ def lab_environment(home: Path) -> dict[str, str]:
     return {**os.environ, **{variable: str(home / folder) for variable, folder in folders.items()}}
 
 
+def course_lab_options(repository: Path) -> list[str]:
+    """The options ``make lab`` passes to ``jupyter lab`` in ``repository`` (its Makefile's ``LAB_OPTIONS``)."""
+    show = "rlfd-show-lab-options: ; @printf '%s\\n' $(LAB_OPTIONS)"
+    output = subprocess.run(["make", "-s", "--no-print-directory", "-C", str(repository), f"--eval={show}",
+                             "rlfd-show-lab-options"], capture_output=True, text=True, check=True).stdout
+    return output.splitlines()
+
+
 def pids_running(text: str) -> list[int]:
     """Processes whose command line contains ``text`` (from /proc; empty where there is none)."""
     found = []
@@ -74,25 +86,24 @@ def kill_group(pgid: int, sig: int) -> None:
 
 
 class JupyterLab:
-    """``jupyter lab`` serving ``root_dir`` at ``http://127.0.0.1:<free port>/`` until :meth:`stop`.
+    """``jupyter lab`` as ``make lab`` runs it in ``repository``, at ``http://127.0.0.1:<free port>/``, until :meth:`stop`.
 
     Parameters
     ----------
-    root_dir : Path
-        The folder of notebooks (a throwaway copy).
+    repository : Path
+        A throwaway copy of the repository: its Makefile, ``jupyter/`` and folders of notebooks.
     home : Path
         A throwaway folder for the server's config, settings, workspaces and runtime files.
     log : Path
         Where the server's output goes (read it when a test fails).
     """
 
-    def __init__(self, root_dir: Path, home: Path, log: Path):
+    def __init__(self, repository: Path, home: Path, log: Path):
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
-        command = [sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1",
-                   f"--ServerApp.port={self.port}", "--ServerApp.port_retries=0", "--ServerApp.token=",
-                   f"--ServerApp.root_dir={root_dir}",
-                   "--LabApp.expose_app_in_browser=True"]
+        command = [sys.executable, "-m", "jupyterlab", *course_lab_options(repository), "--no-browser",
+                   "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={self.port}", "--ServerApp.port_retries=0",
+                   "--ServerApp.token=", "--LabApp.expose_app_in_browser=True"]
         if os.geteuid() == 0:
             command.append("--allow-root")
         self.log = log
@@ -106,8 +117,9 @@ class JupyterLab:
             self.stop()
             raise
 
-    def api(self, path: str, method: str = "GET", timeout: float = 5.0):
-        request = urllib.request.Request(f"{self.url}/api/{path}", method=method)
+    def api(self, path: str, method: str = "GET", timeout: float = 5.0, prefix: str = "api"):
+        """The server's REST API (``prefix="lab/api"`` for JupyterLab's own, e.g. its settings)."""
+        request = urllib.request.Request(f"{self.url}/{prefix}/{path}", method=method)
         with urllib.request.urlopen(request, timeout=timeout) as response:
             body = response.read()
         return json.loads(body) if body else None
