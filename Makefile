@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 LOCK   := requirements/lock.txt
 
-.PHONY: setup lock lab test test-fast release bench clean
+.PHONY: setup lock lab test newest release bench clean
 
 setup: $(STAMP)
 
@@ -46,8 +46,20 @@ lab: setup
 # Every test: unit, theory, reproduction (reduced scale), notebooks (nbval), grading, browser.
 # --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).
 NBVAL := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
+EVERY_TEST := -m pytest -n 2 --dist loadscope $(NBVAL) tests notebooks solutions
 test: setup
-	$(BIN)/python -m pytest -n 2 --dist loadscope $(NBVAL) tests notebooks solutions
+	$(BIN)/python $(EVERY_TEST)
+
+# Every test against the newest versions pyproject.toml allows, without the lock, in a venv of its own
+# (CI's weekly `newest` job).  It prints the versions it installed first.
+NEWEST := .venv-newest
+newest:
+	rm -rf $(NEWEST)
+	$(PYTHON) -m venv $(NEWEST)
+	$(NEWEST)/bin/python -m pip install --quiet --upgrade pip
+	$(NEWEST)/bin/python -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[test]'
+	$(NEWEST)/bin/python -m pip freeze --exclude-editable
+	$(NEWEST)/bin/python $(EVERY_TEST)
 
 release: setup
 	$(BIN)/rlfd-teach release
@@ -56,4 +68,4 @@ bench: setup
 	$(BIN)/rlfd-teach bench
 
 clean:
-	rm -rf $(VENV) .pytest_cache
+	rm -rf $(VENV) $(NEWEST) .pytest_cache

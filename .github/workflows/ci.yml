@@ -1,20 +1,33 @@
-# CI for forks of the course: install, run every test (`make test`: unit, theory, nbval over every
-# notebook, grading, and the browser tests in JupyterLab), upload the browser screenshots.
+# CI for forks of the course.
 #
-# The job runs in Debian (bookworm), the system the course targets: Debian's Chromium is a real
-# package at /usr/bin/chromium (Ubuntu's is a snap), and the browser tests drive it through Playwright.
+# test:   on every push and pull request, for the lowest and the highest supported Python: install
+#         exactly the lock (`make test` does), run every test (unit, theory, nbval over every notebook,
+#         the perturbation test, grading, the browser tests in JupyterLab), upload the screenshots.
+# newest: every Monday (and on demand), not gating: the newest versions pyproject.toml allows, without
+#         the lock, and the whole suite (`make newest`), so an upstream release that breaks the course is
+#         seen here before a student installs it.  Its first step prints the versions it got.
+#
+# The jobs run in Debian (bookworm), the system the course targets: Debian's Chromium is a real
+# package at /usr/bin/chromium (Ubuntu's is a snap), and the grader's sandbox needs bubblewrap.
 name: CI
 
 on:
   push:
   pull_request:
   workflow_dispatch:
+  schedule:
+    - cron: "23 4 * * 1"
 
 jobs:
   test:
+    if: github.event_name != 'schedule'
     runs-on: ubuntu-latest
-    container: python:3.11-bookworm
-    timeout-minutes: 90
+    strategy:
+      fail-fast: false
+      matrix:
+        python: ["3.11", "3.13"]
+    container: python:${{ matrix.python }}-bookworm
+    timeout-minutes: 30
     steps:
       - uses: actions/checkout@v4
 
@@ -22,12 +35,12 @@ jobs:
         uses: actions/cache@v4
         with:
           path: ~/.cache/pip
-          key: pip-${{ runner.os }}-${{ hashFiles('pyproject.toml') }}
+          key: pip-${{ matrix.python }}-${{ hashFiles('requirements/lock.txt') }}
 
-      - name: Install Chromium for the browser tests
+      - name: Install Chromium (browser tests) and bubblewrap (the grader's sandbox)
         run: |
           apt-get update -qq
-          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium bubblewrap
 
       - name: make test
         env:
@@ -38,6 +51,33 @@ jobs:
         if: always()
         uses: actions/upload-artifact@v4
         with:
-          name: browser-screenshots
+          name: browser-screenshots-${{ matrix.python }}
+          path: test-artifacts/browser/
+          if-no-files-found: warn
+
+  newest:
+    if: github.event_name == 'schedule' || github.event_name == 'workflow_dispatch'
+    runs-on: ubuntu-latest
+    continue-on-error: true  # reports, never gates
+    container: python:3.13-bookworm
+    timeout-minutes: 30
+    steps:
+      - uses: actions/checkout@v4
+
+      - name: Install Chromium (browser tests) and bubblewrap (the grader's sandbox)
+        run: |
+          apt-get update -qq
+          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium bubblewrap
+
+      - name: make newest (no lock)
+        env:
+          RLFD_REQUIRE_BROWSER: "1"
+        run: make newest
+
+      - name: Upload the browser screenshots
+        if: always()
+        uses: actions/upload-artifact@v4
+        with:
+          name: browser-screenshots-newest
           path: test-artifacts/browser/
           if-no-files-found: warn
