@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -85,12 +86,23 @@ def failed_cells(pytest_output: str) -> list[str]:
     return re.findall(r"^FAILED (\S+::Cell \d+)", pytest_output, re.M)
 
 
-def run_notebooks(environment: dict[str, str]) -> subprocess.CompletedProcess:
-    """nbval over every notebook, the way ``make test`` runs it, in one worker."""
+def run_notebooks(environment: dict[str, str]) -> tuple[int, str]:
+    """nbval over every notebook, the way ``make test`` runs it, in one worker: (exit code, output).
+
+    The child runs in its own process group, killed whole if it outlives :data:`CHILD_TIMEOUT_S`; the
+    test then fails with what it had reported so far.
+    """
     command = [sys.executable, "-m", "pytest", "-n", "0", "-q", "-rf", "-p", "no:cacheprovider", "--nbval",
                "--nbval-current-env", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg", *NOTEBOOK_FOLDERS]
-    return subprocess.run(command, cwd=ROOT, env=environment, capture_output=True, text=True,
-                          timeout=CHILD_TIMEOUT_S, stdin=subprocess.DEVNULL)
+    with subprocess.Popen(command, cwd=ROOT, env=environment, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, start_new_session=True) as child:
+        try:
+            output, _ = child.communicate(timeout=CHILD_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            os.killpg(child.pid, signal.SIGKILL)
+            output, _ = child.communicate()
+            pytest.fail(f"nbval did not finish within {CHILD_TIMEOUT_S} s; so far:\n{output[-4000:]}")
+    return child.returncode, output
 
 
 def test_the_highest_simd_tier_is_chosen():
@@ -125,9 +137,9 @@ def test_the_perturbed_environment_takes_effect(tmp_path):
 
 def test_stored_outputs_hold_under_a_perturbed_numeric_environment(tmp_path):
     names = list(perturbations())
-    result = run_notebooks(perturbed_environment(names, tmp_path / "cache"))
-    summary = "\n".join(result.stdout.strip().splitlines()[-40:])
-    assert result.returncode == 0, (
+    returncode, output = run_notebooks(perturbed_environment(names, tmp_path / "cache"))
+    summary = "\n".join(output.strip().splitlines()[-40:])
+    assert returncode == 0, (
         f"with {', '.join(f'{k}={v}' for name in names for k, v in perturbations()[name].items())} "
-        f"these stored outputs changed: {failed_cells(result.stdout)}\n{summary}\n{result.stderr[-2000:]}")
+        f"these stored outputs changed: {failed_cells(output)}\n{summary}")
     assert re.search(r"\d+ passed", summary), summary
