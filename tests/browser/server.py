@@ -34,7 +34,7 @@ LAB_SETTINGS = {
 #: The debugger extension logs a console error on every kernel restart ("Could not restore the
 #: debugger state"); it is not part of the course, so it is switched off rather than excused.
 PAGE_CONFIG = {"disabledExtensions": {"@jupyterlab/debugger-extension": True}}
-START_TIMEOUT = 60.0
+START_TIMEOUT = 180.0  # a loaded 2-core machine took over 60 s (nbgrader's extension alone 10 s to import)
 
 
 def free_port() -> int:
