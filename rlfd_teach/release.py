@@ -2,7 +2,7 @@
 
 Each exercise has one source, its notebook in ``solutions/``, whose answers sit
 between nbgrader's ``### BEGIN SOLUTION`` / ``### END SOLUTION`` markers (see
-:mod:`rlfd_teach.grading.nbgrader`).  Releasing a notebook
+:mod:`rlfd_teach.nbgrader_cells`).  Releasing a notebook
 
 * replaces every answer by ``# YOUR CODE HERE`` / ``raise NotImplementedError()``
   (indented like its marker; a Markdown answer by ``YOUR ANSWER HERE``),
@@ -29,8 +29,8 @@ from pathlib import Path
 
 import nbformat
 
+from . import nbgrader_cells as nbgrader
 from .atomic import write_text
-from .grading import nbgrader
 
 SOLUTIONS, EXERCISES = Path("solutions"), Path("exercises")
 _VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")

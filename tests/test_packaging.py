@@ -3,10 +3,10 @@
 import json
 import re
 import subprocess
-import tomllib
 from pathlib import Path
 
 import pytest
+import tomllib
 import yaml
 from packaging.markers import Marker
 from packaging.specifiers import SpecifierSet
@@ -86,7 +86,8 @@ def test_the_lock_pins_every_dependency_within_pyprojects_range(python):
 def test_environment_yml_pins_the_versions_of_the_lock(python):
     pins, conda = lock_pins(LOCK.read_text(), python), conda_requirements()
     differing = {name: (pins.get(name), bounds) for name, bounds in conda.items() if bounds != f"=={pins.get(name)}"}
-    assert differing == {}, f"environment.yml differs from {LOCK.name} (lock, environment.yml): copy the lock's versions"
+    assert differing == {}, (f"environment.yml differs from {LOCK.name} (lock, environment.yml): "
+                             "copy the lock's versions")
 
 
 def test_every_pin_of_the_lock_has_hashes():

@@ -16,7 +16,7 @@ from pathlib import Path
 import nbformat
 
 from ..checks import Task, get_task
-from . import nbgrader
+from .. import nbgrader_cells as nbgrader
 
 
 @dataclass(frozen=True)

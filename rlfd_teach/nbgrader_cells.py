@@ -42,6 +42,7 @@ def metadata(cell) -> dict:
 
 
 def is_answer_cell(cell) -> bool:
+    """An answer cell: nbgrader's ``solution: true``."""
     return bool(metadata(cell).get("solution"))
 
 
@@ -52,7 +53,7 @@ def is_test_cell(cell) -> bool:
 
 
 def is_locked(cell) -> bool:
-    """nbgrader's locked cell: a test cell, or one marked ``locked`` that is not an answer."""
+    """Nbgrader's locked cell: a test cell, or one marked ``locked`` that is not an answer."""
     info = metadata(cell)
     if not info or info.get("solution"):
         return False
@@ -60,7 +61,7 @@ def is_locked(cell) -> bool:
 
 
 def checksum(cell) -> str:
-    """nbgrader's checksum of a cell (``nbgrader.utils.compute_checksum``, 0.9).
+    """Nbgrader's checksum of a cell (``nbgrader.utils.compute_checksum``, 0.9).
 
     MD5 of, in this order: the source, the cell type, ``str`` of whether it is a
     test cell, an answer cell and a locked cell, its ``grade_id``, and for a
@@ -77,11 +78,13 @@ def checksum(cell) -> str:
 
 
 def source_text(cell) -> str:
+    """The cell's source as one string (nbformat allows a list of lines too)."""
     source = cell.get("source", "")
     return source if isinstance(source, str) else "".join(source)
 
 
 def has_markers(source: str, begin: str) -> bool:
+    """Whether a line of ``source`` is the marker ``begin`` (surrounding blanks ignored)."""
     return any(line.strip() == begin for line in source.splitlines())
 
 
