@@ -33,15 +33,29 @@
 # 2. potential-based shaping $F = \gamma\Phi(s') - \Phi(s)$ (Ng et al. 1999), why it is safe, and a check of the
 #    guarantee by value iteration;
 # 3. what shaping buys: faster learning with a good potential, and no harm in the limit with a bad one;
-# 4. the Mountain Car height example of the paper;
-# 5. state-action potentials (Wiewiora et al. 2003), the equivalence of shaping and **initialisation**, and the
-#    subtle point that the agent must act on $Q + \Phi$ for the guarantee to hold.
+# 4. *(optional deep dive)* the Mountain Car height example of the paper;
+# 5. state-action potentials (Wiewiora et al. 2003) and the subtle point that the agent must act on $Q + \Phi$ for
+#    the guarantee to hold (**look-ahead advice**);
+# 6. the equivalence of shaping and **initialisation**, and what it means for the level of $\Phi$ (with an
+#    *optional deep dive* on how floating point can break "the same experiences").
+#
+# **The core path is sections 1, 2, 3, 5 and 6.** The two parts marked *optional deep dive* deepen the picture, but
+# nothing later in the course depends on them: skip them on a first reading and come back when you like.
 #
 # All checks use value iteration on the gridworlds of [01](01_mdps_and_q_learning.ipynb): exact answers, not a
-# learner's estimates. Run time: about half a minute.
+# learner's estimates. Run time: about half a minute. Terms in bold are defined in the course's
+# [glossary](../docs/glossary.md).
+#
+# | | |
+# |---|---|
+# | **You will be able to** | explain why a progress bonus breaks a task and a potential does not; derive the telescoping sum; say why an agent shaped with a state-action potential must act on $Q + \Phi$; say when shaping equals initialisation |
+# | **Prerequisites** | [01](01_mdps_and_q_learning.ipynb) (value iteration, Q-learning, greedy actions); discounted returns; reading a learning curve with a 95% confidence interval |
+# | **Study time** | about 60 minutes of reading and running (40 without the optional deep dives), plus about 45 minutes for [exercises/03_reward_shaping](../exercises/03_reward_shaping.ipynb) |
 
 # %%
 # %matplotlib inline
+from fractions import Fraction
+
 import gymnasium
 import matplotlib.pyplot as plt
 import numpy as np
@@ -85,7 +99,18 @@ print(render_values(room, d, decimals=0))
 #
 # $$F(s, a, s') = c \cdot [\,d(s') < d(s)\,].$$
 #
-# What is the optimal behaviour under $R + F$? Value iteration knows:
+# What is the optimal behaviour under $R + F$?
+#
+# **Predict, then run.** Will the optimal agent of $R + F$ walk to `G` along a shortest path, walk to `G` by a
+# detour, or never arrive?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# It never arrives. Next to the goal, stepping away and back pays the bonus again and again, which is worth more
+# than finishing once; the arithmetic follows the output.
+# </details>
+#
+# Value iteration knows:
 
 # %%
 c = 0.5
@@ -147,8 +172,9 @@ for _ in range(100):
     q_shaped = value_iteration(with_extra_reward(room, potential_shaping(room, phi))).q
     worst_offset = max(worst_offset, np.abs(q_shaped - (q_star - phi[:, None])).max())
     same_policy += np.array_equal(greedy_actions(q_shaped, TIES), greedy_actions(q_star, TIES))
+assert same_policy == 100 and worst_offset < 1e-10
 print(f"100 random potentials Φ ∈ [−5, 5]: the optimal actions are unchanged for {same_policy} of them;")
-print(f"max |Q*_F − (Q* − Φ)| = {worst_offset:.1e}  (value iteration's tolerance: 1e-10)")
+print("max |Q*_F − (Q* − Φ)| < 1e-10, value iteration's tolerance")
 
 # %% [markdown]
 # **The potential of a terminal state must be 0.** The telescoping sum ends in $\gamma^T\Phi(s_T)$: if the episode
@@ -177,14 +203,27 @@ for goal_potential in (0.0, -20.0):
 #   Manhattan distance to `G`, ignoring the wall (it is the value of $s$ if the wall were not there);
 # * a **misleading** one: the helpful potential turned upside down, $\Phi(s) = 1 - \gamma^{m(s) - 1}$, highest far
 #   from `G`, so that every step towards the goal *loses* potential.
+#
+# **Predict, then run.** After 150 episodes, will the agent shaped with the *misleading* potential take the
+# shortest route, or a longer one than the unshaped agent?
+#
+# <details><summary>Answer (open after running the next two cells)</summary>
+#
+# The shortest route, like the others (plus its ε-exploration). The misleading potential costs time early on, but
+# potential-based shaping cannot change what the agent converges to: the guarantee of section 2 at work.
+# </details>
 
 # %%
 gamma = room.mdp.gamma
 goal_cell = room.cells[room.mdp.terminal][0]
+manhattan = np.abs(room.cells - goal_cell).sum(axis=1)
+# γ^(m − 1) computed exactly with fractions, then rounded once to the nearest float: the same bits on every CPU
+# (numpy's `gamma ** x` takes CPU-specific SIMD paths, and one ulp of Φ can change a learning run's ties)
+towards_goal = np.array([float(Fraction(gamma) ** int(m - 1)) for m in manhattan])
 potentials = {
     "no shaping": None,
-    "helpful Φ (towards G, ignoring the wall)": gamma ** (np.abs(room.cells - goal_cell).sum(axis=1) - 1.0),
-    "misleading Φ (away from G)": 1.0 - gamma ** (np.abs(room.cells - goal_cell).sum(axis=1) - 1.0),
+    "helpful Φ (towards G, ignoring the wall)": towards_goal,
+    "misleading Φ (away from G)": 1.0 - towards_goal,
 }
 N_TRIALS, N_EPISODES = 20, 150
 seeds = trial_seeds(3, N_TRIALS)
@@ -225,14 +264,25 @@ plt.show()
 
 # %%
 summarise(exploration)
+first_ten = {label: curves[:, :10].sum(axis=1).mean() for label, curves in exploration.items()}
+last_twenty = {label: curves[:, -20:].mean() for label, curves in exploration.items()}
+helpful, misleading = list(exploration)[1:]
+# the next paragraph's statements, with margins that a different learning trajectory respects
+assert 6 < first_ten["no shaping"] / first_ten[helpful] < 10, "about eightfold"
+assert 1.5 < first_ten[misleading] / first_ten["no shaping"] < 2.5, "about double"
+assert all(steps < d[np.argmax(room.mdp.start)] + 5 for steps in last_twenty.values()), "all end near the shortest route"
 
 # %% [markdown]
 # The helpful potential cuts the steps of the first ten episodes about eightfold. The misleading one doubles them,
-# yet all three end on the shortest route (plus exploration): a bad potential costs time, never the final answer. This is the property the paper builds on: demonstrations may be
+# yet all three end on the shortest route (plus exploration): a bad potential costs time, never the final answer.
+# This is the property the paper builds on: demonstrations may be
 # suboptimal, and through potential-based shaping "the potential sub-optimality of demonstrations will furthermore
 # not compromise optimality" (section 3).
 #
-# ## 4 · Mountain Car: height as a potential
+# ## 4 · *Optional deep dive:* Mountain Car, height as a potential
+#
+# > *Optional.* This section shows the telescoping sum on a continuous task; nothing later depends on it. On a
+# > first reading, skip to section 5, *Potentials over states and actions*.
 #
 # The paper's example: "using height as a potential function in Mountain Car [Singh and Sutton, 1996] biases the
 # agent to selecting actions that will increase height. Since the goal location in Mountain Car lies on top of a
@@ -307,7 +357,16 @@ plt.show()
 #
 # The guarantee holds for an agent that **acts on $Q + \Phi$**; Wiewiora et al. call this *look-ahead advice*. An
 # agent that acts greedily on its shaped $Q$ alone converges to the wrong policy. A demonstration-like example: a
-# teacher who always says "go right", $\Phi(s, \text{right}) = 1$ and 0 for the other actions:
+# teacher who always says "go right", $\Phi(s, \text{right}) = 1$ and 0 for the other actions.
+#
+# **Predict, then run.** An agent that acts greedily on $Q^*_F$ of this advice: will it go right *more* often than
+# the optimal agent, as the advice intends, or less?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# Less. $Q^*_F = Q^* - \Phi$ takes exactly one unit off "right" in every state, so the agent avoids the advised
+# action, even where it is the only optimal move. Acting on $Q^*_F + \Phi$ undoes this.
+# </details>
 
 # %%
 right = ACTIONS.index("right")
@@ -316,7 +375,8 @@ advice[:, right] = 1.0
 advice[room.mdp.terminal] = 0.0
 
 q_advised = value_iteration(room, potential=advice).q  # Q*_F of look-ahead advice: Q* − Φ
-print(f"max |Q*_F − (Q* − Φ)| = {np.abs(q_advised - (q_star - advice)).max():.1e}")
+assert np.abs(q_advised - (q_star - advice)).max() < 1e-10
+print("max |Q*_F − (Q* − Φ)| < 1e-10, value iteration's tolerance")
 optimal = greedy_actions(q_star, TIES)
 live = ~room.mdp.terminal
 for label, acting_values in (("acting on Q*_F", q_advised), ("acting on Q*_F + Φ", q_advised + advice)):
@@ -346,7 +406,9 @@ for _ in range(100):
     worst_gap = max(worst_gap, np.abs(evaluate_policy(room, policy, potential=phi)
                                       - (evaluate_policy(room, policy) - phi)).max())
 print(f"100 random Φ(s, a): acting on Q*_F + Φ is optimal for {restored}; acting on Q*_F is not, for {broken}")
-print(f"max |Q^π_F − (Q^π − Φ)| over 100 random policies: {worst_gap:.1e}")
+# exact linear solves agree up to rounding (about 1e-15; the last digits depend on the CPU and its BLAS/LAPACK)
+assert worst_gap < 1e-12
+print("max |Q^π_F − (Q^π − Φ)| over 100 random policies < 1e-12: equal up to rounding")
 
 
 # %% [markdown]
@@ -376,16 +438,23 @@ def shaped_versus_initialised(phi, seed=11):
     shaped = run_q_lambda(room, shape=True, **common)
     initialised = run_q_lambda(room, initialise=True, **common)
     same = np.array_equal(shaped.steps, initialised.steps)
-    print(f"  identical episodes: {same}; max |Q_init − Q_shaped − Φ| = "
-          f"{np.abs(initialised.q - shaped.q - prior).max():.1e}")
+    gap = np.abs(initialised.q - shaped.q - prior).max()
+    print(f"  identical episodes: {same}; max |Q_init − Q_shaped − Φ| "
+          + ("< 1e-12: equal up to rounding" if gap < 1e-12 else f"= {gap:.2f}"))
+    return same, gap
 
 
 print("Φ = 1 − d/13:")
-shaped_versus_initialised(1.0 - d / 13.0)
+same, gap = shaped_versus_initialised(1.0 - d / 13.0)
+assert same and gap < 1e-12
 
 # %% [markdown]
-# Identical, to rounding. "Given the same experiences" is a real condition, though, and floating point can break
-# it. The helpful potential of section 3 pays $F = \gamma\Phi(s') - \Phi(s) = 0$ *exactly*, in real arithmetic, for
+# Identical, to rounding.
+#
+# > **Optional deep dive: floating point and "the same experiences".** On a first reading, skip the next cell and
+# > its explanation, down to *End of the optional deep dive*.
+#
+# "Given the same experiences" is a real condition, though, and floating point can break it. The helpful potential of section 3 pays $F = \gamma\Phi(s') - \Phi(s) = 0$ *exactly*, in real arithmetic, for
 # every move towards `G`; in floating point that zero comes out as $\pm 10^{-17}$ or so. That separates two
 # actions for the shaped agent, while for the initialised agent, whose values are of the order of $\Phi$, the tiny
 # difference rounds away: it sees a tie and breaks it at random. From then on the two draw
@@ -393,9 +462,12 @@ shaped_versus_initialised(1.0 - d / 13.0)
 
 # %%
 print("helpful Φ of section 3:")
-shaped_versus_initialised(potentials["helpful Φ (towards G, ignoring the wall)"])
+same, gap = shaped_versus_initialised(potentials["helpful Φ (towards G, ignoring the wall)"])
+assert not same and gap > 1e-3
 
 # %% [markdown]
+# *End of the optional deep dive.*
+#
 # With a **state-action** potential the same algebra gives $Q_{\text{init}} = Q_{\text{shaped}} + \Phi(s, a)$ for an
 # agent that bootstraps from, and acts on, $Q_{\text{shaped}} + \Phi$: initialising with $\Phi(s, a)$ *is*
 # look-ahead advice, with the advice already inside $Q$. That is one reason the paper initialises with $\Phi^D$;
@@ -407,7 +479,17 @@ shaped_versus_initialised(potentials["helpful Φ (towards G, ignoring the wall)"
 # **A consequence: the level of Φ matters.** Shaping with $\Phi$ behaves like starting from $Q_0 = \Phi$, so adding
 # a constant to $\Phi$ changes how the agent explores. Take the progress potential of section 2 in two versions
 # with the same differences between states, $\Phi = -d/13$ (from −1 at `S` to almost 0 at the goal) and
-# $\Phi = 1 - d/13$ (from 0 to almost 1):
+# $\Phi = 1 - d/13$ (from 0 to almost 1).
+#
+# **Predict, then run.** The two potentials differ by a constant, so their shaping rewards differ only by
+# $(\gamma - 1)$ times that constant per step. Will the two shaped learners learn about equally fast?
+#
+# <details><summary>Answer (open after running the next two cells)</summary>
+#
+# No. With $\Phi = 1 - d/13$ every trial learns within a few episodes; with $\Phi = -d/13$ the first episodes take
+# longer than without shaping and some trials stay stuck. The constant acts like a pessimistic or an optimistic
+# initial value; the explanation follows the output.
+# </details>
 
 # %%
 levels = {"no shaping": None, "Φ = −d/13": -d / 13.0, "Φ = 1 − d/13": 1.0 - d / 13.0}
@@ -420,9 +502,14 @@ plt.show()
 
 # %%
 summarise(by_level)
+stuck = {}
 for label, curves in by_level.items():
-    stuck = np.all(curves[:, -20:] == 1000, axis=1).sum()  # 1000 = max_steps, the cap on an episode
-    print(f"{label:42s} trials whose last 20 episodes all hit the 1000-step cap: {stuck} of {N_TRIALS}")
+    stuck[label] = np.all(curves[:, -20:] == 1000, axis=1).sum()  # 1000 = max_steps, the cap on an episode
+    print(f"{label:42s} trials whose last 20 episodes all hit the 1000-step cap: {stuck[label]} of {N_TRIALS}")
+first_ten = {label: curves[:, :10].sum(axis=1).mean() for label, curves in by_level.items()}
+# the next paragraph's statements
+assert first_ten["Φ = −d/13"] > 2 * first_ten["no shaping"], "more than twice as long as without shaping"
+assert stuck["Φ = −d/13"] >= 1 and stuck["Φ = 1 − d/13"] == 0, "a few stuck with −d/13, none with 1 − d/13"
 
 # %% [markdown]
 # Both potentials rank the states identically and both are safe, yet with $\Phi = 1 - d/13$ every trial learns
