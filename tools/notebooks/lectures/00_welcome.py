@@ -23,10 +23,20 @@
 # yourself:
 #
 # > Tim Brys, Anna Harutyunyan, Halit Bener Suay, Sonia Chernova, Matthew E. Taylor and Ann Nowé.
-# > *Reinforcement Learning from Demonstration through Shaping.* IJCAI 2015.
+# > *Reinforcement Learning from Demonstration through Shaping.* In *Proceedings of the Twenty-Fourth International
+# > Joint Conference on Artificial Intelligence (IJCAI 2015)*, pages 3352–3358.
+# > [Abstract](https://www.ijcai.org/Abstract/15/472) · [PDF](https://www.ijcai.org/Proceedings/15/Papers/472.pdf)
 #
 # This notebook says what the paper is about, draws its method in one picture, maps the course, and shows how the
-# exercises, their checks and the reproduction commands work. It runs in a few seconds.
+# exercises, their checks and the reproduction commands work. It runs in a few seconds. The course's
+# [glossary](../docs/glossary.md) explains every term it uses ($\Phi^D$, Q-value reuse, look-ahead advice, HAT's
+# $B$ and $C$, ...); keep it open in a second tab.
+#
+# | | |
+# |---|---|
+# | **You will be able to** | say what RL, LfD and RLfD are; draw the paper's method (Φᴰ initialises and shapes a Q(λ) learner); name the four methods the paper compares; run an exercise's check and read what it says |
+# | **Prerequisites** | Python and NumPy; the idea of a Markov decision process and of a reward helps but is not needed (notebook 01 starts from there) |
+# | **Study time** | about 20 minutes |
 
 # %% [markdown]
 # ## What RLfD is
@@ -128,21 +138,26 @@ for method in (rl(), rlfd_shaping(sigma=0.2), rlfd_hat(), lfd()):
 # ## The course map
 #
 # Each stage is a lecture notebook in `notebooks/` (read it, run it, change it) and, for most stages, an exercise in
-# `exercises/` in which you build the stage's piece yourself.
+# `exercises/` in which you build the stage's piece yourself. The study times are for a student who reads the
+# prose, answers the predict-then-run questions and does the exercise; the optional deep dives of 03 and 09 come on
+# top. Each lecture's first cell states its learning objectives, prerequisites and study time in full.
 #
-# | stage | lecture notebook | paper | you learn |
-# |---|---|---|---|
-# | 00 | this notebook | 1, 3 | what RLfD is, how the course works |
-# | 01 | [MDPs and Q-learning](01_mdps_and_q_learning.ipynb) | 2.1 | MDPs, value iteration as ground truth, ε-greedy Q-learning, learning curves with 95% confidence intervals |
-# | 02 | [Tile coding and Watkins's Q(λ)](02_tile_coding_and_q_lambda.ipynb) | 5.1 | function approximation for Cart Pole, eligibility traces, the RL baseline |
-# | 03 | [Reward shaping](03_reward_shaping.ipynb) | 2.2 | potential-based shaping and why it is safe, what breaks it, look-ahead advice, shaping = initialisation |
-# | 04 | [Demonstrations and the Gaussian potential](04_demonstrations_and_the_gaussian_potential.ipynb) | 2.3, 3, 6 | recording demonstrations, $\Phi^D$ and its "mountain ranges", σ as a variance, the k-d tree |
-# | 05 | [RLfD by shaping on Cart Pole](05_rlfd_shaping_on_cartpole.ipynb) | 3, 5.1 | Figure 1's RL vs shaping; initialise, shape or both; why the paper's recipe plateaus; look-ahead advice |
-# | 06 | [C4.5 decision trees](06_c45_decision_trees.ipynb) | 5 | entropy, gain ratio, thresholds, pruning; the tree as an LfD policy |
-# | 07 | [HAT](07_hat.ipynb) | 4, 5.1 | HAT's value bonus; Figure 1 complete |
-# | 08 | [How much demonstration is enough?](08_how_much_demonstration.ipynb) | 5.1 | Figure 2: 1 to 4096 demonstrated steps; local vs global use of demonstrations |
-# | 09 | [Mario](09_mario.ipynb) | 5.2 | MiniMario, the state abstraction, four demonstrators, Figures 3 and 4 |
-# | 10 | [Beyond the paper](10_beyond_the_paper.ipynb) | 6, 7 | your own demonstrations, inconsistent teachers, the scale of Φ, ensembles, reading list |
+# | stage | lecture notebook | paper | you learn | study time: lecture + exercise |
+# |---|---|---|---|---|
+# | 00 | this notebook | 1, 3 | what RLfD is, how the course works | 20 min |
+# | 01 | [MDPs and Q-learning](01_mdps_and_q_learning.ipynb) | 2.1 | MDPs, value iteration as ground truth, ε-greedy Q-learning, learning curves with 95% confidence intervals | 45 + 45 min |
+# | 02 | [Tile coding and Watkins's Q(λ)](02_tile_coding_and_q_lambda.ipynb) | 5.1 | function approximation for Cart Pole, eligibility traces, the RL baseline | 45 + 45 min |
+# | 03 | [Reward shaping](03_reward_shaping.ipynb) | 2.2 | potential-based shaping and why it is safe, what breaks it, look-ahead advice, shaping = initialisation | 40 (+20 optional) + 45 min |
+# | 04 | [Demonstrations and the Gaussian potential](04_demonstrations_and_the_gaussian_potential.ipynb) | 2.3, 3, 6 | recording demonstrations, $\Phi^D$ and its "mountain ranges", σ as a variance, the k-d tree | 50 + 60 min |
+# | 05 | [RLfD by shaping on Cart Pole](05_rlfd_shaping_on_cartpole.ipynb) | 3, 5.1 | how a claim is tested; Figure 1's RL vs shaping; initialise, shape or both; why the paper's recipe plateaus; look-ahead advice | 60 + 60 min |
+# | 06 | [C4.5 decision trees](06_c45_decision_trees.ipynb) | 5 | entropy, gain ratio, thresholds, pruning; the tree as an LfD policy | about 50 + 60 min |
+# | 07 | [HAT](07_hat.ipynb) | 4, 5.1 | HAT's value bonus; Figure 1 complete | about 35 + 30 min |
+# | 08 | [How much demonstration is enough?](08_how_much_demonstration.ipynb) | 5.1 | Figure 2: 1 to 4096 demonstrated steps; local vs global use of demonstrations | about 50 + 45 min |
+# | 09 | [Mario](09_mario.ipynb) | 5.2 | MiniMario, the state abstraction, four demonstrators, Figures 3 and 4 | about 45 (+30–45 optional) + 45 min |
+# | 10 | [Beyond the paper](10_beyond_the_paper.ipynb) | 6, 7 | your own demonstrations, inconsistent teachers, the scale of Φ, ensembles, reading list | about 50 min |
+#
+# In all, about 15 hours: a one-semester module at one stage a week, or an intensive week. Stuck on a term? The
+# [glossary](../docs/glossary.md) defines each one and says which notebook introduces it.
 #
 # Each exercise in `exercises/` has the stage's number, e.g.
 # [exercises/04_demo_potential](../exercises/04_demo_potential.ipynb) (write $g$, $\Phi^D$ and $F$).
@@ -230,5 +245,16 @@ check.gaussian_similarity(gaussian_similarity)
 # * Exercises end in `check.<task>(your_function)`, which compares your function with the library's on seeded
 #   inputs and explains the first difference; `rlfd-teach reproduce NAME` regenerates a figure of the paper and
 #   tests its claims.
+#
+# **Predict first** (a warm-up for the predict-then-run questions of every lecture: think, then open the answer).
+# The paper's RLfD (shaping) starts the learner from $Q_0 = \Phi^D$ *and* adds the shaping reward $F^D$. If the
+# teacher demonstrated badly, can the agent still end up with the optimal policy?
+#
+# <details><summary>Answer</summary>
+#
+# With potential-based shaping, yes: it changes how fast the agent learns, not what it converges to. But the fine
+# print matters: for a state-action potential like $\Phi^D$ the guarantee holds only for an agent that acts on
+# $Q + \Phi^D$ (notebook 03), and notebook 05 shows what happens to the paper's recipe, which acts on $Q$.
+# </details>
 #
 # **Next:** [01 · MDPs and Q-learning](01_mdps_and_q_learning.ipynb), the learner everything else is built on.

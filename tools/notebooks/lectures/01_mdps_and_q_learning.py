@@ -32,7 +32,15 @@
 #    (and of this course) reports results;
 # 5. what Q-learning's convergence guarantee asks for.
 #
-# Everything runs in a few seconds; every number is seeded and comes out the same on every run.
+# Everything runs in a few seconds; every number is seeded and comes out the same on every run. Terms in bold are
+# defined in the course's [glossary](../docs/glossary.md); the paper is Brys et al.,
+# [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# | | |
+# |---|---|
+# | **You will be able to** | write an MDP as arrays; compute $Q^*$ by value iteration and use it as ground truth; write the Q-learning update and ε-greedy action selection with random tie-breaking; read a learning curve with a 95% confidence interval; state what Q-learning's convergence guarantee assumes |
+# | **Prerequisites** | Python and NumPy; expected values and the Student $t$ interval at the level of an introductory statistics course; [00 · Welcome](00_welcome.ipynb) |
+# | **Study time** | about 45 minutes of reading and running, plus about 45 minutes for [exercises/01_mdps_and_q_learning](../exercises/01_mdps_and_q_learning.ipynb) |
 
 # %%
 # %matplotlib inline
@@ -149,6 +157,15 @@ print(inspect.getsource(policy.epsilon_greedy.py_func))
 # propagate back one state per visit. That is the slowness of sparse rewards the paper wants to remove (section 3:
 # "it takes many experiences for the sparse information to propagate throughout the agent's representation of the
 # state space").
+#
+# **Predict, then run.** The shortest path is 13 moves. Roughly how many steps will the *first* episode take: about
+# 13, a few dozen, or more than a hundred?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# Over a hundred, and some early episodes hit the 1000-step cap. With $Q_0 = 0$ every action ties, so the first episode is a random walk until it happens to enter `G`;
+# only then does the agent learn anything, and the later episodes become short.
+# </details>
 
 # %%
 run = run_q_learning(world, alpha=0.5, epsilon=0.1, n_episodes=100, seed=0)
@@ -181,7 +198,17 @@ print(render_layout(world, learned_path))
 # $$\bar x \pm t_{0.975,\, n-1}\,\frac{s}{\sqrt{n}},$$
 #
 # with $s$ the sample standard deviation over trials (`rlfd_teach.experiments.t_interval`). Here are 20 trials for
-# three exploration rates:
+# three exploration rates.
+#
+# **Predict, then run.** Which ε gives the shortest *first* episode: 0.01, 0.1 or 0.3? And which the shortest
+# episodes at the end?
+#
+# <details><summary>Answer (open after running the next two cells)</summary>
+#
+# The first episode is the same for all three: before the first reward every action ties, and the random
+# tie-break makes the walk random whatever ε is. At the end the *least* exploration wins, because a learning curve
+# counts the exploratory steps too; the bullet points after the output explain both.
+# </details>
 
 # %%
 N_TRIALS, N_EPISODES = 20, 150
