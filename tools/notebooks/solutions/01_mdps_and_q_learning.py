@@ -28,6 +28,9 @@
 # 2. `q_learning_update`: one step of Q-learning, $Q(s, a) \leftarrow Q(s, a) + \alpha\delta$;
 # 3. `value_iteration`: $Q^*$ of an MDP whose dynamics you know.
 #
+# **Prerequisites:** lecture [01](../notebooks/01_mdps_and_q_learning.ipynb) sections 2 and 3 (the Bellman optimality equation, the TD error, ε-greedy with random tie-breaking). **Study time:** about 45 minutes. Terms are explained in the course's
+# [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
 # implementation: it says ✓, or shows the first input where your answer differs, both values, and a hint.

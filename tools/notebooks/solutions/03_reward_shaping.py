@@ -34,6 +34,9 @@
 #
 # One convention runs through all three: **the potential of a terminal state is 0**.
 #
+# **Prerequisites:** lecture [03](../notebooks/03_reward_shaping.ipynb) sections 2 and 5 (potential-based shaping, state-action potentials). **Study time:** about 45 minutes. Terms are explained in the course's
+# [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
 # implementation: it says ✓, or shows the first input where your answer differs, both values, and a hint.

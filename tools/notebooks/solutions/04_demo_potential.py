@@ -30,6 +30,9 @@
 # 2. `demo_potential` — the potential $\Phi^D(s, a)$ of a state-action pair, given a demonstration;
 # 3. `shaping_reward` — the shaping reward $F = \gamma\Phi(s', a') - \Phi(s, a)$.
 #
+# **Prerequisites:** lecture [04](../notebooks/04_demonstrations_and_the_gaussian_potential.ipynb) sections 2 and 3 ($g$ with $\Sigma = \sigma I$, $\Phi^D$). **Study time:** about 60 minutes. Terms are explained in the course's
+# [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded random inputs and edge cases and compares it with the
 # library's own implementation: it either says ✓, or shows the first input where your answer differs, the expected

@@ -29,6 +29,9 @@
 # 2. `shaped_td_target`: the target of a shaped Q-learning update, with $\Phi(\text{terminal}) = 0$;
 # 3. `look_ahead_action`: the action of an agent that follows Wiewiora's look-ahead advice.
 #
+# **Prerequisites:** lecture [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb) sections 2 and 5 (Q-value reuse, the shaped TD error, look-ahead advice). **Study time:** about 60 minutes. Terms are explained in the course's
+# [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
 # implementation: it says ✓, or shows the first input where your answer differs, both values, and a hint.
