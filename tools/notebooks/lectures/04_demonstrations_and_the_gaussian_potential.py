@@ -28,10 +28,19 @@
 # 3. builds $\Phi^D(s, a)$ and draws its "mountain ranges";
 # 4. shows what reading $\sigma$ as a standard deviation would do;
 # 5. shows how $\Phi^D$ enters learning (initialise $Q_0 = \Phi^D$, shape with $F^D$);
-# 6. computes $\Phi^D$ exactly and fast with a k-d tree (section 6).
+# 6. computes $\Phi^D$ exactly and fast with a k-d tree (section 6 of the paper);
+# 7. lets you explore σ and the demonstration length with a widget.
 #
 # The exercise of this stage, [exercises/04_demo_potential](../exercises/04_demo_potential.ipynb), has you write
-# $g$, $\Phi^D$ and $F$ yourself. Run time: under a minute (the first run also trains the teacher, once).
+# $g$, $\Phi^D$ and $F$ yourself. Run time: under a minute (the first run also trains the teacher, once). Terms in
+# bold are defined in the course's [glossary](../docs/glossary.md); the paper is Brys et al.,
+# [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# | | |
+# |---|---|
+# | **You will be able to** | record a demonstration; write the similarity $g$ with $\Sigma = \sigma I$ and say why σ is a **variance**; build $\Phi^D(s, a)$ and predict which action it prefers; say how $\Phi^D$ enters learning; explain why a k-d tree computes $\Phi^D$ exactly |
+# | **Prerequisites** | [02](02_tile_coding_and_q_lambda.ipynb) (Cart Pole's state and its normalisation), [03](03_reward_shaping.ipynb) (state-action potentials); the multivariate Gaussian density |
+# | **Study time** | about 50 minutes of reading and running (plus as long as you like with the explorer), plus about 60 minutes for [exercises/04_demo_potential](../exercises/04_demo_potential.ipynb) |
 
 # %%
 # %matplotlib inline
@@ -149,6 +158,7 @@ for label, variance in readings.items():
     half = np.sqrt(2 * variance * np.log(2))
     ax.plot([half, half], [0, 0.5], ls=":", color=line.get_color())
     print(f"{label:58s} g = 1/2 at distance {half:.3f};  g(0.5) = {np.exp(-0.25 / (2 * variance)):.3f}")
+assert round(np.sqrt(2 * 0.2 * np.log(2)), 2) == 0.53  # section 3 quotes this reach
 ax.set(xlabel="distance ‖s − sᵈ‖ between normalised states", ylabel="similarity g", ylim=(0, 1.02),
        title="one demonstrated sample's sphere of influence")
 ax.legend(frameon=False, fontsize=8)
@@ -183,6 +193,15 @@ print(f"far from the demonstration, s = {far}: Φᴰ(s, left) = {phi_d(far, 0):.
 # standard-deviation reading 0.04, and a tiny 0.0005 at which the individual ranges become visible. Top row:
 # pushing left; bottom row: pushing right. Dots: the demonstrated states with that action, projected onto the
 # slice.
+#
+# **Predict, then run.** With the paper's σ = 0.2, will you see separate "mountain ranges" along the
+# demonstrated path, or something else?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# Something else: one broad plateau. Each sample reaches about 0.53 in normalised units before its similarity
+# halves, far more than the patch the teacher visits, so the ranges merge. Only the tiny σ = 0.0005 shows them.
+# </details>
 
 # %%
 grid = np.linspace(0.3, 0.7, 101)  # a zoom on the region the pole visits
@@ -221,7 +240,17 @@ plt.show()
 # learner starting from scratch experiences in its first episodes, and the states of the teacher in 1000 *new*
 # steps (other episodes than the demonstrated ones). For each set and each reading of σ: how much potential the
 # states get, and how strongly $\Phi^D$ prefers one action over the other (the gap
-# $|\Phi^D(s, \text{right}) - \Phi^D(s, \text{left})|$, which is what biases the choice between them):
+# $|\Phi^D(s, \text{right}) - \Phi^D(s, \text{left})|$, which is what biases the choice between them).
+#
+# **Predict, then run.** Going from σ = 0.2 to σ = 0.04 (or even 0.0005), will $\Phi^D$ prefer *other* actions in
+# some of the teacher's states?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# No, never. $g$ falls monotonically with distance, so the preferred action is always that of the nearest
+# demonstrated state, whatever σ; σ only changes how strong and how far-reaching the preference is. The first
+# lesson below the output says it in full.
+# </details>
 
 # %%
 random_steps = record(CARTPOLE, RandomPolicy(2, seed=1), n_steps=1000, random_move_prob=0.0, seed=1)
@@ -244,6 +273,14 @@ same = all(np.array_equal(preferred[0.2], p) for p in preferred.values())
 agreement = np.mean(preferred[0.2] == new_steps.actions)
 print(f"\nthe action Φᴰ prefers is the same for σ = 0.2, 0.04 and 0.0005: {same}; "
       f"it agrees with the teacher's own choice in {agreement:.1%} of its new steps")
+# the lessons below: the same preference for every σ; broad and gentle for the variance reading, narrower and
+# sharper for the standard-deviation reading
+assert same
+for states in visited.values():
+    broad, narrow = (DemoPotential(normalised, demo.actions, variance, n_actions=2).values(states)
+                     for variance in (0.2, 0.04))
+    assert np.mean(broad.max(axis=1) > 0.5) > 0.95 and np.mean(narrow.max(axis=1) > 0.5) < 0.95
+    assert np.median(np.abs(np.diff(narrow, axis=1))) > np.median(np.abs(np.diff(broad, axis=1)))
 
 # %% [markdown]
 # Three lessons:
@@ -306,11 +343,13 @@ by_tree = potential.table(queries)  # one k-d tree search per action, as in sect
 by_sklearn = np.column_stack([
     np.exp(-KDTree(long_states[long_demo.actions == a]).query(queries)[0][:, 0] ** 2 / (2 * PAPER.sigma))
     for a in (0, 1)])
-print(f"max |formula − k-d tree| = {np.abs(by_formula - by_tree).max():.1e}")
-print(f"max |k-d tree − scikit-learn KDTree| = {np.abs(by_tree - by_sklearn).max():.1e}")
+# equal up to rounding: a few 1e-16 (the last bits depend on the CPU's vector instructions, so print a bound)
+assert np.abs(by_formula - by_tree).max() < 1e-12 and np.abs(by_tree - by_sklearn).max() < 1e-12
+print("max |formula − k-d tree| < 1e-12")
+print("max |k-d tree − scikit-learn KDTree| < 1e-12")
 
 # %% [markdown]
-# Equal up to the last bit of rounding (the sums of squares are added in a different order). And the speed, per
+# Equal up to the last bits of rounding, a few $10^{-16}$ (the sums of squares are added in a different order). And the speed, per
 # evaluation of $\Phi^D(s, a)$ for one action, for demonstrations of growing length (times from this machine, so
 # this cell's output differs from run to run):
 
@@ -337,12 +376,15 @@ for n_samples in (128, 1024, 4096, 16384):
 #
 # The explorer below redraws $\Phi^D$ on the $(\theta, \dot\theta)$ slice as you move the σ and length sliders, and
 # runs a quick learning curve of RLfD (shaping) against RL for each setting (a few seconds the first time, then
-# cached). Try the paper's σ = 0.2 against its standard-deviation reading 0.04, and demonstrations from 1 to 4096
-# steps (the x axis of the paper's Figure 2). The widget needs a live kernel: run the cell.
+# cached). Try the paper's σ = 0.2 against the slider's values around its standard-deviation reading 0.04 (the
+# slider offers 0.02 and 0.05, printed below), and demonstrations from 1 to 4096 steps (the x axis of the paper's
+# Figure 2). The widget needs a live kernel: run the cell.
 
 # %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import sigma_explorer
+from rlfd_teach.widgets import SIGMA_OPTIONS, sigma_explorer
 
+print("σ on the slider:", ", ".join(f"{sigma:g}" for sigma in SIGMA_OPTIONS))
+assert 0.2 in SIGMA_OPTIONS and {0.02, 0.05} <= set(SIGMA_OPTIONS) and 0.04 not in SIGMA_OPTIONS
 sigma_explorer()
 
 # %% [markdown]
