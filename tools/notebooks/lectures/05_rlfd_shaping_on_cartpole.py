@@ -27,18 +27,26 @@
 #
 # This notebook:
 #
+# 0. explains, once for the rest of the course, **how a claim of the paper is tested**;
 # 1. sets up Figure 1: ten 128-step demonstrations by the paper's kind of teacher;
-# 2. puts $\Phi^D$ into Q(λ): initialising by Q-value reuse, the shaped TD error, $\Phi^D(\text{terminal}) = 0$;
-# 3. runs RL against RLfD (shaping) live at a small scale, then reads the paper-scale results: the paper's recipe
-#    **plateaus below plain Q(λ)**;
-# 4. takes the recipe apart (initialise, shape, both; $a'$ taken or greedy; acting on $Q$ or on $Q + \Phi^D$) and
+# 2. puts $\Phi^D$ into Q(λ): initialising by **Q-value reuse**, the shaped TD error, $\Phi^D(\text{terminal}) = 0$;
+# 3. runs RL against RLfD (shaping) live at a small scale;
+# 4. reads the paper-scale results: the paper's recipe **plateaus below plain Q(λ)**;
+# 5. takes the recipe apart (initialise, shape, both; $a'$ taken or greedy; acting on $Q$ or on $Q + \Phi^D$) and
 #    finds why: with state-action potentials, shaping keeps the optimal policy only for an agent that acts on
 #    $Q + \Phi^D$, Wiewiora's **look-ahead advice**;
-# 5. lets you record a demonstration yourself and learn from it.
+# 6. lets you record a demonstration yourself and learn from it.
 #
 # The exercise of this stage, [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb), has you write the
 # Q-value reuse, the shaped TD target and the look-ahead action. Run time: under a minute (the first run also
-# trains the teacher, once).
+# trains the teacher, once). Terms in bold are defined in the course's [glossary](../docs/glossary.md); the paper
+# is Brys et al., [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# | | |
+# |---|---|
+# | **You will be able to** | say how $\Phi^D$ enters Q(λ) (Q-value reuse and the shaped TD error); read a claim report (criterion, Welch test, p, margin); explain why the paper's recipe plateaus and why look-ahead advice removes the plateau |
+# | **Prerequisites** | [02](02_tile_coding_and_q_lambda.ipynb) (Q(λ) with tile coding), [03](03_reward_shaping.ipynb) sections 5 and 6 (state-action potentials, look-ahead advice), [04](04_demonstrations_and_the_gaussian_potential.ipynb) ($\Phi^D$); a two-sample t-test at the level of an introductory statistics course |
+# | **Study time** | about 60 minutes of reading and running, plus about 60 minutes for [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb) |
 
 # %%
 import matplotlib.pyplot as plt
@@ -77,6 +85,54 @@ def summary_row(label, averages, finals, finals_explore):
 
 
 TABLE_HEADER = (f"{'':34s} {'average over learning':>22s}   {'greedy final':>20s}   {'final with ε = 0.05':>20s}")
+
+# %% [markdown]
+# ## 0 · How a claim is tested
+#
+# From this notebook on, the course tests the paper's claims ("RLfD (shaping) learns *much faster* than RL") and
+# reports each one the same way: the claim, its **criterion**, what was measured, and whether it held. Four
+# things to know, once for all the claim reports of notebooks 05 to 09:
+#
+# * **The criteria are fixed in advance.** Each claim's test was written down (in `rlfd_teach/reproduce/claims.py`
+#   and `cartpole_claims.py`) before the paper-scale numbers were looked at, and it is the same at every scale and
+#   for every variant. A criterion chosen *after* seeing the numbers can be bent to make any claim hold.
+# * **"Faster" is a one-sided Welch t-test.** Each trial gives one number (here: steps balanced per episode,
+#   averaged over all its learning episodes). "A learns faster than B" holds when A's mean is greater than B's by a
+#   **one-sided** test (the claim says *greater*, not *different*) that does not assume equal variances
+#   (**Welch's** t-test: one method can be far more variable than the other), at α = 0.05: p < 0.05.
+# * **What p = 1 means.** p is the probability of a difference at least as large in A's favour if A were in truth
+#   no better than B. When A's mean lies far *below* B's, the one-sided p is all but 1 (printed as 1): there is no
+#   evidence at all that A is greater. It is not evidence that the two are equal; the sign of the difference says
+#   which way they differ.
+# * **Why +10% is "much".** With 100 trials, a difference of 1% is easily significant. "Much faster" says more than
+#   "significantly faster", so the criterion also asks for a margin: A's mean at least 10% above B's. Ten per cent
+#   is our reading of "much", fixed before the run, and every claim with "much" uses it.
+#
+# Made-up numbers show the three cases: 100 "trials" of a baseline averaging about 450 steps per episode, against
+# a method 1% better, 12% better, and 80 steps worse:
+
+# %%
+from rlfd_teach.reproduce.claims import welch_greater
+
+rng = np.random.default_rng(0)
+baseline = rng.normal(450, 10, size=100)
+print(f"{'method':16s} {'difference':>10s} {'relative':>9s} {'p (one-sided)':>14s}  significant?  'much' (≥ 10%)?")
+made_up = {}
+for label, shift in (("1% better", 4.5), ("12% better", 54.0), ("80 steps worse", -80.0)):
+    test = welch_greater(rng.normal(450 + shift, 10, size=100), baseline)
+    relative = test["difference"] / test["mean_b"]
+    made_up[label] = (test, relative)
+    print(f"{label:16s} {test['difference']:+10.1f} {relative:+9.1%} {test['p']:14.3g}  "
+          f"{'yes' if test['significant'] else 'no':>12s}  {'yes' if test['significant'] and relative >= 0.1 else 'no':>15s}")
+# what the paragraph below says about these three cases
+assert made_up["1% better"][0]["significant"] and made_up["1% better"][1] < 0.1
+assert made_up["12% better"][0]["significant"] and made_up["12% better"][1] >= 0.1
+assert made_up["80 steps worse"][0]["p"] > 0.999 and not made_up["80 steps worse"][0]["significant"]
+
+# %% [markdown]
+# A 1% gain is significant but not "much"; a 12% gain is both; a method 80 steps worse gets p = 1: nothing speaks
+# for "greater". The claim reports below print exactly these numbers (the means, the difference, t, p and the
+# relative improvement) for the real runs.
 
 # %% [markdown]
 # ## 1 · The set-up of Figure 1
@@ -147,6 +203,8 @@ for name, values in (("teacher's Q(s, ·)", teacher_q), ("Φᴰ(s, ·)", phi_d))
           f"|gap between the actions|: median {median_gap(values):.1e}")
 print(f"\nthe advice's gap is {median_gap(phi_d) / median_gap(teacher_q):.0f} times the teacher's own gap "
       "between the two actions")
+# the next paragraph's statements
+assert median_gap(teacher_q) < 1e-5 and median_gap(phi_d) / median_gap(teacher_q) > 100
 
 
 # %% [markdown]
@@ -162,6 +220,16 @@ print(f"\nthe advice's gap is {median_gap(phi_d) / median_gap(teacher_q):.0f} ti
 # `rlfd-teach reproduce cartpole-fig1 --trials 10 --episodes 300` in miniature. After learning, each trial's final
 # policy is measured twice, over 10 episodes without learning: greedily (ε = 0) and with the learner's own ε = 0.05
 # random moves.
+#
+# **Predict, then run.** After 300 episodes, which learner balances longer per episode: plain RL, or RL helped by a
+# 128-step demonstration of a near-optimal teacher?
+#
+# <details><summary>Answer (open after running the next two cells)</summary>
+#
+# The demonstration helps early, but by the last 50 episodes plain RL has caught up and gone past. More surprising
+# still: the shaped agents' final greedy policies balance (almost) the whole 500 steps, yet fall far sooner with
+# the 5% random moves of exploration. Sections 4 and 5 find out why.
+# </details>
 
 # %%
 def live(method):
@@ -183,6 +251,12 @@ first, last = (slice(0, 50), slice(-50, None))
 for label, results in live_results.items():
     print(f"{label:16s} first 50 episodes: {results.curves[:, first].mean():5.1f} steps;  "
           f"last 50: {results.curves[:, last].mean():5.1f}")
+plain, shaped = live_results["RL"], live_results["RLfD (shaping)"]
+# the next paragraph's statements, with margins that a different learning trajectory respects
+assert 100 < shaped.curves[:, first].mean() - plain.curves[:, first].mean() < 200, "a head start of about 150"
+assert plain.curves[:, last].mean() > shaped.curves[:, last].mean(), "RL has gone past by the last 50"
+assert shaped.final.mean() > 480 and 350 < shaped.final_explore.mean() < 450, "balances greedily, ~400 with ε"
+assert plain.final_explore.mean() > plain.final.mean() - 30, "RL barely notices the random moves"
 
 # %% [markdown]
 # Shaping gives a head start: in the first 50 episodes the demonstration is worth about 150 steps per
@@ -231,6 +305,9 @@ print(TABLE_HEADER)
 for label in ("RL", "RLfD (shaping)"):
     print(summary_row(label, figure1[f"{label}/average"], figure1[f"{label}/final"],
                       figure1[f"{label}/final_explore"]))
+shortfall = figure1["RL/average"].mean() - figure1["RLfD (shaping)/average"].mean()
+assert 70 < shortfall < 90, "about 80 steps per episode fewer than RL"  # the shipped data: the same on every machine
+print(f"\nthe paper's recipe balances {shortfall:.0f} steps per episode fewer than RL, averaged over learning")
 
 
 def as_results(data, label):
@@ -241,7 +318,8 @@ def as_results(data, label):
 
 figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
 claim_1 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 1]
-display(Markdown(claims_markdown("Figure 1, claim 1, as the paper describes RLfD (shaping)", claim_1)))
+report = claims_markdown("Figure 1, claim 1, as the paper describes RLfD (shaping)", claim_1, heading_level=3)
+display(Markdown(report))  # an H3 heading: a report inside this notebook's section 4
 
 # %% [markdown]
 # At the paper's scale the head start is still there, but after about a hundred episodes the paper's recipe
@@ -270,7 +348,20 @@ display(Markdown(claims_markdown("Figure 1, claim 1, as the paper describes RLfD
 #
 # **The experiment.** The library's `Method` has one flag per choice: `initialise`, `shape`, `next_action`
 # (`"taken"` or `"greedy"`) and `look_ahead`. The ablation `rlfd-teach reproduce cartpole-ablation` runs eight
-# combinations; here are five of them live, same seeds and demonstrations as above:
+# combinations; here are five of them live, same seeds and demonstrations as above.
+#
+# **Predict, then run.** Two agents are shaped with the same $\Phi^D$; one acts on its $Q$ (the paper's recipe),
+# the other on $Q + \Phi^D$ (look-ahead advice). What will the agent that acts on $Q$ do with its final greedy
+# policy, compared with the look-ahead agent: balance as long, but only while nothing disturbs it? And which other
+# row of the table will the look-ahead row "shape + look-ahead" equal, episode for episode?
+#
+# <details><summary>Answer (open after running the next two cells)</summary>
+#
+# The agent that acts on $Q$ learns values near $Q^* - \Phi^D$, so it is pushed away from the demonstrated
+# actions; its greedy policy still balances, but the 5% exploratory moves topple it far sooner than the look-ahead
+# agent's. "Shape + look-ahead" equals "init" exactly: initialising with $\Phi$ is the same algorithm as shaping
+# with look-ahead advice (notebook 03, section 6).
+# </details>
 
 # %%
 ablation = variants()
@@ -290,6 +381,13 @@ for label, results in live_ablation.items():
     print(summary_row(label, results.curves.mean(axis=1), results.final, results.final_explore))
 same = np.array_equal(live_ablation["init"].curves, live_ablation["shape + look-ahead"].curves)
 print(f"\ninitialising only and shaping with look-ahead advice give identical episodes in every trial: {same}")
+average = {label: results.curves.mean() for label, results in live_ablation.items()}
+# the findings listed next
+assert same
+assert average["shape, a' taken"] == min(average.values()), "shaping alone, acting on Q, is the worst"
+assert average["init + shape + look-ahead"] > average["init + shape, a' taken (paper)"] + 20
+assert (live_ablation["init + shape + look-ahead"].final_explore.mean()
+        > live_ablation["init + shape, a' taken (paper)"].final_explore.mean() + 30), "keeps balancing under ε"
 
 # %% [markdown]
 # Three findings, each visible already at this small scale:
@@ -313,6 +411,7 @@ print(f"\ninitialising only and shaping with look-ahead advice give identical ep
 fresh = record(CARTPOLE, teacher, n_steps=1000, random_move_prob=0.0, seed=99)  # the teacher's own choices
 fresh_states = CARTPOLE.normalise(fresh.states)
 advice = potential.values(fresh_states)
+agrees = {}
 print(f"argmax Φᴰ alone (the nearest demonstrated sample) agrees with the teacher in "
       f"{np.mean(advice.argmax(axis=1) == fresh.actions):.0%} of the states")
 for label in ("init + shape, a' taken (paper)", "init + shape + look-ahead"):
@@ -323,6 +422,9 @@ for label in ("init + shape, a' taken (paper)", "init + shape + look-ahead"):
     acting = q + advice if method.look_ahead else q
     agreement = np.mean(acting.argmax(axis=1) == fresh.actions)
     print(f"{label:32s} chooses as the teacher in {agreement:.0%} of the states")
+    agrees[label] = agreement
+assert 0.4 < agrees["init + shape, a' taken (paper)"] < 0.6, "about half: no better than a coin"
+assert agrees["init + shape + look-ahead"] > agrees["init + shape, a' taken (paper)"] + 0.1, "much more often"
 
 # %% [markdown]
 # After learning, the paper's agent (acting on $Q \approx Q^* - \Phi^D$) chooses the teacher's action in about half
@@ -339,6 +441,11 @@ print(TABLE_HEADER)
 for label in ablation:
     print(summary_row(label, ablation_results[f"{label}/average"], ablation_results[f"{label}/final"],
                       ablation_results[f"{label}/final_explore"]))
+over_learning = {label: ablation_results[f"{label}/average"].mean() for label in ablation}
+look_ahead_rows = ("init", "shape + look-ahead", "init + shape + look-ahead")
+# the numbers the next paragraph quotes (shipped data: the same on every machine)
+assert all(round(over_learning[label]) == 493 for label in look_ahead_rows) and round(over_learning["RL"]) == 464
+assert round(500 - over_learning["RL"]) == 36 and round(500 - over_learning["init + shape + look-ahead"]) == 7
 
 fig, ax = plt.subplots(figsize=(8, 4.2))
 styles = {"RL": dict(color=colour("RL")), "init + shape, a' taken (paper)": dict(color=colour("RLfD (shaping)")),
@@ -367,11 +474,14 @@ plt.show()
 # %%
 figure1_results[LOOK_AHEAD] = as_results(figure1, LOOK_AHEAD)
 claim_1 = [claim for claim in figure1_claims(figure1_results, LOOK_AHEAD) if claim.number == 1]
-display(Markdown(claims_markdown("Figure 1, claim 1, with look-ahead advice", claim_1)))
+display(Markdown(claims_markdown("Figure 1, claim 1, with look-ahead advice", claim_1,
+                                  heading_level=3)))
+faster = claim_1[0].evidence["shaping vs RL (average steps per episode)"]
+assert faster["significant"] and not claim_1[0].held and round(faster["mean_b"] / PAPER.max_steps, 2) == 0.93
 
 # %% [markdown]
-# Significantly faster, but not *much* faster by the 10% margin fixed for "much": RL already averages 93% of the
-# cap, because $Q_0 = 0$ is the largest value any state can have under a reward of 0 per step and −1 on failure.
+# Significantly faster, but not *much* faster by the 10% margin fixed for "much" (section 0): RL already averages
+# 93% of the cap, because $Q_0 = 0$ is the largest value any state can have under a reward of 0 per step and −1 on failure.
 # The baseline is optimistically initialised, and optimism is systematic exploration.
 #
 # The paper's default stays the library's default (`rlfd_shaping(0.2)`): the paper does not say that it acted on
@@ -415,12 +525,11 @@ plot_learning_curves(yours, ax, title=f"learning from one {len(mine)}-step demon
 plt.show()
 
 # %% [markdown]
-# A demonstration you made in a minute is usually a poor one: you react late and push too much. Look at how far
-# that hurts each learner. (We tried the extreme, 60 steps of random pushes: over 300 episodes the paper's recipe
-# averaged 286 steps per episode and the look-ahead variant 376, against RL's 424, yet the look-ahead agent's final
-# greedy policy balanced 499 of 500.) A poor demonstration slows the start down, but with look-ahead advice it
-# cannot change what the agent converges to: the advice decides where the agent looks first, the reward decides
-# what it learns.
+# A demonstration you made in a minute is usually a poor one: a few short episodes, and pushes chosen by eye
+# rather than by the pole's speed, so it covers few of the states the learner meets and prefers some wrong actions
+# there. Look at how far that hurts each learner. A poor demonstration slows the start down, but with look-ahead
+# advice it cannot change what the agent converges to: the advice decides where the agent looks first, the reward
+# decides what it learns.
 #
 # ## What you should now understand
 #
