@@ -30,7 +30,14 @@
 # 4. the RL baseline of the paper's figures: Q(λ) learning Cart Pole from scratch, with 95% confidence bands.
 #
 # It builds on [01 · MDPs and Q-learning](01_mdps_and_q_learning.ipynb). Run time: well under a minute, most of it
-# numba compiling the learner the first time.
+# numba compiling the learner the first time. Terms in bold are defined in the course's
+# [glossary](../docs/glossary.md).
+#
+# | | |
+# |---|---|
+# | **You will be able to** | say what the sparse Cart Pole reward and truncation at 500 steps mean for the learner; compute the active tiles of a state and explain how tile coding generalises; explain the step size α = 0.25/16; run Watkins's Q(λ) by hand (traces, the cut after an exploratory action); read the RL baseline's curve and its two measures |
+# | **Prerequisites** | [01](01_mdps_and_q_learning.ipynb) (Q-learning, ε-greedy, confidence intervals); linear functions of features |
+# | **Study time** | about 45 minutes of reading and running, plus about 45 minutes for [exercises/02_tile_coding_and_q_lambda](../exercises/02_tile_coding_and_q_lambda.ipynb) |
 
 # %%
 # %matplotlib inline
@@ -210,7 +217,17 @@ for d_theta in (0.0, 0.005, 0.01, 0.02, 0.04):
 #
 # With $\lambda = 0$ it is one-step Q-learning. To *see* what the traces do, take the 10-cell corridor of notebook
 # 01, with the reward 1 at its right end, and look at $\max_a Q(s, a)$ after the very first episode, a random walk
-# (with $Q = 0$ every action is greedy, so nothing is cut):
+# (with $Q = 0$ every action is greedy, so nothing is cut).
+#
+# **Predict, then run.** After that one episode, how many cells have a non-zero value with $\lambda = 0$, and with
+# $\lambda = 0.9$?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# With $\lambda = 0$ only the pair that entered the goal learned anything: one cell. With $\lambda = 0.9$ the
+# reward flows back along the end of the walk, weighted by $(\gamma\lambda)^k$, so several cells before the goal
+# get a visible value, the more the nearer the goal.
+# </details>
 
 # %%
 corridor = make_gridworld("corridor")
@@ -238,7 +255,16 @@ plt.show()
 # `run_trials` runs seeded trials of a *method* on a domain (here `rl()`: plain Q(λ), no prior) with the paper's
 # parameters, and returns a `Results` with every trial's learning curve and 95% confidence intervals. We compare the
 # paper's $\lambda = 0.25$ with one-step Q-learning ($\lambda = 0$) and long traces ($\lambda = 0.9$), on 10 trials
-# of 300 episodes each:
+# of 300 episodes each.
+#
+# **Predict, then run.** Will one-step Q-learning ($\lambda = 0$) end up close to the two learners with traces after
+# 300 episodes, or far behind?
+#
+# <details><summary>Answer (open after running the next two cells)</summary>
+#
+# Far behind, on both measures: without traces the −1 of a failure reaches only the last move before it, one
+# step back per episode.
+# </details>
 
 # %%
 N_TRIALS, N_EPISODES = 10, 300
@@ -263,6 +289,14 @@ for label, results in by_lambda.items():
     mean, low, high = results.average_performance()
     final, final_low, final_high = results.final_performance()
     print(f"{label:10s} {mean:12.1f} steps [{low:5.1f}, {high:5.1f}]   {final:12.1f} steps [{final_low:5.1f}, {final_high:5.1f}]")
+average = {label: results.average_performance()[0] for label, results in by_lambda.items()}
+final = {label: results.final_performance()[0] for label, results in by_lambda.items()}
+# the next paragraph's statements
+assert min(average["λ = 0.25"], average["λ = 0.9"]) > average["λ = 0.0"] + 50, "traces win by a wide margin"
+assert min(final["λ = 0.25"], final["λ = 0.9"]) > final["λ = 0.0"] + 50
+assert average["λ = 0.25"] == max(average.values()) and final["λ = 0.9"] == max(final.values())
+paper_lambda = by_lambda["λ = 0.25"].curves
+assert paper_lambda[:, :3].mean() < 30 and paper_lambda[:, 6:12].mean() > 100, "a few episodes of dropping the pole"
 
 # %% [markdown]
 # The *average performance over the learning episodes* (the paper's measure of the speed of learning, Figure 2a)
@@ -272,13 +306,15 @@ for label, results in by_lambda.items():
 # greedy policy in these 10 trials. (The upper end of an interval can exceed the 500-step cap: a $t$ interval knows
 # nothing about the cap.)
 #
-# Plain RL does learn Cart Pole, but it spends its first dozen or so episodes dropping the pole within a few dozen
-# steps, because nothing in the reward says what balancing looks like. Demonstrations can say it, and the next two
+# Plain RL does learn Cart Pole, but it spends its first few episodes dropping the pole within a few dozen steps
+# (about 20 in each of the first three, for λ = 0.25), because nothing in the reward says what balancing looks
+# like; only after several failures does it keep the pole up for a hundred steps and more. Demonstrations can say it, and the next two
 # notebooks show how to let them speak without taking over.
 #
 # **Full scale.** The paper uses 100 trials of 1000 episodes:
-# `run_trials("cartpole", rl(), n_trials=100, n_episodes=1000, n_jobs=2)` takes about a minute on two cores
-# (results are cached on disk, so a second call is instant). `rlfd-teach bench` measures the learner's speed on your
+# `run_trials("cartpole", rl(), n_trials=100, n_episodes=1000, n_jobs=2)` takes about 20 seconds on two free
+# cores (`rlfd-teach bench --suite fig1` measures it on yours; results are cached on disk, so a second call is
+# instant). `rlfd-teach bench` measures the learner's speed on your
 # machine against a plain-Python Q(λ) over the Gymnasium env (`rlfd_teach.learners.reference`).
 #
 # ## What you should now understand
