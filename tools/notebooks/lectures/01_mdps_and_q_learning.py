@@ -32,8 +32,8 @@
 #    (and of this course) reports results;
 # 5. what Q-learning's convergence guarantee asks for.
 #
-# Everything runs in a few seconds; every number is seeded and comes out the same on every run. Terms in bold are
-# defined in the course's [glossary](../docs/glossary.md); the paper is Brys et al.,
+# Everything runs in a few seconds; every number is seeded and comes out the same on every run. The course's key terms are
+# defined in its [glossary](../docs/glossary.md); the paper is Brys et al.,
 # [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
 # | | |

@@ -30,7 +30,7 @@
 # 4. the RL baseline of the paper's figures: Q(λ) learning Cart Pole from scratch, with 95% confidence bands.
 #
 # It builds on [01 · MDPs and Q-learning](01_mdps_and_q_learning.ipynb). Run time: well under a minute, most of it
-# numba compiling the learner the first time. Terms in bold are defined in the course's
+# numba compiling the learner the first time. The course's key terms are defined in its
 # [glossary](../docs/glossary.md).
 #
 # | | |

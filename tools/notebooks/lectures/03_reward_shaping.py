@@ -43,7 +43,7 @@
 # nothing later in the course depends on them: skip them on a first reading and come back when you like.
 #
 # All checks use value iteration on the gridworlds of [01](01_mdps_and_q_learning.ipynb): exact answers, not a
-# learner's estimates. Run time: about half a minute. Terms in bold are defined in the course's
+# learner's estimates. Run time: about half a minute. The course's key terms are defined in its
 # [glossary](../docs/glossary.md).
 #
 # | | |
