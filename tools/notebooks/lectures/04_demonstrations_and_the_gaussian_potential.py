@@ -32,8 +32,8 @@
 # 7. lets you explore σ and the demonstration length with a widget.
 #
 # The exercise of this stage, [exercises/04_demo_potential](../exercises/04_demo_potential.ipynb), has you write
-# $g$, $\Phi^D$ and $F$ yourself. Run time: under a minute (the first run also trains the teacher, once). Terms in
-# bold are defined in the course's [glossary](../docs/glossary.md); the paper is Brys et al.,
+# $g$, $\Phi^D$ and $F$ yourself. Run time: under a minute (the first run also trains the teacher, once). The
+# course's key terms are defined in its [glossary](../docs/glossary.md); the paper is Brys et al.,
 # [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
 # | | |
@@ -378,14 +378,23 @@ for n_samples in (128, 1024, 4096, 16384):
 # runs a quick learning curve of RLfD (shaping) against RL for each setting (a few seconds the first time, then
 # cached). Try the paper's σ = 0.2 against the slider's values around its standard-deviation reading 0.04 (the
 # slider offers 0.02 and 0.05, printed below), and demonstrations from 1 to 4096 steps (the x axis of the paper's
-# Figure 2). The widget needs a live kernel: run the cell.
+# Figure 2). Tick **look-ahead advice (act on Q + Φᴰ)** to add the same shaping with the agent acting on
+# $Q + \Phi^D$: notebook 05 shows that this choice decides whether the paper's recipe plateaus below RL. The widget needs a live
+# kernel: run the cell; the still picture above it shows its first state for a reader of the stored notebook.
 
-# %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import SIGMA_OPTIONS, sigma_explorer
+# %%
+from IPython.display import display
+
+from rlfd_teach.widgets import SIGMA_OPTIONS, sigma_explorer, static_picture
 
 print("σ on the slider:", ", ".join(f"{sigma:g}" for sigma in SIGMA_OPTIONS))
 assert 0.2 in SIGMA_OPTIONS and {0.02, 0.05} <= set(SIGMA_OPTIONS) and 0.04 not in SIGMA_OPTIONS
-sigma_explorer()
+explorer = sigma_explorer()
+display(static_picture(explorer))  # its first state, as a still picture for a reader of the stored notebook
+plt.show()
+
+# %% tags=["nbval-ignore-output"]
+explorer  # the live widget
 
 # %% [markdown]
 # ## What you should now understand
