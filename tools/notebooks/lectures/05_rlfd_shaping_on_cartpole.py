@@ -39,7 +39,7 @@
 #
 # The exercise of this stage, [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb), has you write the
 # Q-value reuse, the shaped TD target and the look-ahead action. Run time: under a minute (the first run also
-# trains the teacher, once). Terms in bold are defined in the course's [glossary](../docs/glossary.md); the paper
+# trains the teacher, once). The course's key terms are defined in its [glossary](../docs/glossary.md); the paper
 # is Brys et al., [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
 # | | |
@@ -494,13 +494,17 @@ assert faster["significant"] and not claim_1[0].held and round(faster["mean_b"] 
 # Do you demonstrate better than the paper's teacher? Record yourself: press the buttons (or click the text box and
 # type `a` for left, `d` for right), one push per step, and start a new episode when the pole falls. A few dozen
 # steps are enough; "show Φᴰ" draws the potential your demonstration induces. The recorder needs a live kernel: run
-# the cell.
+# the cell (the still picture above it shows its first state for a reader of the stored notebook).
 
-# %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import demonstration_recorder
+# %%
+from rlfd_teach.widgets import demonstration_recorder, static_picture
 
 recorder = demonstration_recorder(seed=0)
-recorder.widget
+display(static_picture(recorder))  # its first state, as a still picture for a reader of the stored notebook
+plt.show()
+
+# %% tags=["nbval-ignore-output"]
+recorder.widget  # the live widget
 
 # %% [markdown]
 # The next cell learns from your recording: 10 trials of 300 episodes of the paper's recipe and of the look-ahead
