@@ -15,13 +15,13 @@ import importlib
 import json
 
 import numpy as np
-from joblib import Parallel, delayed
 from tqdm.auto import tqdm
 
 from ..domains import get_domain
 from ..methods import Method
 from ..validation import check_int
 from . import cache as result_cache
+from .backends import JoblibBackend, check_n_jobs, current_backend
 from .results import Results
 
 #: The function that runs one trial of each domain, imported on first use.
@@ -51,8 +51,8 @@ def demonstration_digest(demonstration) -> str | None:
     return digest.hexdigest()
 
 
-def _run_one(domain_name, method, demonstration, params, n_episodes, eval_episodes, seed, use_cache):
-    config = {
+def _trial_config(domain_name, method, demonstration, params, n_episodes, eval_episodes, seed) -> dict:
+    return {
         "domain": domain_name,
         "method": dataclasses.asdict(method),
         "params": dataclasses.asdict(params),
@@ -61,17 +61,111 @@ def _run_one(domain_name, method, demonstration, params, n_episodes, eval_episod
         "seed": seed,
         "demonstration": demonstration_digest(demonstration),
     }
-    key = result_cache.config_key(config)
-    expected = {"curve": (n_episodes,), "final": (), "final_explore": ()}
-    if use_cache:
-        stored = result_cache.load(key, expected)
-        if stored is not None:
-            return stored
+
+
+def _expected_shapes(n_episodes: int) -> dict[str, tuple]:
+    return {"curve": (n_episodes,), "final": (), "final_explore": ()}
+
+
+def _job_key(job) -> str:
+    """The cache key of a trial job (the arguments of :func:`_run_one`)."""
+    return result_cache.config_key(_trial_config(*job[:-1]))
+
+
+def _cached(job, key: str) -> dict | None:
+    """The stored outcome of a trial job, or None (also when the job does not use the cache)."""
+    return result_cache.load(key, _expected_shapes(job[4])) if job[-1] else None
+
+
+def _run_one(domain_name, method, demonstration, params, n_episodes, eval_episodes, seed, use_cache):
+    """One trial, served from the cache when it is there, stored in it when computed (runs on any worker)."""
+    job = (domain_name, method, demonstration, params, n_episodes, eval_episodes, seed, use_cache)
+    key = _job_key(job)
+    stored = _cached(job, key)
+    if stored is not None:
+        return stored
     outcome = trial_runner(domain_name)(method, demonstration, params, n_episodes, eval_episodes, seed)
-    outcome = {name: np.asarray(outcome[name], dtype=np.float64) for name in expected}
+    outcome = {name: np.asarray(outcome[name], dtype=np.float64) for name in _expected_shapes(n_episodes)}
     if use_cache:
         result_cache.store(key, outcome)
     return outcome
+
+
+@dataclasses.dataclass(frozen=True)
+class TrialPlan:
+    """The validated trials of one :func:`run_trials` call, before they run (see :func:`plan_trials`)."""
+
+    domain_name: str
+    method: Method
+    params: object
+    n_trials: int
+    n_episodes: int
+    eval_episodes: int
+    seed: int
+    demonstrations: list
+    cache: bool
+
+    @property
+    def jobs(self) -> list[tuple]:
+        """The arguments of :func:`_run_one` for trial 0, 1, ..., n_trials - 1."""
+        demos = self.demonstrations
+        return [(self.domain_name, self.method, demos[i % len(demos)], self.params, self.n_episodes,
+                 self.eval_episodes, trial_seed, self.cache)
+                for i, trial_seed in enumerate(trial_seeds(self.seed, self.n_trials))]
+
+    def results(self, outcomes: list[dict]) -> Results:
+        """The :class:`Results` of these trials from their outcomes (in trial order)."""
+        return Results(
+            curves=np.stack([outcome["curve"] for outcome in outcomes]),
+            final=np.array([outcome["final"] for outcome in outcomes]),
+            final_explore=np.array([outcome["final_explore"] for outcome in outcomes]),
+            config={
+                "domain": self.domain_name, "method": self.method, "params": self.params, "n_trials": self.n_trials,
+                "n_episodes": self.n_episodes, "eval_episodes": self.eval_episodes, "seed": self.seed,
+                "demonstrations": [demonstration_digest(d) for d in self.demonstrations],
+            },
+        )
+
+
+def plan_trials(domain, method: Method, n_trials: int = 10, n_episodes: int | None = None, *, seed: int = 0,
+                demonstrations=None, eval_episodes: int = 10, cache: bool = True, **params) -> TrialPlan:
+    """Validate the arguments of :func:`run_trials` (same meaning) into a :class:`TrialPlan`."""
+    domain = get_domain(domain)
+    if not isinstance(method, Method):
+        raise TypeError(f"method must be a rlfd_teach.methods.Method (got {type(method).__name__}); "
+                        "use e.g. rlfd_teach.methods.rl() or rlfd_shaping(sigma=0.2)")
+    n_trials = check_int("n_trials", n_trials, 1)
+    eval_episodes = check_int("eval_episodes", eval_episodes, 0)
+    params = _override(domain.params, params)
+    n_episodes = check_int("n_episodes", params.n_episodes if n_episodes is None else n_episodes, 1)
+    return TrialPlan(domain.name, method, params, n_trials, n_episodes, eval_episodes, seed,
+                     _demonstration_list(method, demonstrations), cache)
+
+
+def run_plans(plans: list[TrialPlan], backend, bar=None) -> list[Results]:
+    """Run the trials of several plans as one batch on ``backend``; one :class:`Results` per plan.
+
+    Trials already in the cache are read here and never sent to a worker, so a rerun of a
+    finished sweep needs no workers at all; identical trials in several plans run once.
+    ``bar`` (anything with ``update()``, or None) counts every trial.
+    """
+    jobs = [job for plan in plans for job in plan.jobs]
+    keys = [_job_key(job) for job in jobs]
+    outcomes = {}  # by key: identical trials (e.g. RL in several readings of a sweep) run once
+    for job, key in zip(jobs, keys):
+        if key not in outcomes:
+            outcomes[key] = _cached(job, key)
+    missing = {key: job for job, key in zip(jobs, keys) if outcomes[key] is None}
+    if bar is not None:
+        bar.update(len(jobs) - len(missing))
+    for key, outcome in zip(missing, backend.map(_run_one, list(missing.values()), bar)):
+        outcomes[key] = outcome
+    flat = [outcomes[key] for key in keys]
+    results, first = [], 0
+    for plan in plans:
+        results.append(plan.results(flat[first:first + plan.n_trials]))
+        first += plan.n_trials
+    return results
 
 
 def run_trials(
@@ -107,6 +201,8 @@ def run_trials(
         Greedy (ε = 0, no learning) episodes after learning that measure the final policy.
     n_jobs:
         Parallel worker processes (joblib); ``-1`` uses all cores.  The numbers do not depend on it.
+        Inside :func:`rlfd_teach.experiments.backends.using` the trials go to that backend instead
+        (e.g. a Dask cluster).
     cache:
         Reuse results of identical trials stored on disk (``~/.cache/rlfd-teach/results``).
     progress:
@@ -127,46 +223,16 @@ def run_trials(
     >>> results.curves.shape
     (2, 20)
     """
-    domain = get_domain(domain)
-    if not isinstance(method, Method):
-        raise TypeError(f"method must be a rlfd_teach.methods.Method (got {type(method).__name__}); "
-                        "use e.g. rlfd_teach.methods.rl() or rlfd_shaping(sigma=0.2)")
-    n_trials = check_int("n_trials", n_trials, 1)
-    eval_episodes = check_int("eval_episodes", eval_episodes, 0)
-    n_jobs = check_int("n_jobs", n_jobs, -1)
-    if n_jobs == 0:
-        raise ValueError("n_jobs must be a positive number of processes or -1 for all cores (got 0)")
-    params = _override(domain.params, params)
-    n_episodes = check_int("n_episodes", params.n_episodes if n_episodes is None else n_episodes, 1)
-    demos = _demonstration_list(method, demonstrations)
-
-    jobs = [
-        delayed(_run_one)(domain.name, method, demos[i % len(demos)], params, n_episodes, eval_episodes, trial_seed, cache)
-        for i, trial_seed in enumerate(trial_seeds(seed, n_trials))
-    ]
+    plan = plan_trials(domain, method, n_trials, n_episodes, seed=seed, demonstrations=demonstrations,
+                       eval_episodes=eval_episodes, cache=cache, **params)
+    n_jobs = check_n_jobs(n_jobs)
     bar = progress if hasattr(progress, "update") else tqdm(
-        total=n_trials, desc=method.name, unit="trial", disable=not progress, leave=False)
-    outcomes = []
-    if n_jobs == 1:
-        for job, args, kwargs in jobs:
-            outcomes.append(job(*args, **kwargs))
-            bar.update()
-    else:
-        for outcome in Parallel(n_jobs=n_jobs, return_as="generator")(jobs):
-            outcomes.append(outcome)
-            bar.update()
+        total=plan.n_trials, desc=method.name, unit="trial", disable=not progress, leave=False)
+    backend = current_backend() or JoblibBackend(n_jobs)
+    (results,) = run_plans([plan], backend, bar)
     if bar is not progress:
         bar.close()
-    return Results(
-        curves=np.stack([outcome["curve"] for outcome in outcomes]),
-        final=np.array([outcome["final"] for outcome in outcomes]),
-        final_explore=np.array([outcome["final_explore"] for outcome in outcomes]),
-        config={
-            "domain": domain.name, "method": method, "params": params, "n_trials": n_trials,
-            "n_episodes": n_episodes, "eval_episodes": eval_episodes, "seed": seed,
-            "demonstrations": [demonstration_digest(d) for d in demos],
-        },
-    )
+    return results
 
 
 def _override(params, overrides: dict):

@@ -16,14 +16,21 @@ REPRODUCTIONS = {
     "cartpole-fig1": "rlfd_teach.reproduce.cartpole:figure1",
     "cartpole-fig2": "rlfd_teach.reproduce.cartpole:figure2",
     "cartpole-ablation": "rlfd_teach.reproduce.ablation:ablation",
+    "cartpole-sensitivity": "rlfd_teach.reproduce.sensitivity:sensitivity",
     "mario-fig3": "rlfd_teach.reproduce.mario:figure3",
     "mario-fig4": "rlfd_teach.reproduce.mario:figure4",
 }
 
 
 def reproduce(name: str, out, *, n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2, seed: int = 2015,
-              progress: bool = True) -> dict:
-    """Run one reproduction and write its files into ``out``; returns its summary."""
+              progress: bool = True, scheduler: str | None = None) -> dict:
+    """Run one reproduction and write its files into ``out``; returns its summary.
+
+    ``scheduler`` says where the trials run (see :mod:`rlfd_teach.experiments.backends`): None for
+    ``n_jobs`` joblib processes here, ``"local"`` for a Dask LocalCluster of ``n_jobs`` workers, or the
+    address of a Dask scheduler (``tcp://HOST:8786``).  The numbers do not depend on it.
+    """
+    from ..experiments.backends import trial_backend, using
     from ..validation import check_choice, check_int
     from .cartpole import Scale
 
@@ -31,7 +38,8 @@ def reproduce(name: str, out, *, n_trials: int = 100, n_episodes: int = 1000, n_
     scale = Scale(n_trials=check_int("n_trials", n_trials, 1), n_episodes=check_int("n_episodes", n_episodes, 1),
                   n_jobs=check_int("n_jobs", n_jobs, -1), seed=check_int("seed", seed, 0))
     module, _, function = REPRODUCTIONS[name].partition(":")
-    return getattr(importlib.import_module(module), function)(Path(out), scale, progress=progress)
+    with trial_backend(scheduler, scale.n_jobs) as backend, using(backend):
+        return getattr(importlib.import_module(module), function)(Path(out), scale, progress=progress)
 
 
 def register(subparsers) -> None:
@@ -40,6 +48,9 @@ def register(subparsers) -> None:
     parser.add_argument("--trials", type=int, default=100, help="trials per method and point (paper: 100)")
     parser.add_argument("--episodes", type=int, default=1000, help="learning episodes per trial (paper: 1000)")
     parser.add_argument("--n-jobs", type=int, default=2, help="parallel worker processes (-1: all cores)")
+    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="run the trials on Dask: 'local' (a LocalCluster of --n-jobs workers) or a scheduler "
+                             "address such as tcp://HOST:8786 (default: joblib on this machine)")
     parser.add_argument("--seed", type=int, default=2015, help="root seed of demonstrations and trials")
     parser.add_argument("--out", type=Path, default=None, help="output folder (default: results/NAME)")
     parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")
@@ -54,7 +65,7 @@ def main(args) -> int:
     matplotlib.use("Agg")  # the command line draws into files only; notebooks keep their inline backend
     out = args.out or Path("results") / args.name
     summary = reproduce(args.name, out, n_trials=args.trials, n_episodes=args.episodes, n_jobs=args.n_jobs,
-                        seed=args.seed, progress=not args.no_progress)
+                        seed=args.seed, progress=not args.no_progress, scheduler=args.scheduler)
     for claim in summary.get("claims", []):
         verdict = {True: "held", False: "did NOT hold", None: "n/a"}[claim["held"]]
         print(f"claim {claim['number']}: {verdict} — {claim['statement']}")

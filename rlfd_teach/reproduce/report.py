@@ -14,11 +14,11 @@ CURVE_COLUMNS = ["method", "episode", "mean", "ci95_low", "ci95_high"]
 
 
 def write_reproduction(out: Path, name: str, figure, arrays: dict, trial_header: list[str], trial_rows: list,
-                       curve_rows: list | None, summary: dict, claims, title: str, preamble: str) -> None:
+                       curve_rows: list | None, summary: dict, claims, title: str, preamble: str, **headings) -> None:
     """``name``.png/.svg, curves.npz, trials.csv (+ curves.csv), summary.json/.md and package_data.npz in ``out``.
 
     ``trial_header`` names the columns before :data:`TRIAL_COLUMNS` (e.g. method and
-    demonstration length); ``claims`` as for :func:`write_summary`.
+    demonstration length); ``claims`` and ``headings`` as for :func:`write_summary`.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -28,15 +28,18 @@ def write_reproduction(out: Path, name: str, figure, arrays: dict, trial_header:
     outputs.write_csv(out / "trials.csv", [*trial_header, *TRIAL_COLUMNS], trial_rows)
     if curve_rows is not None:
         outputs.write_csv(out / "curves.csv", CURVE_COLUMNS, curve_rows)
-    write_summary(out, arrays, summary, claims, title, preamble)
+    write_summary(out, arrays, summary, claims, title, preamble, **headings)
 
 
-def write_summary(out: Path, arrays: dict, summary: dict, claims, title: str, preamble: str) -> None:
+def write_summary(out: Path, arrays: dict, summary: dict, claims, title: str, preamble: str, *,
+                  reading_title: str = "The same claims with '{label}' as RLfD (shaping)",
+                  reading_note: str = "Not the paper's reading: see docs/reproduction.md.") -> None:
     """summary.json, summary.md and the compact package_data.npz of a reproduction.
 
     ``claims`` is a list of :class:`Claim`, or a dict of such lists by the method
     that stood for RLfD (shaping): the paper's reading first, then other readings
-    (look-ahead advice), each judged by the same criteria.
+    (look-ahead advice), each judged by the same criteria.  Each other reading's section is
+    headed ``reading_title`` (``{label}``: its key) and opens with ``reading_note``.
     """
     readings = claims if isinstance(claims, dict) else {None: claims}
     (_, main_claims), *others = readings.items()
@@ -44,8 +47,7 @@ def write_summary(out: Path, arrays: dict, summary: dict, claims, title: str, pr
     text = claims_markdown(title, main_claims, preamble)
     for label, other in others:
         summary[f"claims[{label}]"] = [claim.as_dict() for claim in other]
-        text += "\n" + claims_markdown(f"The same claims with '{label}' as RLfD (shaping)", other,
-                                        "Not the paper's reading: see docs/reproduction.md.").replace("# ", "## ", 1)
+        text += "\n" + claims_markdown(reading_title.format(label=label), other, reading_note).replace("# ", "## ", 1)
     outputs.write_json(out / "summary.json", summary)
     outputs.write_text(out / "summary.md", text)
     outputs.write_npz(out / "package_data.npz", shipped.compact(arrays, summary))

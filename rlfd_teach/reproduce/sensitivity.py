@@ -1,0 +1,318 @@
+"""Under which reading do the paper's Cart Pole claims hold?  A sensitivity study of the unstated choices.
+
+Section 5.1 of the paper fixes α, γ, ε, λ, the tilings, σ = 0.2 and "we both initialize and shape
+with the potential function", and leaves the rest open.  docs/reproduction.md fixes one reading of
+the rest (our *default*) and finds claims 1 and 3 fail under it.  This study asks whether any
+reasonable reading makes Figures 1 and 2 look like the paper's.  A :class:`Reading` is one choice per
+open question; the study runs
+
+1. the default, and every other choice of each question alone (one change from the default);
+2. then the *promising* combinations, chosen by a rule fixed in advance (:func:`promising`): a single
+   change is promising when more claims hold under it than under the default, or when claim 1's
+   effect (shaping's gain over RL) is larger than under the default; every pair of promising changes
+   to different questions is run, and the combination of each question's best promising change.
+
+Every reading is judged by the same claims with the same fixed criteria
+(:mod:`rlfd_teach.reproduce.cartpole_claims`): claims 1-2 with 128-step demonstrations (Figure 1) and
+claims 3-6 at the lengths :data:`LENGTHS` (Figure 2), never tuned per reading.  All trials of a stage
+go to the trial backend as one batch (a Dask cluster with ``--scheduler``), under one progress bar.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+from tqdm.auto import tqdm
+
+from ..demos import hand_coded_cartpole, record
+from ..demos.rl_demonstrator import train_cartpole_demonstrator
+from ..domains.cartpole import CARTPOLE, PAPER
+from ..experiments.backends import JoblibBackend, current_backend
+from ..experiments.runner import plan_trials, run_plans
+from ..methods import lfd, rl, rlfd_hat, rlfd_shaping
+from .cartpole import SHAPING, TRIAL_HEADER, Scale, _scale_note, _trial_rows, cartpole_demonstrations
+from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
+from .report import write_reproduction
+
+#: Figure 2's claims are judged at these demonstration lengths (a subset of 1 ... 4096).
+LENGTHS = (2, 8, FIGURE1_LENGTH, 2048)
+HAT, LFD = "RLfD (HAT)", "LfD"
+CLAIM_NUMBERS = (1, 2, 3, 4, 5, 6)
+
+#: The demonstrators: the paper's near-optimal RL agent with 5% random moves (footnote 3), the
+#: same agent with 20%, and the hand-coded controller of rlfd_teach.demos (with 5%).
+DEMONSTRATORS = ("RL agent, 5% random", "RL agent, 20% random", "hand-coded, 5% random")
+
+
+@dataclasses.dataclass(frozen=True)
+class Reading:
+    """One answer to each question the paper leaves open; the defaults are docs/reproduction.md's set-up.
+
+    Parameters
+    ----------
+    sigma : float
+        σ of Σ = σI, a variance (the paper: 0.2).
+    acting : {"Q", "Q + Φ"}
+        The values the shaped agent acts on: Q (the paper's description) or Q + Φᴰ (Wiewiora's
+        look-ahead advice).
+    next_action : {"taken", "greedy"}
+        The a' of F(s, a, s', a') = γΦ(s', a') − Φ(s, a) in the off-policy Q(λ).
+    demonstrator : str
+        One of :data:`DEMONSTRATORS`.
+    """
+
+    sigma: float = PAPER.sigma
+    acting: str = "Q"
+    next_action: str = "taken"
+    demonstrator: str = DEMONSTRATORS[0]
+
+    def changes(self) -> dict:
+        """The choices that differ from the default reading, by name."""
+        return {name: value for name, value in dataclasses.asdict(self).items()
+                if value != getattr(DEFAULT, name)}
+
+    @property
+    def label(self) -> str:
+        """``"default"``, or the changes from it, e.g. ``"sigma = 0.5; acting = Q + Φ"``."""
+        return "; ".join(f"{name} = {value}" for name, value in self.changes().items()) or "default"
+
+    def methods(self) -> dict:
+        """RL, RLfD (shaping), RLfD (HAT) and LfD under this reading (the paper's parameters otherwise)."""
+        return {
+            "RL": rl(),
+            SHAPING: rlfd_shaping(self.sigma, next_action=self.next_action, look_ahead=self.acting == "Q + Φ"),
+            HAT: rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest),
+            LFD: lfd(),
+        }
+
+
+DEFAULT = Reading()
+
+#: Every question and the choices we try (the default's first).
+QUESTIONS = {
+    "sigma": (0.2, 0.05, 0.1, 0.5),
+    "acting": ("Q", "Q + Φ"),
+    "next_action": ("taken", "greedy"),
+    "demonstrator": DEMONSTRATORS,
+}
+
+
+def single_readings() -> list[Reading]:
+    """The default, then each other choice of each question alone."""
+    return [DEFAULT] + [dataclasses.replace(DEFAULT, **{name: value})
+                        for name, choices in QUESTIONS.items() for value in choices[1:]]
+
+
+def sensitivity_demonstrations(demonstrator: str, length: int, scale: Scale) -> list:
+    """``scale.demos_used`` distinct demonstrations of ``length`` steps by ``demonstrator``.
+
+    The paper's demonstrator gives exactly the demonstrations of Figures 1 and 2, so the default
+    reading's trials are those of ``rlfd-teach reproduce cartpole-fig1``/``fig2`` (shared in the cache).
+    """
+    if demonstrator == DEMONSTRATORS[0]:
+        return cartpole_demonstrations(length, scale)
+    policy, random_move_prob = {DEMONSTRATORS[1]: (train_cartpole_demonstrator(seed=scale.seed), 0.2),
+                                DEMONSTRATORS[2]: (hand_coded_cartpole, PAPER.random_move_prob)}[demonstrator]
+    seeds = np.random.SeedSequence([scale.seed, length]).generate_state(scale.demos_used)
+    return [record(CARTPOLE, policy, length, random_move_prob, seed=int(s)) for s in seeds]
+
+
+class Sweep:
+    """The trials of many readings, run stage by stage as batches on one backend under one bar."""
+
+    def __init__(self, scale: Scale, backend, bar):
+        self.scale, self.backend, self.bar = scale, backend, bar
+        self._demonstrations: dict = {}
+
+    def demonstrations(self, demonstrator: str, length: int) -> list:
+        key = (demonstrator, length)
+        if key not in self._demonstrations:
+            self._demonstrations[key] = sensitivity_demonstrations(demonstrator, length, self.scale)
+        return self._demonstrations[key]
+
+    def _plans(self, reading: Reading) -> list:
+        scale, methods = self.scale, reading.methods()
+
+        def plan(method, demonstrations):
+            return plan_trials(CARTPOLE, method, scale.n_trials, scale.n_episodes, seed=scale.seed,
+                               demonstrations=demonstrations)
+
+        plans = [plan(methods["RL"], None)]
+        for length in LENGTHS:
+            demonstrations = self.demonstrations(reading.demonstrator, length)
+            plans += [plan(methods[label], demonstrations) for label in (SHAPING, HAT, LFD)]
+        return plans
+
+    def run(self, readings: list[Reading]) -> dict:
+        """Every reading's results: ``{reading: {"RL": Results, label: [Results per length]}}``."""
+        plans = {reading: self._plans(reading) for reading in readings}
+        self.bar.total = (self.bar.total or 0) + sum(plan.n_trials for p in plans.values() for plan in p)
+        self.bar.refresh()
+        flat = run_plans([plan for p in plans.values() for plan in p], self.backend, self.bar)
+        results, first = {}, 0
+        for reading, reading_plans in plans.items():
+            mine = flat[first:first + len(reading_plans)]
+            first += len(reading_plans)
+            results[reading] = {"RL": mine[0], **{label: mine[1 + k::3] for k, label in enumerate((SHAPING, HAT, LFD))}}
+        return results
+
+
+def judge(results: dict) -> list:
+    """Claims 1-6 for one reading's results, by the fixed criteria of Figures 1 and 2."""
+    at_128 = LENGTHS.index(FIGURE1_LENGTH)
+    figure1 = {"RL": results["RL"], **{label: results[label][at_128] for label in (SHAPING, HAT, LFD)}}
+    per_length = {label: results[label] for label in (SHAPING, HAT, LFD)}
+    return figure1_claims(figure1, SHAPING) + figure2_claims(LENGTHS, per_length, SHAPING)
+
+
+def claim_effect(claim) -> tuple[float, float | None]:
+    """One effect size per claim and its p-value (None where the criterion is not a test).
+
+    1: shaping's relative gain over RL; 2: shaping's relative gain over HAT; 3: HAT's smallest
+    "quick" length over shaping's; 4: the smallest length at which LfD is near-optimal;
+    5: LfD's (or the longest) near-optimal length over shaping's; 6: the smaller relative gain of
+    HAT and of LfD over shaping at the longest length (p: the larger of the two).
+    """
+    evidence = claim.evidence
+    if claim.number in (1, 2):
+        test = next(value for value in evidence.values() if isinstance(value, dict))
+        return test["difference"] / test["mean_b"], test["p"]
+    if claim.number == 3:
+        shaping, hat = evidence["smallest length, shaping"], evidence["smallest length, HAT"]
+        return (math.nan if shaping is None else math.inf if hat is None else hat / shaping), None
+    if claim.number == 4:
+        near = evidence["lengths where LfD is near-optimal"]
+        return (float(min(near)) if near else math.nan), None
+    if claim.number == 5:
+        first = evidence["shortest near-optimal length"]
+        lfd_length = first[LFD] or LENGTHS[-1]
+        return (math.nan if first[SHAPING] is None else lfd_length / first[SHAPING]), None
+    tests = [evidence["HAT vs shaping (final)"], evidence["LfD vs shaping (final)"]]
+    return min(t["difference"] / t["mean_b"] for t in tests), max(t["p"] for t in tests)
+
+
+def n_held(claims) -> int:
+    return sum(bool(claim.held) for claim in claims)
+
+
+def promising(verdicts: dict) -> list[Reading]:
+    """The single changes that make more claims hold than the default, or raise claim 1's effect."""
+    default = verdicts[DEFAULT]
+    default_gain = claim_effect(default[0])[0]
+    return [reading for reading, claims in verdicts.items() if reading != DEFAULT and len(reading.changes()) == 1
+            and (n_held(claims) > n_held(default) or claim_effect(claims[0])[0] > default_gain)]
+
+
+def combinations(verdicts: dict) -> list[Reading]:
+    """Stage 2: every pair of promising changes to different questions, and each question's best combined."""
+    chosen = promising(verdicts)
+    combined = []
+    for first, second in itertools.combinations(chosen, 2):
+        changes = {**first.changes(), **second.changes()}
+        if len(changes) == 2:
+            combined.append(dataclasses.replace(DEFAULT, **changes))
+    best = {}
+    for reading in sorted(chosen, key=lambda r: (n_held(verdicts[r]), claim_effect(verdicts[r][0])[0]), reverse=True):
+        (name, value), = reading.changes().items()
+        best.setdefault(name, value)
+    if len(best) > 2:
+        combined.append(dataclasses.replace(DEFAULT, **best))
+    return list(dict.fromkeys(combined))
+
+
+def smallest_readings(verdicts: dict) -> list[Reading]:
+    """The readings with the fewest changes from the default under which all six claims hold."""
+    all_held = [reading for reading, claims in verdicts.items() if n_held(claims) == len(CLAIM_NUMBERS)]
+    if not all_held:
+        return []
+    fewest = min(len(reading.changes()) for reading in all_held)
+    return [reading for reading in all_held if len(reading.changes()) == fewest]
+
+
+def heat_map(verdicts: dict):
+    """Readings × claims: green where the claim held, red where not, annotated with the effect size."""
+    labels = [reading.label for reading in verdicts]
+    held = np.array([[float(bool(c.held)) for c in claims] for claims in verdicts.values()])
+    figure, ax = plt.subplots(figsize=(8.5, 0.42 * len(labels) + 1.6))
+    ax.imshow(held, cmap="RdYlGn", vmin=-0.25, vmax=1.25, aspect="auto")
+    for row, claims in enumerate(verdicts.values()):
+        for column, claim in enumerate(claims):
+            effect, p = claim_effect(claim)
+            text = _effect_text(claim.number, effect) + ("" if p is None else f"\np={p:.2g}")
+            ax.text(column, row, text, ha="center", va="center", fontsize=6.5)
+    ax.set_xticks(range(len(CLAIM_NUMBERS)), [f"claim {n}" for n in CLAIM_NUMBERS])
+    ax.set_yticks(range(len(labels)), labels, fontsize=7.5)
+    ax.xaxis.tick_top()
+    ax.set_title("Cart Pole claims under each reading (green: held; effect size, Welch p)", fontsize=9, pad=24)
+    return figure
+
+
+def _effect_text(number: int, effect: float) -> str:
+    if math.isnan(effect):
+        return "–"
+    if math.isinf(effect):
+        return "∞×"
+    return f"{effect:+.1%}" if number in (1, 2, 6) else (f"{effect:.0f}" if number == 4 else f"{effect:.0f}×")
+
+
+def claims_table(verdicts: dict) -> str:
+    """The claims × readings table of summary.md: held or not, effect size and p per cell."""
+    lines = ["| reading | held | " + " | ".join(f"claim {n}" for n in CLAIM_NUMBERS) + " |",
+             "|---|---|" + "---|" * len(CLAIM_NUMBERS)]
+    for reading, claims in verdicts.items():
+        cells = []
+        for claim in claims:
+            effect, p = claim_effect(claim)
+            cells.append(("**yes**" if claim.held else "no") + f" {_effect_text(claim.number, effect)}"
+                         + ("" if p is None else f" (p = {p:.2g})"))
+        lines.append(f"| {reading.label} | {n_held(claims)}/6 | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
+    """``rlfd-teach reproduce cartpole-sensitivity``: both stages, the table, the heat map and every curve."""
+    backend = current_backend() or JoblibBackend(scale.n_jobs)
+    with tqdm(total=0, desc="cartpole-sensitivity", unit="trial", disable=not progress) as bar:
+        sweep = Sweep(scale, backend, bar)
+        results = sweep.run(single_readings())
+        verdicts = {reading: judge(r) for reading, r in results.items()}
+        stage2 = [reading for reading in combinations(verdicts) if reading not in results]
+        results.update(sweep.run(stage2))
+    verdicts.update({reading: judge(results[reading]) for reading in stage2})
+
+    smallest = smallest_readings(verdicts)
+    arrays, trial_rows = {"lengths": np.array(LENGTHS)}, []
+    for reading, r in results.items():
+        arrays[f"{reading.label}/RL/curves"] = r["RL"].curves
+        arrays[f"{reading.label}/RL/final"] = r["RL"].final
+        trial_rows += [[reading.label, *row] for row in _trial_rows("RL", 0, r["RL"])]
+        for label in (SHAPING, HAT, LFD):
+            for kind in ("curves", "final", "final_explore"):
+                arrays[f"{reading.label}/{label}/{kind}"] = np.stack([getattr(x, kind) for x in r[label]])
+            for length, x in zip(LENGTHS, r[label]):
+                trial_rows += [[reading.label, *row] for row in _trial_rows(label, length, x)]
+    summary = {
+        "figure": "cartpole-sensitivity", "scale": scale.__dict__, "lengths": list(LENGTHS),
+        "questions": {name: list(choices) for name, choices in QUESTIONS.items()},
+        "readings": [{"label": reading.label, "changes": reading.changes(), "claims held": n_held(claims),
+                      "claims": {str(c.number): {"held": bool(c.held), "effect": claim_effect(c)[0],
+                                                 "p": claim_effect(c)[1]} for c in claims}}
+                     for reading, claims in verdicts.items()],
+        "promising": [reading.label for reading in promising(verdicts)],
+        "smallest readings where all claims hold": [reading.label for reading in smallest],
+    }
+    answer = ("All six claims hold under: " + "; ".join(f"**{r.label}**" for r in smallest) + "."
+              if smallest else "**No reading in the grid makes all six claims hold.**")
+    preamble = (_scale_note(scale) + "\n\n" + answer + "\n\nPromising single changes (stage 2 combines them): "
+                + (", ".join(r.label for r in promising(verdicts)) or "none") + ".\n\n" + claims_table(verdicts))
+    claims = {None: verdicts[DEFAULT], **{reading.label: verdicts[reading] for reading in verdicts if reading != DEFAULT}}
+    write_reproduction(out, "sensitivity", heat_map(verdicts), arrays, ["reading", *TRIAL_HEADER], trial_rows, None,
+                       summary, claims, "Cart Pole: under which reading do the paper's claims hold?", preamble,
+                       reading_title="The same claims under the reading '{label}'",
+                       reading_note="Each change is from the default reading (docs/reproduction.md); same criteria.")
+    return summary

@@ -1,0 +1,102 @@
+"""The sensitivity study: its grid, the fixed rule for combinations, and the reduced run's files."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+from reproduction_checks import run_twice_and_check
+
+from rlfd_teach.domains.cartpole import CARTPOLE
+from rlfd_teach.experiments import run_trials
+from rlfd_teach.methods import rlfd_shaping
+from rlfd_teach.reproduce import sensitivity as study
+from rlfd_teach.reproduce.cartpole import Scale, cartpole_demonstrations
+from rlfd_teach.reproduce.claims import Claim
+
+DEFAULT = study.DEFAULT
+
+
+def fake_claims(held: list[bool], gain: float = 0.0) -> list[Claim]:
+    """Six claims; claim 1's evidence carries the relative gain of shaping over RL."""
+    claims = []
+    for number, verdict in zip(study.CLAIM_NUMBERS, held):
+        evidence = {"test": {"difference": gain * 100, "mean_b": 100.0, "p": 0.01}} if number == 1 else {}
+        claims.append(Claim(number, f"claim {number}", "criterion", verdict, evidence))
+    return claims
+
+
+def test_the_grid_varies_each_question_alone_from_the_default():
+    singles = study.single_readings()
+    assert singles[0] == DEFAULT and DEFAULT.label == "default" and DEFAULT.changes() == {}
+    assert all(len(reading.changes()) == 1 for reading in singles[1:])
+    assert len(singles) == 1 + sum(len(choices) - 1 for choices in study.QUESTIONS.values())
+    assert {name: choices[0] for name, choices in study.QUESTIONS.items()} == dataclasses.asdict(DEFAULT)
+    assert dataclasses.replace(DEFAULT, sigma=0.5).label == "sigma = 0.5"
+
+
+def test_the_default_reading_is_the_papers_recipe_and_look_ahead_is_acting_on_q_plus_phi():
+    methods = DEFAULT.methods()
+    assert methods[study.SHAPING] == rlfd_shaping(0.2)
+    shaped = dataclasses.replace(DEFAULT, acting="Q + Φ", next_action="greedy").methods()[study.SHAPING]
+    assert shaped.look_ahead and shaped.next_action == "greedy"
+
+
+def test_promising_and_combinations_follow_the_fixed_rule():
+    sigma, acting, greedy, demo = (dataclasses.replace(DEFAULT, **change) for change in (
+        {"sigma": 0.5}, {"acting": "Q + Φ"}, {"next_action": "greedy"}, {"demonstrator": study.DEMONSTRATORS[2]}))
+    base = [False, True, False, True, True, False]
+    verdicts = {DEFAULT: fake_claims(base, gain=-0.1),
+                sigma: fake_claims([False, True, True, True, True, False], gain=-0.2),  # one more claim holds
+                acting: fake_claims(base, gain=0.05),  # claim 1's effect is larger
+                greedy: fake_claims(base, gain=-0.1),  # neither: not promising
+                demo: fake_claims([False, False, False, True, True, False], gain=0.2)}  # larger effect
+    assert study.promising(verdicts) == [sigma, acting, demo]
+    combined = study.combinations(verdicts)
+    pairs = [dataclasses.replace(DEFAULT, **a.changes(), **b.changes()) for a, b in
+             [(sigma, acting), (sigma, demo), (acting, demo)]]
+    assert combined == [*pairs, dataclasses.replace(DEFAULT, sigma=0.5, acting="Q + Φ",
+                                                    demonstrator=study.DEMONSTRATORS[2])]
+
+
+def test_smallest_readings_are_those_with_fewest_changes_where_all_claims_hold():
+    one = dataclasses.replace(DEFAULT, sigma=0.5)
+    two = dataclasses.replace(DEFAULT, sigma=0.1, acting="Q + Φ")
+    other = dataclasses.replace(DEFAULT, acting="Q + Φ")
+    verdicts = {DEFAULT: fake_claims([False] * 6), two: fake_claims([True] * 6), one: fake_claims([True] * 6),
+                other: fake_claims([True] * 5 + [False])}
+    assert study.smallest_readings(verdicts) == [one]
+    assert study.smallest_readings({DEFAULT: fake_claims([False] * 6)}) == []
+
+
+def test_the_default_reading_runs_exactly_figure_1s_trials(tmp_path, monkeypatch):
+    monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path))
+    scale = Scale(n_trials=2, n_episodes=10, n_jobs=1)
+    sweep = study.Sweep(scale, study.JoblibBackend(1), bar=_Bar())
+    results = sweep.run([DEFAULT])[DEFAULT]
+    figure1 = run_trials(CARTPOLE, rlfd_shaping(0.2), n_trials=2, n_episodes=10, seed=scale.seed, cache=False,
+                         demonstrations=cartpole_demonstrations(128, scale), progress=False)
+    np.testing.assert_array_equal(results[study.SHAPING][study.LENGTHS.index(128)].curves, figure1.curves)
+
+
+class _Bar:
+    total = 0
+
+    def update(self, n=1):
+        pass
+
+    def refresh(self):
+        pass
+
+
+@pytest.mark.parametrize("trials, episodes", [(1, 5)])
+def test_reduced_sensitivity_writes_every_file_and_reruns_byte_identically(trials, episodes, tmp_path, monkeypatch):
+    monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path / "cache"))
+    folder, summary, markdown = run_twice_and_check("cartpole-sensitivity", trials, episodes, tmp_path,
+                                                    ["sensitivity.png", "sensitivity.svg"], list(study.CLAIM_NUMBERS))
+    readings = summary["readings"]
+    assert readings[0]["label"] == "default" and len(readings) >= len(study.single_readings())
+    assert all(set(r["claims"]) == {str(n) for n in study.CLAIM_NUMBERS} for r in readings)
+    assert "| reading | held |" in markdown and "The same claims under the reading 'sigma = 0.5'" in markdown
+    assert isinstance(json.loads((folder / "summary.json").read_text())["smallest readings where all claims hold"],
+                      list)
