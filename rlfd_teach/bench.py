@@ -20,6 +20,7 @@ SUITES = {
     "kdtree": "rlfd_teach.bench:bench_kdtree",
     "c45": "rlfd_teach.bench:bench_c45",
     "fig1": "rlfd_teach.bench:bench_fig1",
+    "sweep": "rlfd_teach.bench:bench_sweep",
     "mario": "rlfd_teach.domains.mario.bench:bench_mario",
     "mario-learning": "rlfd_teach.reproduce.mario:bench_mario_learning",
     "grading": "rlfd_teach.grading.bench:bench_grading",
@@ -105,6 +106,46 @@ def bench_fig1(n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2) -> 
                    n_jobs=n_jobs, cache=False, progress=False)
         measured[f"fig1_wall_s[{label}]"] = time.perf_counter() - start
     measured["fig1_wall_s[all]"] = sum(measured.values())
+    return measured
+
+
+def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask: bool = True) -> dict:
+    """The sensitivity sweep's cost: trials per second per core, and Dask's overhead against joblib.
+
+    One reading's trials (RL, and shaping, HAT and LfD at each of the study's lengths), no cache:
+    first on one core in this process, then on ``n_jobs`` joblib processes and on a Dask
+    LocalCluster of ``n_jobs`` workers (both warmed first; ``dask=False`` skips the cluster).  The
+    overhead is Dask's wall time over joblib's, minus 1.
+    """
+    from .experiments.backends import trial_backend
+    from .reproduce.cartpole import Scale
+    from .reproduce.sensitivity import DEFAULT, Sweep
+
+    scale = Scale(n_trials=n_trials, n_episodes=n_episodes, n_jobs=n_jobs)
+
+    def timed(backend, reading=DEFAULT, warm=True) -> tuple[float, int]:
+        if warm:  # compile, load the kernels and fit the trees in every worker, outside the timing
+            Sweep(Scale(n_trials=n_jobs, n_episodes=2, n_jobs=n_jobs), backend, None, cache=False).run([reading])
+        sweep = Sweep(scale, backend, None, cache=False)
+        for length in (2, 8, 128, 2048):  # record the demonstrations outside the timing too
+            sweep.demonstrations(reading.demonstrator, length)
+        start = time.perf_counter()
+        results = sweep.run([reading])[reading]
+        n = results["RL"].n_trials + sum(r.n_trials for label, rs in results.items() if label != "RL" for r in rs)
+        return time.perf_counter() - start, n
+
+    measured = {}
+    with trial_backend(None, 1) as backend:
+        wall, n = timed(backend)
+    measured["sweep_trials_per_s_per_core[default]"] = n / wall
+    with trial_backend(None, n_jobs) as backend:
+        joblib_wall, _ = timed(backend)
+    measured[f"sweep_wall_s[joblib, {n_jobs} jobs]"] = joblib_wall
+    if dask:
+        with trial_backend("local", n_jobs) as backend:
+            dask_wall, _ = timed(backend)
+        measured[f"sweep_wall_s[dask, {n_jobs} workers]"] = dask_wall
+        measured["sweep_dask_overhead"] = dask_wall / joblib_wall - 1
     return measured
 
 

@@ -72,21 +72,11 @@ def test_smallest_readings_are_those_with_fewest_changes_where_all_claims_hold()
 def test_the_default_reading_runs_exactly_figure_1s_trials(tmp_path, monkeypatch):
     monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path))
     scale = Scale(n_trials=2, n_episodes=10, n_jobs=1)
-    sweep = study.Sweep(scale, study.JoblibBackend(1), bar=_Bar())
+    sweep = study.Sweep(scale, study.JoblibBackend(1), bar=None)
     results = sweep.run([DEFAULT])[DEFAULT]
     figure1 = run_trials(CARTPOLE, rlfd_shaping(0.2), n_trials=2, n_episodes=10, seed=scale.seed, cache=False,
                          demonstrations=cartpole_demonstrations(128, scale), progress=False)
     np.testing.assert_array_equal(results[study.SHAPING][study.LENGTHS.index(128)].curves, figure1.curves)
-
-
-class _Bar:
-    total = 0
-
-    def update(self, n=1):
-        pass
-
-    def refresh(self):
-        pass
 
 
 @pytest.mark.parametrize("trials, episodes", [(1, 5)])

@@ -123,10 +123,10 @@ def sensitivity_demonstrations(demonstrator: str, length: int, scale: Scale) -> 
 
 
 class Sweep:
-    """The trials of many readings, run stage by stage as batches on one backend under one bar."""
+    """The trials of many readings, run stage by stage as batches on one backend under one bar (or None)."""
 
-    def __init__(self, scale: Scale, backend, bar):
-        self.scale, self.backend, self.bar = scale, backend, bar
+    def __init__(self, scale: Scale, backend, bar, cache: bool = True):
+        self.scale, self.backend, self.bar, self.cache = scale, backend, bar, cache
         self._demonstrations: dict = {}
 
     def demonstrations(self, demonstrator: str, length: int) -> list:
@@ -140,7 +140,7 @@ class Sweep:
 
         def plan(method, demonstrations):
             return plan_trials(CARTPOLE, method, scale.n_trials, scale.n_episodes, seed=scale.seed,
-                               demonstrations=demonstrations)
+                               demonstrations=demonstrations, cache=self.cache)
 
         plans = [plan(methods["RL"], None)]
         for length in LENGTHS:
@@ -151,8 +151,9 @@ class Sweep:
     def run(self, readings: list[Reading]) -> dict:
         """Every reading's results: ``{reading: {"RL": Results, label: [Results per length]}}``."""
         plans = {reading: self._plans(reading) for reading in readings}
-        self.bar.total = (self.bar.total or 0) + sum(plan.n_trials for p in plans.values() for plan in p)
-        self.bar.refresh()
+        if self.bar is not None:
+            self.bar.total = (self.bar.total or 0) + sum(plan.n_trials for p in plans.values() for plan in p)
+            self.bar.refresh()
         flat = run_plans([plan for p in plans.values() for plan in p], self.backend, self.bar)
         results, first = {}, 0
         for reading, reading_plans in plans.items():
