@@ -113,10 +113,13 @@ def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask
     """The sensitivity sweep's cost: trials per second per core, and Dask's overhead against joblib.
 
     One reading's trials (RL, and shaping, HAT and LfD at each of the study's lengths), no cache:
-    first on one core in this process, then on ``n_jobs`` joblib processes and on a Dask
+    first on one core in this process (the default reading, and the 10,000-step cap with its step
+    budget), then the default on ``n_jobs`` joblib processes and on a Dask
     LocalCluster of ``n_jobs`` workers (both warmed first; ``dask=False`` skips the cluster).  The
     overhead is Dask's wall time over joblib's, minus 1.
     """
+    import dataclasses
+
     from .experiments.backends import trial_backend
     from .reproduce.cartpole import Scale
     from .reproduce.sensitivity import DEFAULT, Sweep
@@ -137,7 +140,9 @@ def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask
     measured = {}
     with trial_backend(None, 1) as backend:
         wall, n = timed(backend)
-    measured["sweep_trials_per_s_per_core[default]"] = n / wall
+        measured["sweep_trials_per_s_per_core[default]"] = n / wall
+        wall, n = timed(backend, dataclasses.replace(DEFAULT, cap=10_000))
+        measured["sweep_trials_per_s_per_core[cap 10000]"] = n / wall
     with trial_backend(None, n_jobs) as backend:
         joblib_wall, _ = timed(backend)
     measured[f"sweep_wall_s[joblib, {n_jobs} jobs]"] = joblib_wall

@@ -28,6 +28,7 @@ from .validation import check_choice, check_flag
 
 PRIOR_KINDS = (None, "demo_potential", "hat")
 NEXT_ACTION_RULES = ("taken", "greedy")
+INITIALISE_AS = ("offset", "fitted")
 
 
 class PriorUse(NamedTuple):
@@ -108,6 +109,11 @@ class Method:
         shaping preserves the optimal policy only if the agent acts greedily on
         Q(s, a) + b(s, a) rather than on Q(s, a).  The paper does not mention it,
         so it is off by default; see ``docs/reproduction.md``.
+    initialise_as:
+        How a linear learner realises Q₀ = b: ``"offset"`` (Q = θᵀφ + b with θ₀ = 0, the
+        Q-value reuse the paper cites; the default) or ``"fitted"`` (Q = θᵀφ with θ₀ fitted so
+        that θ₀ᵀφ ≈ b, which learning can unlearn; :func:`rlfd_teach.priors.prior_step.fitted_weights_into`).
+        Tabular learners start from b either way.
     """
 
     name: str
@@ -118,9 +124,12 @@ class Method:
     learn: bool = True
     next_action: str = "taken"
     look_ahead: bool = False
+    initialise_as: str = "offset"
 
     def __post_init__(self):
         check_choice("prior", self.prior, PRIOR_KINDS)
+        check_choice("initialise_as", self.initialise_as, INITIALISE_AS,
+                     hint="how a linear learner realises Q₀ = b: a fixed offset or fitted initial weights")
         try:
             prior_use(initialise=self.initialise, shape=self.shape, next_action=self.next_action,
                       look_ahead=self.look_ahead)
@@ -143,6 +152,11 @@ class Method:
                          next_action=self.next_action, look_ahead=self.look_ahead)
 
     @property
+    def fits_initial_weights(self) -> bool:
+        """A linear learner realises Q₀ = b by fitted weights, not by the offset (``initialise_as="fitted"``)."""
+        return self.initialise and self.initialise_as == "fitted" and self.learn
+
+    @property
     def params(self) -> dict:
         """``prior_params`` as a dict."""
         return dict(self.prior_params)
@@ -158,17 +172,19 @@ def rl() -> Method:
 
 
 def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next_action: str = "taken",
-                 look_ahead: bool = False) -> Method:
+                 look_ahead: bool = False, initialise_as: str = "offset") -> Method:
     """RLfD (shaping): Φᴰ with Σ = σI, used to initialise and/or shape."""
     return Method(
         "RLfD (shaping)", prior="demo_potential", prior_params=(("sigma", sigma),),
         initialise=initialise, shape=shape, next_action=next_action, look_ahead=look_ahead,
+        initialise_as=initialise_as,
     )
 
 
-def rlfd_hat(bonus: float = 1.0, rest: float = 0.0) -> Method:
+def rlfd_hat(bonus: float = 1.0, rest: float = 0.0, initialise_as: str = "offset") -> Method:
     """RLfD (HAT): Q₀ = B for the action the C4.5 policy suggests, C for the others."""
-    return Method("RLfD (HAT)", prior="hat", prior_params=(("B", bonus), ("C", rest)), initialise=True)
+    return Method("RLfD (HAT)", prior="hat", prior_params=(("B", bonus), ("C", rest)), initialise=True,
+                  initialise_as=initialise_as)
 
 
 def lfd() -> Method:

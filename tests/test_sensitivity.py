@@ -90,3 +90,71 @@ def test_reduced_sensitivity_writes_every_file_and_reruns_byte_identically(trial
     assert "| reading | held |" in markdown and "The same claims under the reading 'sigma = 0.5'" in markdown
     assert isinstance(json.loads((folder / "summary.json").read_text())["smallest readings where all claims hold"],
                       list)
+
+
+# --- the readings that change how a trial runs (Cart Pole domain, prior step) -----------------------------------
+
+def test_fitted_initial_weights_reproduce_the_prior_through_the_tile_coder():
+    from rlfd_teach.priors.prior_step import fitted_weights_into
+    from rlfd_teach.priors.spec import KIND_TREE, make_spec
+    from rlfd_teach.c45 import C45Classifier
+    from rlfd_teach.tiles import active_tiles, make_tile_coder
+
+    coder = make_tile_coder(4, 16, 10)
+    rng = np.random.default_rng(0)
+    tree = C45Classifier().fit(rng.random((40, 4)), rng.integers(0, 2, 40))
+    flat = make_spec(KIND_TREE, 2, 4, tree=tree.flat_tree_, class_to_action=np.array([0, 1]), B=1.0, C=1.0)
+    weights = np.zeros((2, coder.n_features))
+    fitted_weights_into(coder, flat, weights)  # b ≡ 1: the fit must be exact
+    for state in rng.random((20, 4)):
+        assert weights[:, active_tiles(coder, state)].sum(axis=1).tolist() == [1.0, 1.0]
+
+
+def test_fitted_initialisation_approximates_phi_near_the_demonstration(tmp_path, monkeypatch):
+    from rlfd_teach.domains.cartpole import PAPER, normalise
+    from rlfd_teach.experiments.cartpole import make_agent
+    from rlfd_teach.priors import build_prior
+    from rlfd_teach.tiles import active_tiles
+
+    monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path))
+    demo = cartpole_demonstrations(128, Scale(n_trials=1))[0]
+    method = rlfd_shaping(0.2, initialise_as="fitted")
+    agent = make_agent(method, demo, PAPER)
+    assert agent.weights.flags.writeable  # the agent learns on its own copy, not on the memoised fit
+    phi = build_prior(method, demo, normalise)
+    states = normalise(demo.states[:40])
+    fitted = np.array([agent.weights[:, active_tiles(agent.coder, s)].sum(axis=1) for s in states])
+    assert np.abs(fitted - phi.values(states)).max() < 0.05
+    assert not make_agent(rlfd_shaping(0.2), demo, PAPER).weights.any()  # the offset reading: θ₀ = 0
+
+
+def test_reward_forms_and_pessimistic_initial_values():
+    from rlfd_teach.domains.cartpole import PAPER, REWARDS, initial_value
+    from rlfd_teach.experiments.cartpole import run_trial
+    from rlfd_teach.methods import rl
+
+    def curve(**params):
+        return run_trial(rl(), None, dataclasses.replace(PAPER, **params), 15, 0, 3)["curve"]
+
+    assert REWARDS["failure"] == (0.0, -1.0)  # the kernel's default: the paper's sparse reward
+    default = curve()
+    np.testing.assert_array_equal(default, curve(reward="failure", initial_q="zero"))
+    assert not np.array_equal(default, curve(reward="alive"))
+    assert not np.array_equal(default, curve(initial_q="pessimistic"))
+    pessimistic = {r: initial_value(dataclasses.replace(PAPER, reward=r, initial_q="pessimistic")) for r in REWARDS}
+    assert pessimistic == {"failure": -1.0, "alive": 1.0, "cost": -500.0}
+    with pytest.raises(ValueError, match="reward must be one of"):
+        dataclasses.replace(PAPER, reward="dense")
+
+
+def test_a_long_cap_keeps_to_the_step_budget():
+    scale = Scale(n_trials=1, n_episodes=1000)
+    assert [dataclasses.replace(DEFAULT, cap=cap).n_episodes(scale) for cap in (200, 500, 1000, 10_000)] == [
+        1000, 1000, 500, 50]
+
+
+def test_stage_two_combines_at_most_the_best_four_promising_changes():
+    singles = study.single_readings()[1:7]
+    verdicts = {DEFAULT: fake_claims([False] * 6, gain=-1.0)}
+    verdicts.update({reading: fake_claims([False] * 6, gain=k / 10) for k, reading in enumerate(singles)})
+    assert study.promising(verdicts) == singles[2:]  # the four largest gains, in grid order

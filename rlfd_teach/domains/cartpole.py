@@ -24,7 +24,7 @@ import numpy as np
 from numba import njit
 
 from ..learners.parameters import check_learning_parameters
-from ..validation import check_array, check_int, check_positive, check_probability
+from ..validation import check_array, check_choice, check_int, check_positive, check_probability
 
 NAME = "cartpole"
 N_ACTIONS = 2  # 0: push left, 1: push right
@@ -47,6 +47,14 @@ TAU = 0.02
 THETA_THRESHOLD = 12 * 2 * math.pi / 360
 X_THRESHOLD = 2.4
 START_HALF_WIDTH = 0.05  # reset draws each state variable uniformly from [-0.05, 0.05]
+
+#: Reward forms: (reward of a step the pole survives, reward of the step it falls).  The paper's
+#: "very sparse signal" is ours by default (Gymnasium's ``sutton_barto_reward=True``); "alive" is
+#: Gymnasium's default +1 per step (also on the last), "cost" is −1 per step.
+REWARDS = {"failure": (0.0, -1.0), "alive": (1.0, 1.0), "cost": (-1.0, -1.0)}
+#: Initial action values Q₀ = θ₀ᵀφ of the learner: 0 (optimistic under the sparse reward) or
+#: "pessimistic", the return of the worst capped episode (:func:`initial_value`).
+INITIAL_VALUES = ("zero", "pessimistic")
 
 
 @dataclass(frozen=True)
@@ -71,9 +79,13 @@ class CartPoleParams:
     max_steps: int = 500
     n_episodes: int = 1000
     random_move_prob: float = 0.05
+    reward: str = "failure"
+    initial_q: str = "zero"
 
     def __post_init__(self):
         check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
+        check_choice("reward", self.reward, REWARDS, hint="the paper's sparse reward is 'failure'")
+        check_choice("initial_q", self.initial_q, INITIAL_VALUES)
         check_positive("sigma", self.sigma, hint="sigma is the variance of Σ = σI")
         check_int("n_tilings", self.n_tilings, 1)
         check_int("tiles_per_dim", self.tiles_per_dim, 1)
@@ -83,6 +95,18 @@ class CartPoleParams:
 
 
 PAPER = CartPoleParams()
+
+
+def initial_value(params: CartPoleParams) -> float:
+    """Q₀ of every state and action before learning: 0, or the return of the worst capped episode.
+
+    Pessimistic: −1 under "failure" (fall at once), +1 under "alive" (one step), and
+    −max_steps under "cost" (every step of the capped episode costs 1).
+    """
+    if params.initial_q == "zero":
+        return 0.0
+    step, failure = REWARDS[params.reward]
+    return min(failure, step * (params.max_steps - 1) + failure, step * params.max_steps)
 
 
 @njit(cache=True)

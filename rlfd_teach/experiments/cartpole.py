@@ -5,11 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 import numpy as np
 
-from ..domains.cartpole import N_ACTIONS, STATE_DIM, CartPoleParams, normalise
+from ..domains.cartpole import N_ACTIONS, REWARDS, STATE_DIM, CartPoleParams, initial_value, normalise
 from ..learners.linear import cartpole_q_lambda
 from ..learners.traces import make_traces
 from ..methods import Method
 from ..priors import PriorSpec, build_prior, no_prior_spec
+from ..priors.prior_step import fitted_weights_into
 from ..tiles import TileCoder, make_tile_coder
 
 
@@ -29,17 +30,29 @@ class CartPoleAgent:
         traces = make_traces(N_ACTIONS, self.coder.n_features, self.coder.n_tilings, params.gamma * params.lam,
                              params.max_steps)
         steps = np.zeros(n_episodes, dtype=np.int64)
+        use = method.prior_use
+        if method.fits_initial_weights:  # Q₀ = b is in the fitted θ₀ (make_agent), not in an offset
+            use = use._replace(initialise=False)
         cartpole_q_lambda(
-            self.weights, traces, self.coder, self.prior, method.prior_use, learn and method.learn,
+            self.weights, traces, self.coder, self.prior, use, learn and method.learn,
             params.alpha, params.gamma, params.epsilon if epsilon is None else epsilon,
-            n_episodes, params.max_steps, int(seed), steps,
+            n_episodes, params.max_steps, int(seed), steps, *REWARDS[params.reward],
         )
         return steps
 
 
-#: Priors already built in this process, by (method, demonstration digest); see :func:`prior_for`.
-_PRIORS: dict[tuple, PriorSpec] = {}
-_MAX_PRIORS = 64
+#: Priors (and fitted initial weights) already built in this process; see :func:`_memoised`.
+_BUILT: dict[tuple, object] = {}
+_MAX_BUILT = 64
+
+
+def _memoised(key: tuple, build):
+    """``build()``, once per key in this process (the oldest entry goes first beyond 64)."""
+    if key not in _BUILT:
+        if len(_BUILT) >= _MAX_BUILT:
+            _BUILT.pop(next(iter(_BUILT)))
+        _BUILT[key] = build()
+    return _BUILT[key]
 
 
 def prior_for(method: Method, demonstration) -> PriorSpec:
@@ -52,18 +65,35 @@ def prior_for(method: Method, demonstration) -> PriorSpec:
 
     if method.prior is None:
         return no_prior_spec(N_ACTIONS, STATE_DIM)
-    key = (method, demonstration_digest(demonstration))
-    if key not in _PRIORS:
-        if len(_PRIORS) >= _MAX_PRIORS:
-            _PRIORS.pop(next(iter(_PRIORS)))
-        _PRIORS[key] = build_prior(method, demonstration, normalise).spec()
-    return _PRIORS[key]
+    return _memoised(("prior", method, demonstration_digest(demonstration)),
+                     lambda: build_prior(method, demonstration, normalise).spec())
+
+
+def fitted_weights(method: Method, demonstration, coder: TileCoder) -> np.ndarray:
+    """θ₀ with θ₀ᵀφ(s, a) ≈ b(s, a) (read only), memoised; see :func:`~rlfd_teach.priors.prior_step.fitted_weights_into`."""
+    from .runner import demonstration_digest
+
+    def fit():
+        weights = np.zeros((N_ACTIONS, coder.n_features))
+        fitted_weights_into(coder, prior_for(method, demonstration), weights)
+        weights.flags.writeable = False
+        return weights
+
+    return _memoised(("fitted", method, demonstration_digest(demonstration), coder.n_tilings, coder.tiles_per_dim),
+                     fit)
 
 
 def make_agent(method: Method, demonstration, params: CartPoleParams) -> CartPoleAgent:
-    """A fresh agent (θ = 0) with the method's prior built from ``demonstration``."""
+    """A fresh agent with the method's prior built from ``demonstration``.
+
+    θ₀ = Q₀ / n_tilings in every weight, Q₀ the domain's initial value (0 by default, see
+    :func:`~rlfd_teach.domains.cartpole.initial_value`); a method that initialises by fitting
+    (``initialise_as="fitted"``) adds the fitted weights of its prior.
+    """
     coder = make_tile_coder(STATE_DIM, params.n_tilings, params.tiles_per_dim)
-    weights = np.zeros((N_ACTIONS, coder.n_features))
+    weights = np.full((N_ACTIONS, coder.n_features), initial_value(params) / params.n_tilings)
+    if method.fits_initial_weights:
+        weights += fitted_weights(method, demonstration, coder)
     return CartPoleAgent(method, params, coder, prior_for(method, demonstration), weights)
 
 

@@ -71,6 +71,8 @@ def cartpole_q_lambda(
     max_steps: int,
     seed: int,
     steps_out: np.ndarray,
+    step_reward: float = 0.0,
+    failure_reward: float = -1.0,
 ) -> None:
     """Run ``n_episodes`` of Watkins's Q(λ) on Cart Pole, updating ``weights`` in place.
 
@@ -80,7 +82,9 @@ def cartpole_q_lambda(
     acting values Q(s, ·) (+ b(s, ·) with look-ahead advice), and Q-learning's
     target follows the greedy action of those same values.  With ``learn=False``
     the agent only acts (how the LfD policy and greedy evaluations are run).
-    λ lives in ``traces`` (their decay is (γλ)^k).
+    λ lives in ``traces`` (their decay is (γλ)^k).  The reward is ``failure_reward`` on the
+    step the pole falls and ``step_reward`` on every other step (the paper's sparse signal:
+    0 and −1; see :data:`rlfd_teach.domains.cartpole.REWARDS`).
     """
     np.random.seed(seed)
     state = np.empty(STATE_DIM)
@@ -102,7 +106,7 @@ def cartpole_q_lambda(
         steps = max_steps
         for t in range(max_steps):
             terminated = physics_step(state, action)
-            reward = -1.0 if terminated else 0.0
+            reward = failure_reward if terminated else step_reward
             next_action = best = 0
             if not terminated:
                 normalise_into(state, features)

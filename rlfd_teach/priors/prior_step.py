@@ -6,7 +6,9 @@ Brys et al. (2015) use a prior b(s, a) -- Φᴰ (section 3) or HAT's value bonus
 - **initialise**: Q₀(s, a) = b(s, a) ("Q₀(s,a) = Φᴰ(s,a)", section 3).  A table starts
   as a copy of b (:func:`initial_q_table`); a linear learner keeps θ₀ = 0 and adds b to
   θᵀφ(s, a) (:func:`value_with_prior`, the Q-value reuse the paper cites), which is the
-  same thing in the tabular case;
+  same thing in the tabular case -- or, the other reading under function approximation,
+  starts from weights fitted so that θ₀ᵀφ ≈ b (:func:`fitted_weights_into`), which
+  learning can then unlearn;
 - **shape**: add Wiewiora's look-ahead advice F(s, a, s', a') = γ b(s', a') − b(s, a) to
   the reward (section 2.2, F^D with b = Φᴰ), with b(terminal, ·) = 0 so that an
   episode's shaping rewards telescope and the optimal policy is kept
@@ -24,6 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+from .kernel import prior_values
 
 
 @njit(cache=True)
@@ -161,3 +165,42 @@ def shaped_target(reward: float, gamma: float, terminal: bool, next_q: np.ndarra
         next_potential = 0.0 if terminal else next_potentials[advised]
         target += shaping_reward(potential, next_potential, gamma, terminal)
     return target
+
+
+@njit(cache=True)
+def fitted_weights_into(coder, prior, weights: np.ndarray) -> None:
+    """Add to ``weights`` a θ₀ with θ₀ᵀφ(s, a) ≈ b(s, a): each tile holds b at its centre / n_tilings.
+
+    The second way to read "Q₀(s, a) = Φᴰ(s, a)" (section 3) under tile coding: instead of
+    the fixed offset of :func:`value_with_prior`, the weights start at a fit of the prior,
+
+        θ₀[a, i] = b(c_i, a) / n_tilings,    c_i the centre of tile i (clipped to [0, 1]ᵈ),
+
+    so Q₀(s, a) = Σ_{i∈F(s)} θ₀[a, i] is the mean of b over the n_tilings tile centres
+    around s: b smoothed at the tiles' scale, exact where b is flat.  Tile c of tiling t
+    covers [(c − offset) / T, (c + 1 − offset) / T) in each dimension (T tiles per
+    dimension, see :mod:`rlfd_teach.tiles`).
+
+    Parameters
+    ----------
+    coder : rlfd_teach.tiles.TileCoder
+    prior : rlfd_teach.priors.PriorSpec
+        b(s, a) on states normalised to [0, 1]ᵈ.
+    weights : ndarray of shape (n_actions, coder.n_features)
+        Receives the fit (added in place).
+    """
+    n_dims = coder.offsets.shape[1]
+    side = coder.tiles_per_dim + 1
+    centre = np.empty(n_dims)
+    values = np.empty(weights.shape[0])
+    for t in range(coder.n_tilings):
+        for local in range(coder.tiles_per_tiling):
+            rest = local
+            for i in range(n_dims):
+                c = rest % side
+                rest //= side
+                x = (c + 0.5 - coder.offsets[t, i]) / coder.tiles_per_dim
+                centre[i] = min(max(x, 0.0), 1.0)
+            prior_values(prior, centre, values)
+            for a in range(weights.shape[0]):
+                weights[a, t * coder.tiles_per_tiling + local] += values[a] / coder.n_tilings

@@ -13,9 +13,8 @@ from .claims import NEAR_OPTIMAL_FRACTION, Claim, smallest_length, welch_greater
 FIGURE1_LENGTH = 128
 
 
-def figure1_claims(results: dict, shaping: str) -> list[Claim]:
-    """Claims 1 and 2, with ``results[shaping]`` standing for RLfD (shaping)."""
-    cap = PAPER.max_steps
+def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps) -> list[Claim]:
+    """Claims 1 and 2, with ``results[shaping]`` standing for RLfD (shaping); ``cap``: the episodes' step cap."""
     speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
     faster = welch_greater(speed[shaping], speed["RL"])
     hat_worse = welch_greater(speed[shaping], speed["RLfD (HAT)"])
@@ -36,9 +35,8 @@ def figure1_claims(results: dict, shaping: str) -> list[Claim]:
     ]
 
 
-def figure2_claims(lengths, per_length: dict, shaping: str) -> list[Claim]:
-    """Claims 3 to 6, with ``per_length[shaping]`` (one Results per length) standing for RLfD (shaping)."""
-    cap = PAPER.max_steps
+def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = PAPER.max_steps) -> list[Claim]:
+    """Claims 3 to 6, with ``per_length[shaping]`` (one Results per length) standing for RLfD (shaping); ``cap`` as above."""
     compared = (shaping, "RLfD (HAT)", "LfD")
     average = {label: [r.curves.mean() for r in per_length[label]] for label in compared}
     final = {label: [float(r.final.mean()) for r in per_length[label]] for label in compared}

@@ -9,8 +9,9 @@ open question; the study runs
 1. the default, and every other choice of each question alone (one change from the default);
 2. then the *promising* combinations, chosen by a rule fixed in advance (:func:`promising`): a single
    change is promising when more claims hold under it than under the default, or when claim 1's
-   effect (shaping's gain over RL) is larger than under the default; every pair of promising changes
-   to different questions is run, and the combination of each question's best promising change.
+   effect (shaping's gain over RL) is larger than under the default (the best four of them); every
+   pair of promising changes to different questions is run, and the combination of each question's
+   best promising change.
 
 Every reading is judged by the same claims with the same fixed criteria
 (:mod:`rlfd_teach.reproduce.cartpole_claims`): claims 1-2 with 128-step demonstrations (Figure 1) and
@@ -64,12 +65,28 @@ class Reading:
         The a' of F(s, a, s', a') = γΦ(s', a') − Φ(s, a) in the off-policy Q(λ).
     demonstrator : str
         One of :data:`DEMONSTRATORS`.
+    cap : int
+        The episode's step cap.  Each trial has the budget of the default's longest trial,
+        ``n_episodes × 500`` steps: a longer cap runs ``n_episodes × 500 // cap`` episodes
+        (every learner of the reading the same number, so the comparisons stay fair).
+    reward : str
+        One of :data:`rlfd_teach.domains.cartpole.REWARDS`: −1 on failure and 0 otherwise (the
+        paper's "very sparse signal"), +1 per step alive, or −1 per step.
+    initial_q : {"zero", "pessimistic"}
+        θ₀ = 0, or θ₀ giving Q₀ = the return of the worst capped episode (:func:`~rlfd_teach.domains.cartpole.initial_value`).
+    initialise_as : {"offset", "fitted"}
+        How "initialise" is realised under tile coding, for shaping and HAT: Q = θᵀφ + b with θ₀ = 0,
+        or θ₀ fitted so that θ₀ᵀφ ≈ b (:func:`~rlfd_teach.priors.prior_step.fitted_weights_into`).
     """
 
     sigma: float = PAPER.sigma
     acting: str = "Q"
     next_action: str = "taken"
     demonstrator: str = DEMONSTRATORS[0]
+    cap: int = PAPER.max_steps
+    reward: str = "failure"
+    initial_q: str = "zero"
+    initialise_as: str = "offset"
 
     def changes(self) -> dict:
         """The choices that differ from the default reading, by name."""
@@ -85,10 +102,20 @@ class Reading:
         """RL, RLfD (shaping), RLfD (HAT) and LfD under this reading (the paper's parameters otherwise)."""
         return {
             "RL": rl(),
-            SHAPING: rlfd_shaping(self.sigma, next_action=self.next_action, look_ahead=self.acting == "Q + Φ"),
-            HAT: rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest),
+            SHAPING: rlfd_shaping(self.sigma, next_action=self.next_action, look_ahead=self.acting == "Q + Φ",
+                                  initialise_as=self.initialise_as),
+            HAT: rlfd_hat(PAPER.hat_bonus, PAPER.hat_rest, initialise_as=self.initialise_as),
             LFD: lfd(),
         }
+
+    @property
+    def domain_params(self) -> dict:
+        """The Cart Pole parameters this reading overrides."""
+        return {"max_steps": self.cap, "reward": self.reward, "initial_q": self.initial_q}
+
+    def n_episodes(self, scale: Scale) -> int:
+        """Learning episodes per trial: ``scale.n_episodes``, fewer when a long cap would exceed the step budget."""
+        return max(1, min(scale.n_episodes, scale.n_episodes * PAPER.max_steps // self.cap))
 
 
 DEFAULT = Reading()
@@ -99,6 +126,10 @@ QUESTIONS = {
     "acting": ("Q", "Q + Φ"),
     "next_action": ("taken", "greedy"),
     "demonstrator": DEMONSTRATORS,
+    "cap": (PAPER.max_steps, 200, 1000, 10_000),
+    "reward": ("failure", "alive", "cost"),
+    "initial_q": ("zero", "pessimistic"),
+    "initialise_as": ("offset", "fitted"),
 }
 
 
@@ -139,8 +170,8 @@ class Sweep:
         scale, methods = self.scale, reading.methods()
 
         def plan(method, demonstrations):
-            return plan_trials(CARTPOLE, method, scale.n_trials, scale.n_episodes, seed=scale.seed,
-                               demonstrations=demonstrations, cache=self.cache)
+            return plan_trials(CARTPOLE, method, scale.n_trials, reading.n_episodes(scale), seed=scale.seed,
+                               demonstrations=demonstrations, cache=self.cache, **reading.domain_params)
 
         plans = [plan(methods["RL"], None)]
         for length in LENGTHS:
@@ -163,12 +194,13 @@ class Sweep:
         return results
 
 
-def judge(results: dict) -> list:
-    """Claims 1-6 for one reading's results, by the fixed criteria of Figures 1 and 2."""
+def judge(reading: Reading, results: dict) -> list:
+    """Claims 1-6 for one reading's results, by the fixed criteria of Figures 1 and 2 (relative to its cap)."""
     at_128 = LENGTHS.index(FIGURE1_LENGTH)
     figure1 = {"RL": results["RL"], **{label: results[label][at_128] for label in (SHAPING, HAT, LFD)}}
     per_length = {label: results[label] for label in (SHAPING, HAT, LFD)}
-    return figure1_claims(figure1, SHAPING) + figure2_claims(LENGTHS, per_length, SHAPING)
+    return (figure1_claims(figure1, SHAPING, cap=reading.cap)
+            + figure2_claims(LENGTHS, per_length, SHAPING, cap=reading.cap))
 
 
 def claim_effect(claim) -> tuple[float, float | None]:
@@ -201,12 +233,21 @@ def n_held(claims) -> int:
     return sum(bool(claim.held) for claim in claims)
 
 
+#: Stage 2 combines at most this many promising single changes (the best first), so it stays affordable.
+MAX_PROMISING = 4
+
+
 def promising(verdicts: dict) -> list[Reading]:
-    """The single changes that make more claims hold than the default, or raise claim 1's effect."""
+    """The single changes that make more claims hold than the default, or raise claim 1's effect.
+
+    At most :data:`MAX_PROMISING`, the best first: most claims held, then the largest effect on claim 1.
+    """
     default = verdicts[DEFAULT]
     default_gain = claim_effect(default[0])[0]
-    return [reading for reading, claims in verdicts.items() if reading != DEFAULT and len(reading.changes()) == 1
-            and (n_held(claims) > n_held(default) or claim_effect(claims[0])[0] > default_gain)]
+    chosen = [reading for reading, claims in verdicts.items() if reading != DEFAULT and len(reading.changes()) == 1
+              and (n_held(claims) > n_held(default) or claim_effect(claims[0])[0] > default_gain)]
+    ranked = sorted(chosen, key=lambda r: (n_held(verdicts[r]), claim_effect(verdicts[r][0])[0]), reverse=True)
+    return [reading for reading in chosen if reading in ranked[:MAX_PROMISING]]
 
 
 def combinations(verdicts: dict) -> list[Reading]:
@@ -281,10 +322,10 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
     with tqdm(total=0, desc="cartpole-sensitivity", unit="trial", disable=not progress) as bar:
         sweep = Sweep(scale, backend, bar)
         results = sweep.run(single_readings())
-        verdicts = {reading: judge(r) for reading, r in results.items()}
+        verdicts = {reading: judge(reading, r) for reading, r in results.items()}
         stage2 = [reading for reading in combinations(verdicts) if reading not in results]
         results.update(sweep.run(stage2))
-    verdicts.update({reading: judge(results[reading]) for reading in stage2})
+    verdicts.update({reading: judge(reading, results[reading]) for reading in stage2})
 
     smallest = smallest_readings(verdicts)
     arrays, trial_rows = {"lengths": np.array(LENGTHS)}, []
