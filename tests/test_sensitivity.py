@@ -158,3 +158,20 @@ def test_stage_two_combines_at_most_the_best_four_promising_changes():
     verdicts = {DEFAULT: fake_claims([False] * 6, gain=-1.0)}
     verdicts.update({reading: fake_claims([False] * 6, gain=k / 10) for k, reading in enumerate(singles)})
     assert study.promising(verdicts) == singles[2:]  # the four largest gains, in grid order
+
+
+def test_the_shipped_sweep_holds_every_reading_of_its_summary():
+    from rlfd_teach.reproduce.shipped import load, shipped_path
+
+    if not shipped_path("cartpole-sensitivity").exists():
+        pytest.fail("rlfd_teach/data/cartpole-sensitivity.npz is missing: run "
+                    "`rlfd-teach reproduce cartpole-sensitivity --ship`")
+    shipped = load("cartpole-sensitivity")
+    assert shipped["meta"]["figure"] == "cartpole-sensitivity"
+    labels = {key.split("/")[0] for key in shipped if key not in ("meta", "lengths")}
+    assert "default" in labels and len(labels) >= len(study.single_readings())
+    n_trials = shipped["meta"]["scale"]["n_trials"]
+    for label in labels:
+        assert shipped[f"{label}/RL/average"].shape == (n_trials,)
+        assert shipped[f"{label}/{study.SHAPING}/final"].shape == (len(study.LENGTHS), n_trials)
+    assert shipped["default/RL/mean_curve"].ndim == 1

@@ -9,7 +9,9 @@ import pytest
 from rlfd_teach.reproduce import REPRODUCTIONS, reproduce
 from rlfd_teach.reproduce.shipped import load, shipped_path
 
-SHIPPED = sorted(name for name in REPRODUCTIONS if shipped_path(name).exists())
+# The sensitivity study ships a different digest (its stage-2 readings depend on its stage-1 results, and it
+# ran below the paper's scale): tests/test_sensitivity.py checks its shipped file.
+SHIPPED = sorted(name for name in REPRODUCTIONS if shipped_path(name).exists() and name != "cartpole-sensitivity")
 
 
 def test_the_course_ships_the_cartpole_results():

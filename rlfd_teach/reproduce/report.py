@@ -14,11 +14,12 @@ CURVE_COLUMNS = ["method", "episode", "mean", "ci95_low", "ci95_high"]
 
 
 def write_reproduction(out: Path, name: str, figure, arrays: dict, trial_header: list[str], trial_rows: list,
-                       curve_rows: list | None, summary: dict, claims, title: str, preamble: str, **headings) -> None:
+                       curve_rows: list | None, summary: dict, claims, title: str, preamble: str,
+                       shipped_arrays: dict | None = None, **headings) -> None:
     """``name``.png/.svg, curves.npz, trials.csv (+ curves.csv), summary.json/.md and package_data.npz in ``out``.
 
     ``trial_header`` names the columns before :data:`TRIAL_COLUMNS` (e.g. method and
-    demonstration length); ``claims`` and ``headings`` as for :func:`write_summary`.
+    demonstration length); ``claims``, ``shipped_arrays`` and ``headings`` as for :func:`write_summary`.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -28,13 +29,14 @@ def write_reproduction(out: Path, name: str, figure, arrays: dict, trial_header:
     outputs.write_csv(out / "trials.csv", [*trial_header, *TRIAL_COLUMNS], trial_rows)
     if curve_rows is not None:
         outputs.write_csv(out / "curves.csv", CURVE_COLUMNS, curve_rows)
-    write_summary(out, arrays, summary, claims, title, preamble, **headings)
+    write_summary(out, arrays if shipped_arrays is None else shipped_arrays, summary, claims, title, preamble,
+                  **headings)
 
 
 def write_summary(out: Path, arrays: dict, summary: dict, claims, title: str, preamble: str, *,
                   reading_title: str = "The same claims with '{label}' as RLfD (shaping)",
                   reading_note: str = "Not the paper's reading: see docs/reproduction.md.") -> None:
-    """summary.json, summary.md and the compact package_data.npz of a reproduction.
+    """summary.json, summary.md and the compact package_data.npz (of ``arrays``) of a reproduction.
 
     ``claims`` is a list of :class:`Claim`, or a dict of such lists by the method
     that stood for RLfD (shaping): the paper's reading first, then other readings

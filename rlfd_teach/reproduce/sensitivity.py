@@ -316,6 +316,27 @@ def claims_table(verdicts: dict) -> str:
     return "\n".join(lines)
 
 
+def shipped_arrays(results: dict, with_curves: list[Reading]) -> dict:
+    """What the course needs: every arm's per-trial average and final by length, and Figure 1's curves of ``with_curves``.
+
+    Shipping every arm's mean curve would be megabytes; the notebooks draw the heat map and the
+    learning curves of the default and of the smallest reading(s) under which all claims hold.
+    """
+    arrays = {"lengths": np.array(LENGTHS)}
+    at_128 = LENGTHS.index(FIGURE1_LENGTH)
+    for reading, r in results.items():
+        arrays[f"{reading.label}/RL/average"] = r["RL"].curves.mean(axis=1)
+        arrays[f"{reading.label}/RL/final"] = r["RL"].final
+        if reading in with_curves:
+            arrays[f"{reading.label}/RL/curves"] = r["RL"].curves
+        for label in (SHAPING, HAT, LFD):
+            arrays[f"{reading.label}/{label}/average"] = np.stack([x.curves.mean(axis=1) for x in r[label]])
+            arrays[f"{reading.label}/{label}/final"] = np.stack([x.final for x in r[label]])
+            if reading in with_curves:
+                arrays[f"{reading.label}/{label}/curves"] = r[label][at_128].curves
+    return arrays
+
+
 def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     """``rlfd-teach reproduce cartpole-sensitivity``: both stages, the table, the heat map and every curve."""
     backend = current_backend() or JoblibBackend(scale.n_jobs)
@@ -355,6 +376,7 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
     claims = {None: verdicts[DEFAULT], **{reading.label: verdicts[reading] for reading in verdicts if reading != DEFAULT}}
     write_reproduction(out, "sensitivity", heat_map(verdicts), arrays, ["reading", *TRIAL_HEADER], trial_rows, None,
                        summary, claims, "Cart Pole: under which reading do the paper's claims hold?", preamble,
+                       shipped_arrays=shipped_arrays(results, [DEFAULT, *smallest]),
                        reading_title="The same claims under the reading '{label}'",
                        reading_note="Each change is from the default reading (docs/reproduction.md); same criteria.")
     return summary
