@@ -10,8 +10,12 @@ from rlfd_teach.reproduce import reproduce
 COMMON_FILES = ["curves.npz", "trials.csv", "summary.json", "summary.md", "package_data.npz"]
 
 
-def run_twice_and_check(name: str, trials: int, episodes: int, tmp_path, files: list[str], claims: list[int]):
-    """Run ``name`` through the CLI and through :func:`reproduce`; check both runs; return (folder, summary, md)."""
+def run_twice_and_check(name: str, trials: int, episodes: int, tmp_path, files: list[str], claims: list[int],
+                        at_most_episodes: bool = False):
+    """Run ``name`` through the CLI and through :func:`reproduce`; check both runs; return (folder, summary, md).
+
+    ``at_most_episodes``: some curves may be shorter than ``episodes`` (the sensitivity study's long caps).
+    """
     first, second = tmp_path / "first", tmp_path / "second"
     assert main(["reproduce", name, "--trials", str(trials), "--episodes", str(episodes), "--n-jobs", "1",
                  "--out", str(first), "--no-progress"]) == 0
@@ -31,5 +35,7 @@ def run_twice_and_check(name: str, trials: int, episodes: int, tmp_path, files: 
 
     with np.load(first / "curves.npz") as arrays:
         curves = {key: arrays[key] for key in arrays.files if key.endswith("curves")}
-    assert curves and all(c.shape[-2:] == (trials, episodes) for c in curves.values())
+    assert curves and all(c.shape[-2] == trials for c in curves.values())
+    lengths = {c.shape[-1] for c in curves.values()}
+    assert max(lengths) == episodes and (at_most_episodes or lengths == {episodes})
     return first, summary, markdown

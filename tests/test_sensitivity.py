@@ -83,7 +83,8 @@ def test_the_default_reading_runs_exactly_figure_1s_trials(tmp_path, monkeypatch
 def test_reduced_sensitivity_writes_every_file_and_reruns_byte_identically(trials, episodes, tmp_path, monkeypatch):
     monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path / "cache"))
     folder, summary, markdown = run_twice_and_check("cartpole-sensitivity", trials, episodes, tmp_path,
-                                                    ["sensitivity.png", "sensitivity.svg"], list(study.CLAIM_NUMBERS))
+                                                    ["sensitivity.png", "sensitivity.svg"], list(study.CLAIM_NUMBERS),
+                                                    at_most_episodes=True)
     readings = summary["readings"]
     assert readings[0]["label"] == "default" and len(readings) >= len(study.single_readings())
     assert all(set(r["claims"]) == {str(n) for n in study.CLAIM_NUMBERS} for r in readings)
