@@ -1,0 +1,178 @@
+"""The sensitivity study: its grid, the fixed rule for combinations, and the reduced run's files."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+from reproduction_checks import run_twice_and_check
+
+from rlfd_teach.domains.cartpole import CARTPOLE
+from rlfd_teach.experiments import run_trials
+from rlfd_teach.methods import rlfd_shaping
+from rlfd_teach.reproduce import sensitivity as study
+from rlfd_teach.reproduce.cartpole import Scale, cartpole_demonstrations
+from rlfd_teach.reproduce.claims import Claim
+
+DEFAULT = study.DEFAULT
+
+
+def fake_claims(held: list[bool], gain: float = 0.0) -> list[Claim]:
+    """Six claims; claim 1's evidence carries the relative gain of shaping over RL."""
+    claims = []
+    for number, verdict in zip(study.CLAIM_NUMBERS, held):
+        evidence = {"test": {"difference": gain * 100, "mean_b": 100.0, "p": 0.01}} if number == 1 else {}
+        claims.append(Claim(number, f"claim {number}", "criterion", verdict, evidence))
+    return claims
+
+
+def test_the_grid_varies_each_question_alone_from_the_default():
+    singles = study.single_readings()
+    assert singles[0] == DEFAULT and DEFAULT.label == "default" and DEFAULT.changes() == {}
+    assert all(len(reading.changes()) == 1 for reading in singles[1:])
+    assert len(singles) == 1 + sum(len(choices) - 1 for choices in study.QUESTIONS.values())
+    assert {name: choices[0] for name, choices in study.QUESTIONS.items()} == dataclasses.asdict(DEFAULT)
+    assert dataclasses.replace(DEFAULT, sigma=0.5).label == "sigma = 0.5"
+
+
+def test_the_default_reading_is_the_papers_recipe_and_look_ahead_is_acting_on_q_plus_phi():
+    methods = DEFAULT.methods()
+    assert methods[study.SHAPING] == rlfd_shaping(0.2)
+    shaped = dataclasses.replace(DEFAULT, acting="Q + Φ", next_action="greedy").methods()[study.SHAPING]
+    assert shaped.look_ahead and shaped.next_action == "greedy"
+
+
+def test_promising_and_combinations_follow_the_fixed_rule():
+    sigma, acting, greedy, demo = (dataclasses.replace(DEFAULT, **change) for change in (
+        {"sigma": 0.5}, {"acting": "Q + Φ"}, {"next_action": "greedy"}, {"demonstrator": study.DEMONSTRATORS[2]}))
+    base = [False, True, False, True, True, False]
+    verdicts = {DEFAULT: fake_claims(base, gain=-0.1),
+                sigma: fake_claims([False, True, True, True, True, False], gain=-0.2),  # one more claim holds
+                acting: fake_claims(base, gain=0.05),  # claim 1's effect is larger
+                greedy: fake_claims(base, gain=-0.1),  # neither: not promising
+                demo: fake_claims([False, False, False, True, True, False], gain=0.2)}  # larger effect
+    assert study.promising(verdicts) == [sigma, acting, demo]
+    combined = study.combinations(verdicts)
+    pairs = [dataclasses.replace(DEFAULT, **a.changes(), **b.changes()) for a, b in
+             [(sigma, acting), (sigma, demo), (acting, demo)]]
+    assert combined == [*pairs, dataclasses.replace(DEFAULT, sigma=0.5, acting="Q + Φ",
+                                                    demonstrator=study.DEMONSTRATORS[2])]
+
+
+def test_smallest_readings_are_those_with_fewest_changes_where_all_claims_hold():
+    one = dataclasses.replace(DEFAULT, sigma=0.5)
+    two = dataclasses.replace(DEFAULT, sigma=0.1, acting="Q + Φ")
+    other = dataclasses.replace(DEFAULT, acting="Q + Φ")
+    verdicts = {DEFAULT: fake_claims([False] * 6), two: fake_claims([True] * 6), one: fake_claims([True] * 6),
+                other: fake_claims([True] * 5 + [False])}
+    assert study.smallest_readings(verdicts) == [one]
+    assert study.smallest_readings({DEFAULT: fake_claims([False] * 6)}) == []
+
+
+def test_the_default_reading_runs_exactly_figure_1s_trials(tmp_path, monkeypatch):
+    monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path))
+    scale = Scale(n_trials=2, n_episodes=10, n_jobs=1)
+    sweep = study.Sweep(scale, study.JoblibBackend(1), bar=None)
+    results = sweep.run([DEFAULT])[DEFAULT]
+    figure1 = run_trials(CARTPOLE, rlfd_shaping(0.2), n_trials=2, n_episodes=10, seed=scale.seed, cache=False,
+                         demonstrations=cartpole_demonstrations(128, scale), progress=False)
+    np.testing.assert_array_equal(results[study.SHAPING][study.LENGTHS.index(128)].curves, figure1.curves)
+
+
+@pytest.mark.parametrize("trials, episodes", [(1, 5)])
+def test_reduced_sensitivity_writes_every_file_and_reruns_byte_identically(trials, episodes, tmp_path, monkeypatch):
+    monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path / "cache"))
+    folder, summary, markdown = run_twice_and_check("cartpole-sensitivity", trials, episodes, tmp_path,
+                                                    ["sensitivity.png", "sensitivity.svg"], list(study.CLAIM_NUMBERS),
+                                                    at_most_episodes=True)
+    readings = summary["readings"]
+    assert readings[0]["label"] == "default" and len(readings) >= len(study.single_readings())
+    assert all(set(r["claims"]) == {str(n) for n in study.CLAIM_NUMBERS} for r in readings)
+    assert "| reading | held |" in markdown and "The same claims under the reading 'sigma = 0.5'" in markdown
+    assert isinstance(json.loads((folder / "summary.json").read_text())["smallest readings where all claims hold"],
+                      list)
+
+
+# --- the readings that change how a trial runs (Cart Pole domain, prior step) -----------------------------------
+
+def test_fitted_initial_weights_reproduce_the_prior_through_the_tile_coder():
+    from rlfd_teach.c45 import C45Classifier
+    from rlfd_teach.priors.prior_step import fitted_weights_into
+    from rlfd_teach.priors.spec import KIND_TREE, make_spec
+    from rlfd_teach.tiles import active_tiles, make_tile_coder
+
+    coder = make_tile_coder(4, 16, 10)
+    rng = np.random.default_rng(0)
+    tree = C45Classifier().fit(rng.random((40, 4)), rng.integers(0, 2, 40))
+    flat = make_spec(KIND_TREE, 2, 4, tree=tree.flat_tree_, class_to_action=np.array([0, 1]), B=1.0, C=1.0)
+    weights = np.zeros((2, coder.n_features))
+    fitted_weights_into(coder, flat, weights)  # b ≡ 1: the fit must be exact
+    for state in rng.random((20, 4)):
+        assert weights[:, active_tiles(coder, state)].sum(axis=1).tolist() == [1.0, 1.0]
+
+
+def test_fitted_initialisation_approximates_phi_near_the_demonstration(tmp_path, monkeypatch):
+    from rlfd_teach.domains.cartpole import PAPER, normalise
+    from rlfd_teach.experiments.cartpole import make_agent
+    from rlfd_teach.priors import build_prior
+    from rlfd_teach.tiles import active_tiles
+
+    monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path))
+    demo = cartpole_demonstrations(128, Scale(n_trials=1))[0]
+    method = rlfd_shaping(0.2, initialise_as="fitted")
+    agent = make_agent(method, demo, PAPER)
+    assert agent.weights.flags.writeable  # the agent learns on its own copy, not on the memoised fit
+    phi = build_prior(method, demo, normalise)
+    states = normalise(demo.states[:40])
+    fitted = np.array([agent.weights[:, active_tiles(agent.coder, s)].sum(axis=1) for s in states])
+    assert np.abs(fitted - phi.values(states)).max() < 0.05
+    assert not make_agent(rlfd_shaping(0.2), demo, PAPER).weights.any()  # the offset reading: θ₀ = 0
+
+
+def test_reward_forms_and_pessimistic_initial_values():
+    from rlfd_teach.domains.cartpole import PAPER, REWARDS, initial_value
+    from rlfd_teach.experiments.cartpole import run_trial
+    from rlfd_teach.methods import rl
+
+    def curve(**params):
+        return run_trial(rl(), None, dataclasses.replace(PAPER, **params), 15, 0, 3)["curve"]
+
+    assert REWARDS["failure"] == (0.0, -1.0)  # the kernel's default: the paper's sparse reward
+    default = curve()
+    np.testing.assert_array_equal(default, curve(reward="failure", initial_q="zero"))
+    assert not np.array_equal(default, curve(reward="alive"))
+    assert not np.array_equal(default, curve(initial_q="pessimistic"))
+    pessimistic = {r: initial_value(dataclasses.replace(PAPER, reward=r, initial_q="pessimistic")) for r in REWARDS}
+    assert pessimistic == {"failure": -1.0, "alive": 1.0, "cost": -500.0}
+    with pytest.raises(ValueError, match="reward must be one of"):
+        dataclasses.replace(PAPER, reward="dense")
+
+
+def test_a_long_cap_keeps_to_the_step_budget():
+    scale = Scale(n_trials=1, n_episodes=1000)
+    assert [dataclasses.replace(DEFAULT, cap=cap).n_episodes(scale) for cap in (200, 500, 1000, 10_000)] == [
+        1000, 1000, 500, 50]
+
+
+def test_stage_two_combines_at_most_the_best_four_promising_changes():
+    singles = study.single_readings()[1:7]
+    verdicts = {DEFAULT: fake_claims([False] * 6, gain=-1.0)}
+    verdicts.update({reading: fake_claims([False] * 6, gain=k / 10) for k, reading in enumerate(singles)})
+    assert study.promising(verdicts) == singles[2:]  # the four largest gains, in grid order
+
+
+def test_the_shipped_sweep_holds_every_reading_of_its_summary():
+    from rlfd_teach.reproduce.shipped import load, shipped_path
+
+    if not shipped_path("cartpole-sensitivity").exists():
+        pytest.fail("rlfd_teach/data/cartpole-sensitivity.npz is missing: run "
+                    "`rlfd-teach reproduce cartpole-sensitivity --ship`")
+    shipped = load("cartpole-sensitivity")
+    assert shipped["meta"]["figure"] == "cartpole-sensitivity"
+    labels = {key.split("/")[0] for key in shipped if key not in ("meta", "lengths")}
+    assert "default" in labels and len(labels) >= len(study.single_readings())
+    n_trials = shipped["meta"]["scale"]["n_trials"]
+    for label in labels:
+        assert shipped[f"{label}/RL/average"].shape == (n_trials,)
+        assert shipped[f"{label}/{study.SHAPING}/final"].shape == (len(study.LENGTHS), n_trials)
+    assert shipped["default/RL/mean_curve"].ndim == 1
