@@ -38,3 +38,16 @@ def test_ablation_identity_holds_exactly_even_at_reduced_scale(tmp_path, cache_d
 def test_unknown_reproduction_is_a_clear_error(tmp_path):
     with pytest.raises(ValueError, match="name must be one of"):
         reproduce("cartpole-fig9", tmp_path)
+
+
+def test_claims_markdown_heads_its_report_at_the_level_asked():
+    from rlfd_teach.reproduce.claims import Claim, claims_markdown
+
+    claims = [Claim(3, "shaping needs fewer samples", "smallest length reaching 90%", True, {"shaping": 4})]
+    summary = claims_markdown("Figure 2", claims).splitlines()
+    in_notebook = claims_markdown("Figure 2", claims, heading_level=3).splitlines()
+    assert summary[0] == "# Figure 2" and "## Claim 3: shaping needs fewer samples" in summary
+    assert in_notebook[0] == "### Figure 2" and "#### Claim 3: shaping needs fewer samples" in in_notebook
+    assert not any(line.startswith(("# ", "## ")) for line in in_notebook)
+    with pytest.raises(ValueError, match="heading_level must be 1 to 5 \\(got 6\\)"):
+        claims_markdown("Figure 2", claims, heading_level=6)

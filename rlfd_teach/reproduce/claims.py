@@ -54,9 +54,17 @@ def smallest_length(lengths, values, threshold) -> int | None:
     return None
 
 
-def claims_markdown(title: str, claims: list[Claim], preamble: str = "") -> str:
-    """summary.md: one section per claim, with the criterion, the verdict and the numbers."""
-    lines = [f"# {title}", ""]
+def claims_markdown(title: str, claims: list[Claim], preamble: str = "", heading_level: int = 1) -> str:
+    """summary.md: one section per claim, with the criterion, the verdict and the numbers.
+
+    The title is a heading of ``heading_level`` (1 for summary.md; 3 inside a notebook, below its own
+    sections) and each claim's section one level below it.
+    """
+    if heading_level not in range(1, 6):
+        raise ValueError(f"heading_level must be 1 to 5 (got {heading_level!r}); the claims' sections sit one "
+                         "level below the title, and Markdown has six levels")
+    title_mark, claim_mark = "#" * heading_level, "#" * (heading_level + 1)
+    lines = [f"{title_mark} {title}", ""]
     if preamble:
         lines += [preamble, ""]
     lines += ["| # | claim | held? |", "|---|---|---|"]
@@ -65,7 +73,7 @@ def claims_markdown(title: str, claims: list[Claim], preamble: str = "") -> str:
         lines.append(f"| {claim.number} | {claim.statement} | {verdict} |")
     lines.append("")
     for claim in claims:
-        lines += [f"## Claim {claim.number}: {claim.statement}", "", f"*Criterion.* {claim.criterion}", "",
+        lines += [f"{claim_mark} Claim {claim.number}: {claim.statement}", "", f"*Criterion.* {claim.criterion}", "",
                   "*Measured.*", ""]
         for key, value in claim.evidence.items():
             lines.append(f"- {key}: {_format(value)}")
