@@ -168,9 +168,17 @@ demos = [run.demonstration for run in demonstrations(suboptimal, PAPER.level(), 
 shaping = rlfd_shaping(PAPER.sigma, initialise=True, shape=False)
 tables = [mario_initial_q(d.states, d.actions, all_features, PAPER.sigma) for d in demos]
 difference = max(np.abs(t - prior_table(shaping, d)).max() for t, d in zip(tables, demos))
-print(f"your table has shape {tables[0].shape}; largest difference from the library's over the ten: {difference:.1e}")
+# the last digits of exp differ between CPUs, so compare at a tolerance rather than print the difference
+print(f"your table has shape {tables[0].shape}; it equals the library's to within 1e-12 in all ten: "
+      f"{difference < 1e-12}")
 
 
+# %% [markdown]
+# The learning run below starts from *your* tables. A last-digit difference in a table can change which of two
+# nearly equal actions is greedy and so the whole trajectory on another machine, so its numbers are not stored for
+# comparison; the cell checks the claim instead: starting from your $\Phi^D$ beats starting from zeros.
+
+# %% tags=["nbval-ignore-output"]
 def learn(method, tables, n_trials=10, n_episodes=200, seed=9):
     averages = []
     for i, trial in enumerate(np.random.SeedSequence(seed).spawn(n_trials)):
@@ -180,11 +188,13 @@ def learn(method, tables, n_trials=10, n_episodes=200, seed=9):
     return t_interval(np.array(averages))
 
 
-lines = []
+lines, averages = [], {}
 for label, method, prior in (("RL", rl(), [np.zeros_like(tables[0])]), ("Q₀ = your Φᴰ", shaping, tables)):
     mean, low, high = learn(method, prior)
+    averages[label] = mean
     lines.append(f"{label:14s} points per episode over 200 episodes: {mean:6.0f} [{low:6.0f}, {high:6.0f}] (95% CI)")
 print("\n".join(lines))
+assert averages["Q₀ = your Φᴰ"] > averages["RL"], "your Φᴰ should speed up learning; check the three functions"
 
 # %% [markdown]
 # ## Summary
