@@ -32,19 +32,36 @@
 # to run the paper's 100 trials × 1000 episodes in minutes on a laptop. It is a different game, so its points are
 # not the paper's points; the *comparisons* between methods are what we reproduce.
 #
-# This notebook:
+# **Learning objectives.** After this notebook you can
+# - describe the paper's six-feature Mario state, its tabular index (7072 states) and its $[0, 1]^6$ vector for
+#   $\Phi^D$;
+# - build the initial Q-table $Q_0 = \Phi^D$ of a demonstration and say why, in a table, initialising is literal;
+# - read Figures 3 and 4 at the paper's scale and say, claim by claim, what reproduces on MiniMario and what does not.
 #
-# 1. shows MiniMario: its rules, points and actions, and a rendered frame;
-# 2. builds the paper's state abstraction for that frame: six features, a tabular index, a [0, 1] vector for
-#    $\Phi^D$, and shows why it is not Markov (footnote 4);
-# 3. turns a demonstration into the learner's initial Q-table $Q_0 = \Phi^D$ over all abstract states;
-# 4. meets the four demonstrators of Figure 4, one of them a **simulated** human;
-# 5. reads Figures 3 and 4 at the paper's scale and says what reproduces and what does not;
-# 6. runs Figure 3 in miniature, live, and plays a learned episode back;
-# 7. lets you play MiniMario yourself and record a demonstration.
+# **Prerequisites.** Notebooks [04](04_demonstrations_and_the_gaussian_potential.ipynb) ($\Phi^D$),
+# [05](05_rlfd_shaping_on_cartpole.ipynb) (initialise vs shape), [07](07_hat.ipynb) (HAT and LfD) and
+# [08](08_how_much_demonstration.ipynb) (local vs global readings of a demonstration). The
+# [glossary](../docs/glossary.md) explains $\Phi^D$, Q-value reuse, HAT's $B$ and $C$; the paper is
+# [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# The exercise of this stage, [exercises/09_mario](../exercises/09_mario.ipynb), has you write the abstraction and
-# the initial Q-table. Run time: under a minute (the first run also trains the two RL demonstrators, once).
+# **Study time.** Core path (sections 1–6): about 45 minutes of reading and the two predict-then-run questions; the
+# exercise [exercises/09_mario](../exercises/09_mario.ipynb) (the abstraction and the initial Q-table) about
+# 45 minutes more. The four **optional deep dives** at the end (A: why the abstraction is not Markov, B: the
+# landscape of $Q_0$, C: Figure 3 live and a learned episode, D: be the human demonstrator) add 30–45 minutes; skip
+# them on a first pass. Run time: under a minute (the first run also trains the two RL demonstrators, once).
+#
+# **Core path**
+#
+# 1. MiniMario: its rules, points and actions, and a rendered frame;
+# 2. the paper's state abstraction for that frame: six features, a tabular index, a [0, 1] vector for $\Phi^D$;
+# 3. a demonstration turned into the learner's initial Q-table $Q_0 = \Phi^D$ over all abstract states;
+# 4. the four demonstrators of Figure 4, one of them a **simulated** human;
+# 5. Figure 3 at the paper's scale: a single run of a suboptimal RL agent;
+# 6. Figure 4 at the paper's scale: the effect of the demonstrator.
+#
+# **Optional deep dives** (after the summary): A · the abstraction is not Markov (footnote 4); B · the landscape of
+# $Q_0$ over the enemy window; C · Figure 3 in miniature, live, and a learned episode played back; D · be the human
+# demonstrator (a live player widget).
 
 # %%
 import io
@@ -179,35 +196,9 @@ print(f"the start of the level: features {abstraction.abstract_features(engine.n
       f"index {abstraction.abstract_index(engine.new_game(LEVEL))}")
 
 # %% [markdown]
-# Six numbers for a whole screen. Footnote 4 of the paper warns: "our Mario setup is non-Markovian (partial
-# representation of the state-space), which can cause abnormal behaviour". Two screens from the same run that the
-# learner cannot tell apart: Mario on solid ground, able to jump, facing right, no enemy in sight. One is the
-# level's start, the other the same abstract state later in the run (the frames show where). What lies ahead
-# differs, a pipe to jump over or open ground and a staircase; the abstract state does not.
-
-# %%
-hand_coded.reset(np.random.default_rng(1))
-game = engine.new_game(LEVEL)
-screens = {}  # abstract index -> the frames seen in that state, with Mario's x position
-terminated = truncated = False
-while not (terminated or truncated):
-    screens.setdefault(int(abstraction.abstract_index(game)), []).append(
-        (int(game.mario[engine.X]), render.draw_frame(LEVEL, game)))
-    _, terminated, truncated = engine.step(LEVEL, game, hand_coded.act(LEVEL, game))
-
-shared = int(abstraction.abstract_index(engine.new_game(LEVEL)))  # the state of the level's start
-(x_first, first), (x_last, last) = min(screens[shared], key=lambda p: p[0]), max(screens[shared], key=lambda p: p[0])
-print(f"one run visits {len(screens)} distinct abstract states; state {shared}, features "
-      f"{abstract_features_of_index(shared).tolist()}, is {len(screens[shared])} of its ticks")
-show_frames([first, last], [f"state {shared}, Mario at x = {x_first} px", f"state {shared}, Mario at x = {x_last} px"],
-            width=3.6)
-plt.show()
-
-# %% [markdown]
-# The abstraction forgets where Mario is in the level, what is in front of him (pipes, gaps, blocks) and whether
-# he is big or small. A learner that must jump in one of these screens and not in the other cannot do both: its
-# best policy is a compromise, and constant-α Q-learning on such a state never settles. That is why the
-# near-optimal RL demonstrator below is the best of several checkpoints of a long run, not its last policy.
+# Six numbers for a whole screen. Footnote 4 of the paper warns that this setup "is non-Markovian (partial
+# representation of the state-space), which can cause abnormal behaviour": screens that need different actions
+# share one abstract state. *Optional deep dive A* at the end shows two such screens from one run.
 #
 # ## 3 · From a demonstration to $Q_0 = \Phi^D$
 #
@@ -243,32 +234,13 @@ print(f"one run of the suboptimal RL agent: {len(demo)} ticks, {run.points:.0f} 
 # %% [markdown]
 # How far does one demonstrated sample reach with σ = 0.5? Two states that differ in one boolean are 1 apart, so
 # their similarity is $e^{-1/(2 \cdot 0.5)} = e^{-1} \approx 0.37$; an enemy one cell further away moves $\bar s$ by
-# $1/21$, a similarity of $e^{-(1/21)^2} \approx 0.998$. With the paper's σ the potential varies smoothly over
-# the window, falling to $e^{-2 (20/21)^2} \approx 0.16$ from one corner to the opposite one, while a single
-# boolean flip already costs a factor 0.37: the booleans matter at least as much as where the enemy is. The landscape over the window, for Mario on the ground, able to
-# jump, facing right (the booleans most of a run has):
-
-# %%
-booleans = 442 * (8 + 4 + 2)  # can_jump, on_ground, facing_right; no fire
-window = q0[booleans:booleans + 441].reshape(21, 21, 12)  # [dy + 10, dx + 10, a]
-fig, (ax_value, ax_action) = plt.subplots(1, 2, figsize=(9.5, 3.6))
-shown = ax_value.imshow(window.max(axis=2), origin="upper", extent=(-10.5, 10.5, 10.5, -10.5), cmap="viridis")
-fig.colorbar(shown, ax=ax_value, shrink=0.85)
-ax_value.set(title="max over a of Φᴰ(s, a)", xlabel="enemy dx (cells right)", ylabel="enemy dy (cells down)")
-best = ax_action.imshow(window.argmax(axis=2), origin="upper", extent=(-10.5, 10.5, 10.5, -10.5), cmap="tab20",
-                        vmin=0, vmax=11)
-fig.colorbar(best, ax=ax_action, shrink=0.85, ticks=range(12)).ax.set_yticklabels(ACTION_MEANINGS, fontsize=6)
-ax_action.set(title="argmax over a of Φᴰ(s, a)", xlabel="enemy dx (cells right)")
-for ax in (ax_value, ax_action):
-    ax.plot(0, 0, "w+", ms=10)  # Mario
-plt.tight_layout()
-plt.show()
-
-# %% [markdown]
-# A few broad regions, each the nearest demonstrated sample's action: a strong, *coarse* bias. The Q-values it
-# competes with are of another order: with γ = 0.9 and up to 8 points per tick for running right, $Q^*$ is in the
-# tens. So $\Phi^D \in [0, 1]$ only breaks the ties of a fresh table, and the learner's first rewards soon outweigh
-# it. Notebook 10 scales $\Phi^D$ up to see what that costs and gains.
+# $1/21$, a similarity of $e^{-(1/21)^2} \approx 0.998$, and one from the window's left edge to its right edge
+# ($20/21$) a similarity of $e^{-(20/21)^2} \approx 0.40$. So a single boolean flip costs about as much as the enemy
+# crossing the whole window: the booleans matter at least as much as where the enemy is, and the bias is strong but
+# *coarse*. The Q-values it competes with are of another order: with γ = 0.9 and up to 8 points per tick for running
+# right, $Q^*$ is in the tens. So $\Phi^D \in [0, 1]$ only breaks the ties of a fresh table, and the learner's first
+# rewards soon outweigh it (notebook 10 scales $\Phi^D$ up to see what that costs and gains; *optional deep dive B*
+# draws the landscape).
 #
 # ## 4 · The four demonstrators
 #
@@ -282,9 +254,9 @@ plt.show()
 # | a human: "less responsive, and often take[s] time to asses the situation [...] very inconsistent" | `SimulatedHuman`, a **simulated** human: reacts every 4 to 8 ticks, stops to watch new enemies, jumps at hazards with a random margin, runs half of the time | 1923.6 |
 # | a (near-) optimal RL agent | the same learner after up to 20,000 episodes (the best checkpoint), 5% random moves | 2619.4 |
 #
-# No human plays in this notebook: the third demonstrator is a model of the paper's description, not of anyone's
-# play, and it is called "simulated human" wherever it appears. Section 7 below lets you be the real one.
-# One run of each:
+# No human plays in the core of this notebook: the third demonstrator is a model of the paper's description, not of
+# anyone's play, and it is called "simulated human" wherever it appears. *Optional deep dive D* lets you be the real
+# one. One run of each:
 
 # %%
 for label, demonstrator in demonstrators.items():
@@ -303,21 +275,39 @@ print(f"{'demonstrator':18s} {'MiniMario points, 100 runs':>30s} {'paper (Mario 
 for label in DEMONSTRATOR_TYPES:
     points = figure4[f"demonstrator/{label}/points"]
     print(f"{label:18s} {ci_text(points):>30s} {PAPER_POINTS[label.replace('simulated ', '')]:18.1f}")
+demonstrator_points = {label: figure4[f"demonstrator/{label}/points"].mean() for label in DEMONSTRATOR_TYPES}
+ranked = sorted(demonstrator_points, key=demonstrator_points.get, reverse=True)
+print(f"\nbest to worst on MiniMario: {', '.join(ranked)}")
+assert ranked[0] == "near-optimal RL" and ranked[-1] == "simulated human"  # the prose below says so
 
 
 # %% [markdown]
 # **The order does not match the paper's.** The near-optimal RL agent is the best, as in the paper, but the
-# suboptimal RL agent and the hand-coded one are about equally good here, and the simulated human is the *worst*
-# (the paper's human was second best). Our simulated human pauses whenever a new enemy appears and reacts late, and
-# on this short level with little time that costs more than its good intentions gain; a real human on MiniMario
-# might well rank elsewhere. We keep the paper's order of the *types* in every table and say what the numbers are.
+# suboptimal RL agent and the hand-coded one are about equally good here (their intervals overlap), and the
+# simulated human is the *worst* (the paper's human was second best). Our simulated human pauses whenever a new
+# enemy appears and waits several ticks before it reacts, and on this short level with little time that costs more
+# than its good intentions gain; a real human on MiniMario might well rank elsewhere. We keep the paper's order of
+# the *types* in every table and say what the numbers are.
 #
 # ## 5 · Figure 3: a single run of a suboptimal RL agent
 #
 # "RLfD (shaping) again yields much faster learning than RL alone, while RLfD (HAT) yields a small initial
 # improvement, but otherwise shows statistically the same behaviour as RL. Notice the LfD line, showing that the
 # quality of a classifier derived from this suboptimal demonstration is low." At the paper's scale (100 trials:
-# 10 single-run demonstrations, each used in 10 trials; 1000 episodes):
+# 10 single-run demonstrations, each used in 10 trials; 1000 episodes).
+#
+# **Predict, then run.** HAT starts with $Q_0 = 1$ for the tree's action in every state and 0 for the other eleven;
+# RL starts from a table of zeros. (1) In the *first* episode, which of the two scores more? (2) After a hundred
+# episodes?
+#
+# <details><summary>Answer (open after you have run the next two cells)</summary>
+#
+# (1) HAT, by far: in episode 1 a blank table plays its ties and dawdles (RL's mean is 51 points), while the tree's
+# advice, poor as it is, at least moves Mario right (363 points). HAT stays above RL for the first six episodes.
+# (2) RL: from episode 7 on, HAT's curve lies below RL's in all but three isolated episodes of the thousand. Once
+# tried, the suggested action's value grows with the game's mostly positive rewards, so the agent keeps following a
+# poor tree, and the other eleven actions are tried only by the 5% exploration.
+# </details>
 
 # %%
 def plot_shipped(ax, data, label, window=20, **style):
@@ -365,6 +355,15 @@ verdict("RL > LfD (RL's final policy vs the tree)", welch_greater(figure3["RL/fi
 gain = average["RLfD (shaping)"].mean() / average["RL"].mean() - 1
 print(f"\nshaping's gain over RL: {gain:+.0%} of RL's points per episode")
 
+
+hat_above = np.flatnonzero(figure3["RLfD (HAT)/mean_curve"] > figure3["RL/mean_curve"]) + 1
+print(f"HAT's mean curve is above RL's in episodes {hat_above.tolist()} "
+      f"(episode 1: HAT {figure3['RLfD (HAT)/mean_curve'][0]:.0f}, RL {figure3['RL/mean_curve'][0]:.0f} points)")
+# the prose: +9% over RL, significant; final policies not significantly different; HAT above RL only at the start
+assert round(100 * gain) == 9 and welch_greater(average["RLfD (shaping)"], average["RL"])["p"] < 0.05
+assert welch_greater(figure3["RL/final"], figure3["RLfD (shaping)/final"])["p"] > 0.05
+assert hat_above[:6].tolist() == [1, 2, 3, 4, 5, 6] and 7 not in hat_above and len(hat_above) <= 9
+
 # %% [markdown]
 # What reproduces, by the criteria fixed before the paper-scale run (`rlfd-teach reproduce mario-fig3` writes them
 # with every number into its `summary.md`):
@@ -373,17 +372,30 @@ print(f"\nshaping's gain over RL: {gain:+.0%} of RL's points per episode")
 #   not "much" (our criterion for "much" is 10% of RL's mean, fixed in advance), so the first claim holds in its
 #   direction and misses its adverb. The head start is large (the first 100 episodes), the rest is a slow approach
 #   of the same level; the greedy policies after 1000 episodes are not significantly different.
-# * **HAT's "small initial improvement" does not reproduce**: HAT starts *worse* than RL and stays below it for
-#   all 1000 episodes. A likely reason: its prior gives $B = 1$ to one action per state and 0 to the other eleven;
-#   the game's rewards are mostly positive, so once tried the suggested action's value grows, and the agent keeps
-#   following the tree while the other actions are tried only by the 5% exploration. A tree fitted to one
-#   suboptimal run suggests poor actions in many of the states the learner meets.
+# * **HAT's "small initial improvement" lasts six episodes, and then HAT is worse than RL.** HAT's mean curve is
+#   above RL's in episodes 1 to 6 (363 against 51 points in episode 1) and below it from episode 7 on, in all but
+#   three isolated episodes; over the 1000 episodes it is significantly below RL, not "statistically the same". A
+#   likely reason: its prior gives $B = 1$ to one action per state and 0 to the other eleven; the game's rewards are
+#   mostly positive, so once tried the suggested action's value grows, and the agent keeps following the tree while
+#   the other actions are tried only by the 5% exploration. A tree fitted to one suboptimal run suggests poor
+#   actions in many of the states the learner meets.
 # * **LfD is poor**, as in the paper: the tree of a single suboptimal run scores far below what RL learns.
 #
 # ## 6 · Figure 4: the effect of the demonstrator
 #
 # (a) the average performance over the 1000 learning episodes, (b) the final performance, per demonstrator type;
-# RL, which uses no demonstration, is the grey band, the demonstrators' own points the diamonds:
+# RL, which uses no demonstration, is the grey band, the demonstrators' own points the diamonds.
+#
+# **Predict, then run.** The paper found LfD best with the hand-coded agent, "the simple hand-coded policy
+# demonstrations", and worst with the human. On MiniMario, with which demonstrator will LfD's tree be best?
+#
+# <details><summary>Answer (open after you have run the next two cells)</summary>
+#
+# With the **near-optimal RL agent** (516 points), not the hand-coded one (−1): the hand-coded agent chooses among
+# its three actions at random, so its runs are consistent in *which* actions it uses but not in *where* it uses
+# them, and a tree cannot summarise a coin toss. Worst, as in the paper, is the (simulated) human (−286). Every LfD
+# bar is far below RL's band.
+# </details>
 
 # %%
 LEARNERS = ("RLfD (shaping)", "RLfD (HAT)", "LfD")
@@ -426,6 +438,22 @@ lfd_final = {t: figure4[f"LfD/{t}/final"].mean() for t in DEMONSTRATOR_TYPES}
 print(f"\nLfD is best with the {max(lfd_final, key=lfd_final.get)} demonstrator and worst with the "
       f"{min(lfd_final, key=lfd_final.get)} one")
 
+
+def welch_p(a, b):
+    return welch_greater(a, b)["p"]
+
+
+# the prose below: shaping above RL and HAT everywhere, never beaten at the end; HAT above RL only with the best
+rl_average, rl_final = figure4["RL/average"], figure4["RL/final"]
+for t in DEMONSTRATOR_TYPES:
+    shaping_average, shaping_final = figure4[f"RLfD (shaping)/{t}/average"], figure4[f"RLfD (shaping)/{t}/final"]
+    hat_average = figure4[f"RLfD (HAT)/{t}/average"]
+    assert welch_p(shaping_average, rl_average) < 1e-5 and welch_p(shaping_average, hat_average) < 1e-5, t
+    assert all(welch_p(final, shaping_final) > 0.05
+               for final in (rl_final, figure4[f"RLfD (HAT)/{t}/final"], figure4[f"LfD/{t}/final"])), t
+    assert (welch_p(hat_average, rl_average) < 0.05) == (t == "near-optimal RL"), t
+assert max(lfd_final, key=lfd_final.get) == "near-optimal RL" and min(lfd_final, key=lfd_final.get) == "simulated human"
+
 # %% [markdown]
 # Read against the paper's section 5.2:
 #
@@ -443,10 +471,94 @@ print(f"\nLfD is best with the {max(lfd_final, key=lfd_final.get)} demonstrator 
 #   just RL": **only with the near-optimal demonstrator**; with the other three HAT is no better than RL or worse,
 #   as in Figure 3.
 #
-# The demonstrators' order differs from the paper's (section 4), so Figure 4 is not the same experiment with
+# The demonstrators' order differs from the paper's (section 4 above), so Figure 4 is not the same experiment with
 # different numbers: the types are the paper's, their qualities are MiniMario's.
+
+# %% [markdown]
+# ## What you should now understand
 #
-# ## 7 · Figure 3 in miniature, live
+# * The paper's Mario learner is tabular Q(λ) over six features: four booleans and the closest enemy's offset in a
+#   21×21 window, $2^4 \times 442 = 7072$ states; $\Phi^D$ works on the same features scaled to $[0, 1]^6$.
+# * The abstraction is not Markov (footnote 4): screens that need different actions share a state, so the best
+#   policy over it is a compromise and constant-α learning keeps wandering.
+# * With a table, initialising is literal, $Q_0(s, a) = \Phi^D(\bar s, a)$ for every state, and in Mario the paper
+#   only initialises. With σ = 0.5 the potential is coarse (a boolean counts as much as the whole window) and small
+#   next to the Q-values it biases.
+# * On MiniMario at the paper's scale, RLfD (shaping) learns faster than RL and HAT (by about 9% over learning, not
+#   "much"); HAT's head start over RL lasts six episodes and it then stays below RL; LfD is poor. The demonstrators'
+#   order differs from the paper's, and LfD is worst with the (simulated) human but best with the near-optimal agent.
+#
+# **Now:** write the abstraction and the initial Q-table yourself in
+# [exercises/09_mario](../exercises/09_mario.ipynb).
+# **Next:** [10 · Beyond the paper](10_beyond_the_paper.ipynb): your own demonstrations, inconsistent teachers, and
+# what section 6 of the paper proposes. Or first, if you have the time, the optional deep dives below.
+#
+# ---
+#
+# ## Optional deep dives
+#
+# Nothing in notebook 10 or in the exercise depends on these four sections; read them when you want to see more of
+# MiniMario.
+#
+# ### A · The abstraction is not Markov (optional)
+#
+# Two screens from the same run that the learner cannot tell apart: Mario on solid ground, able to jump, facing
+# right, no enemy in sight. One is the level's start, the other the same abstract state later in the run (the frames
+# show where). What lies ahead differs, a pipe to jump over or open ground and a staircase; the abstract state does
+# not.
+
+# %%
+hand_coded.reset(np.random.default_rng(1))
+game = engine.new_game(LEVEL)
+screens = {}  # abstract index -> the frames seen in that state, with Mario's x position
+terminated = truncated = False
+while not (terminated or truncated):
+    screens.setdefault(int(abstraction.abstract_index(game)), []).append(
+        (int(game.mario[engine.X]), render.draw_frame(LEVEL, game)))
+    _, terminated, truncated = engine.step(LEVEL, game, hand_coded.act(LEVEL, game))
+
+shared = int(abstraction.abstract_index(engine.new_game(LEVEL)))  # the state of the level's start
+(x_first, first), (x_last, last) = min(screens[shared], key=lambda p: p[0]), max(screens[shared], key=lambda p: p[0])
+print(f"one run visits {len(screens)} distinct abstract states; state {shared}, features "
+      f"{abstract_features_of_index(shared).tolist()}, is {len(screens[shared])} of its ticks")
+show_frames([first, last], [f"state {shared}, Mario at x = {x_first} px", f"state {shared}, Mario at x = {x_last} px"],
+            width=3.6)
+plt.show()
+
+# %% [markdown]
+# The abstraction forgets where Mario is in the level, what is in front of him (pipes, gaps, blocks) and whether
+# he is big or small. A learner that must jump in one of these screens and not in the other cannot do both: its
+# best policy is a compromise, and constant-α Q-learning on such a state never settles. That is why the
+# near-optimal RL demonstrator of section 4 is the best of several checkpoints of a long run, not its last
+# policy.
+
+# %% [markdown]
+# ### B · The landscape of $Q_0$ (optional)
+#
+# With the paper's σ the potential varies smoothly over the enemy window, falling to $e^{-2 (20/21)^2} \approx 0.16$
+# from one corner to the opposite one. The landscape over the window, for Mario on the ground, able to jump, facing
+# right (the booleans most of a run has), built from the suboptimal RL agent's run of section 3:
+
+# %%
+booleans = 442 * (8 + 4 + 2)  # can_jump, on_ground, facing_right; no fire
+window = q0[booleans:booleans + 441].reshape(21, 21, 12)  # [dy + 10, dx + 10, a]
+fig, (ax_value, ax_action) = plt.subplots(1, 2, figsize=(9.5, 3.6))
+shown = ax_value.imshow(window.max(axis=2), origin="upper", extent=(-10.5, 10.5, 10.5, -10.5), cmap="viridis")
+fig.colorbar(shown, ax=ax_value, shrink=0.85)
+ax_value.set(title="max over a of Φᴰ(s, a)", xlabel="enemy dx (cells right)", ylabel="enemy dy (cells down)")
+best = ax_action.imshow(window.argmax(axis=2), origin="upper", extent=(-10.5, 10.5, 10.5, -10.5), cmap="tab20",
+                        vmin=0, vmax=11)
+fig.colorbar(best, ax=ax_action, shrink=0.85, ticks=range(12)).ax.set_yticklabels(ACTION_MEANINGS, fontsize=6)
+ax_action.set(title="argmax over a of Φᴰ(s, a)", xlabel="enemy dx (cells right)")
+for ax in (ax_value, ax_action):
+    ax.plot(0, 0, "w+", ms=10)  # Mario
+plt.tight_layout()
+plt.show()
+
+# %% [markdown]
+# A few broad regions, each the nearest demonstrated sample's action: a strong, *coarse* bias, as section 3 said.
+#
+# ### C · Figure 3 in miniature, live (optional)
 #
 # 10 trials of 300 episodes each, one method after the other; each trial learns from its own single-run
 # demonstration of the suboptimal RL agent (this is `rlfd-teach reproduce mario-fig3 --trials 10 --episodes 300`
@@ -497,7 +609,7 @@ small[0].save(gif, format="GIF", save_all=True, append_images=small[1:], duratio
 Image(data=gif.getvalue(), format="gif")
 
 # %% [markdown]
-# ## 8 · Be the human demonstrator
+# ### D · Be the human demonstrator (optional)
 #
 # The player below is MiniMario tick by tick: each press of one of the 12 action buttons plays one (or, with the
 # selector, 2, 4 or 8) ticks with that action, so your reaction time does not matter, only your decisions. Every
@@ -513,7 +625,7 @@ player.widget
 # %% [markdown]
 # The next cell scores your recording by replaying it on the level (`replay_points`: the game is deterministic, so
 # the replay must visit exactly the recorded states) and learns from it: 10 trials of 300 episodes of RLfD
-# (shaping), against the live RL curve of section 7. With fewer than 20 recorded ticks it uses a run of the
+# (shaping), against the live RL curve of deep dive C. With fewer than 20 recorded ticks it uses a run of the
 # simulated human instead, so the cell always runs. To put your recordings in Figure 4 in place of the simulated
 # human: save them (the player's save button), load them with `Demonstration.load` and call
 # `rlfd_teach.reproduce.mario.figure4(out, human_demonstrations=[...])`.
@@ -536,20 +648,4 @@ plot_learning_curves(yours, ax, window=20, ylabel="points",
 plt.show()
 
 # %% [markdown]
-# ## What you should now understand
-#
-# * The paper's Mario learner is tabular Q(λ) over six features: four booleans and the closest enemy's offset in a
-#   21×21 window, $2^4 \times 442 = 7072$ states; $\Phi^D$ works on the same features scaled to $[0, 1]^6$.
-# * The abstraction is not Markov (footnote 4): screens that need different actions share a state, so the best
-#   policy over it is a compromise and constant-α learning keeps wandering.
-# * With a table, initialising is literal, $Q_0(s, a) = \Phi^D(\bar s, a)$ for every state, and in Mario the paper
-#   only initialises. With σ = 0.5 the potential is coarse (a boolean counts as much as half the window) and small
-#   next to the Q-values it biases.
-# * On MiniMario at the paper's scale, RLfD (shaping) learns faster than RL and HAT (by about 9% over learning, not
-#   "much"), HAT does *not* start better than RL, and LfD is poor; the demonstrators' order differs from the
-#   paper's, and LfD is worst with the (simulated) human but best with the near-optimal agent.
-#
-# **Now:** write the abstraction and the initial Q-table yourself in
-# [exercises/09_mario](../exercises/09_mario.ipynb).
-# **Next:** [10 · Beyond the paper](10_beyond_the_paper.ipynb): your own demonstrations, inconsistent teachers, and
-# what section 6 of the paper proposes.
+# **Next:** [10 · Beyond the paper](10_beyond_the_paper.ipynb).
