@@ -27,6 +27,21 @@
 # value-based HAT" (section 4). The classifier is a C4.5 decision tree, and executing the tree's policy without any
 # learning is the paper's fourth method, **LfD**.
 #
+# **Learning objectives.** After this notebook you can
+# - fit the C4.5 tree to a demonstration and run it as a policy (LfD), and say why agreeing with the teacher in
+#   most states is not the same as balancing;
+# - write value-based HAT's prior $b(s, a) = B\,[a = \pi_{\text{tree}}(s)] + C\,[a \neq \pi_{\text{tree}}(s)]$ and
+#   explain how the course reads $B$ and $C$;
+# - read the complete Figure 1 and test the paper's claim 2 (HAT worse than shaping, LfD poor).
+#
+# **Prerequisites.** Notebooks [05](05_rlfd_shaping_on_cartpole.ipynb) (RLfD by shaping on Cart Pole, how a claim
+# is tested) and [06](06_c45_decision_trees.ipynb) (the C4.5 tree). The [glossary](../docs/glossary.md) explains
+# Q-value reuse, look-ahead advice and HAT's $B$ and $C$; the paper is
+# [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# **Study time.** About 35 minutes of reading with the two predict-then-run questions, and about 40 minutes for
+# the exercise. Run time: under a minute.
+#
 # This notebook:
 #
 # 1. fits the C4.5 tree to one of Figure 1's 128-step demonstrations and runs it as a policy (LfD);
@@ -37,7 +52,7 @@
 #
 # It builds on [05](05_rlfd_shaping_on_cartpole.ipynb) (RLfD by shaping on Cart Pole) and
 # [06](06_c45_decision_trees.ipynb) (the C4.5 tree). The exercise, [exercises/07_hat](../exercises/07_hat.ipynb),
-# has you write the HAT prior and the 95% confidence interval of the figures. Run time: under a minute.
+# has you write the HAT prior and the 95% confidence interval of the figures.
 
 # %%
 import matplotlib.pyplot as plt
@@ -104,6 +119,17 @@ print(f"it reproduces {np.mean(tree.predict(demo_states) == demo.actions):.0%} o
 # a good policy? Two measures: how often it agrees with the teacher's own choice in 2000 states of new teacher
 # episodes, next to the nearest-demonstrated-sample rule that $\arg\max_a \Phi^D(s, a)$ amounts to (notebook 04);
 # and how long each rule balances when it is in charge.
+#
+# **Predict, then run.** Suppose the tree and the nearest-sample rule agree with the teacher about equally often.
+# Will they then keep the pole up about equally long?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# No. Both agree with the teacher in about four states of five, but in charge of the cart the tree balances about
+# 150 of the 500 steps and the nearest-sample rule more than twice as long. What counts is *where* a rule
+# disagrees: the tree's one threshold is wrong in whole regions that the pole, once it drifts there, keeps
+# visiting; the nearest sample errs in scattered states.
+# </details>
 
 # %%
 teacher = train_cartpole_demonstrator(seed=LIVE.seed)
@@ -126,10 +152,16 @@ def nearest_sample_rule(demonstration):
 lfd_results = live(lfd(), n_episodes=50)  # LfD, the tree in charge, does not learn: 50 episodes measure it
 nearest_steps = [episode_lengths(CARTPOLE, nearest_sample_rule(d), n_episodes=5, seed=k).mean()
                  for k, d in enumerate(demonstrations)]
+in_charge = {}
 print("\nin charge of the cart, over the 10 demonstrations (steps balanced, of 500, 95% CI):")
 for name, steps in (("C4.5 tree (LfD)", lfd_results.curves.mean(axis=1)), ("nearest sample", nearest_steps)):
     mean, low, high = t_interval(np.asarray(steps, dtype=float))
     print(f"  {name:16s} {mean:5.0f} [{low:3.0f}, {high:3.0f}]")
+    in_charge[name] = mean
+agreement = {name: np.mean(choices == fresh.actions) for name, choices in rules.items()}
+# the prose: about equal agreement (within 5 points), the tree about 150 steps, the nearest sample over twice that
+assert abs(agreement["C4.5 tree (global)"] - agreement["nearest sample, argmax Φᴰ (local)"]) < 0.05
+assert 100 <= in_charge["C4.5 tree (LfD)"] <= 200 and in_charge["nearest sample"] > 2 * in_charge["C4.5 tree (LfD)"]
 
 # %% [markdown]
 # The tree agrees with the teacher about as often as the nearest-sample rule, but agreeing in most states is not
@@ -183,6 +215,17 @@ for state, b, phi in zip(some_states, prior.values(some_states), nearest.values(
 # Ten trials of 300 episodes, as in notebook 05, for HAT at the paper's setting and with other values of $B$ and
 # $C$. Two comparisons help to read them: plain RL, and $\Phi^D$ used the way HAT uses its prior, to initialise
 # only.
+#
+# **Predict, then run.** HAT gives the tree's action a head start of $B = 1$ and only initialises, so it keeps
+# the optimal policy. Will it learn faster or slower than plain RL? And does it matter whether $B$ is 0.01 or 2?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# Slower, far slower, and $B$ hardly matters. In Cart Pole the true values of the two pushes are both close to 0
+# and nearly equal wherever the pole can still be saved, so *any* bonus makes the tree's action the greedy one,
+# and the agent follows a tree that balances about 150 steps until failures have driven the bonus down state by
+# state. The next list says more.
+# </details>
 
 # %%
 hat_variants = {"RL": rl(), "HAT, B = 1, C = 0 (paper)": hat, "HAT, B = 0.01": rlfd_hat(0.01, 0.0),
@@ -192,6 +235,12 @@ hat_results = {label: live(method) for label, method in hat_variants.items()}
 print(TABLE_HEADER)
 for label, results in hat_results.items():
     print(summary_row(label, results.curves.mean(axis=1), results.final, results.final_explore))
+
+# the list below, in numbers: the mean over learning of each variant, and what the prose says of them
+speed = {label: results.curves.mean() for label, results in hat_results.items()}
+assert speed["HAT, B = 1, C = 0 (paper)"] < 0.75 * speed["RL"]
+assert max(abs(speed[label] - speed["HAT, B = 1, C = 0 (paper)"]) for label in ("HAT, B = 0.01", "HAT, B = 2")) < 40
+assert abs(speed["HAT, B = C = 1 (no advice)"] - speed["RL"]) < 40 and speed["Φᴰ, initialise only"] > speed["RL"]
 
 # %% [markdown]
 # * **HAT at the paper's setting learns far more slowly than plain RL.** The agent starts by following the tree,
@@ -266,7 +315,17 @@ def as_results(data, label):
 
 figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
 claim_2 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 2]
-display(Markdown(claims_markdown("Figure 1, claim 2", claim_2)))
+display(Markdown(claims_markdown("Figure 1, claim 2", claim_2, heading_level=3)))
+# the paragraph below: claim 2 holds; LfD about 150 steps; HAT's greedy final the weakest learner's (417), below RL;
+# and HAT's behaviour while learning (ε = 0.05) ahead of the paper's RLfD (shaping) at the end
+shipped_mean = {label: {key: figure1[f"{label}/{key}"].mean() for key in ("average", "final", "final_explore")}
+                for label in ("RL", "RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)", "LfD")}
+assert claim_2[0].held and 140 <= shipped_mean["LfD"]["average"] <= 160
+assert round(shipped_mean["RLfD (HAT)"]["final"]) == 417
+learners_final = [shipped_mean[label]["final"] for label in shipped_mean if label != "LfD"]
+assert shipped_mean["RLfD (HAT)"]["final"] == min(learners_final)
+assert shipped_mean["RLfD (HAT)"]["average"] < shipped_mean["RL"]["average"]
+assert shipped_mean["RLfD (HAT)"]["final_explore"] > shipped_mean["RLfD (shaping)"]["final_explore"]
 
 # %% [markdown]
 # The paper's second claim holds at its scale: HAT learns more slowly than RLfD (shaping), and LfD alone balances
