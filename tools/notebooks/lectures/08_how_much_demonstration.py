@@ -29,6 +29,21 @@
 # RLfD (shaping) is outperformed by RLfD (HAT) and LfD", which it explains by "the difference between using the
 # demonstrations globally or locally".
 #
+# **Learning objectives.** After this notebook you can
+# - read Figure 2: average performance over learning (speed) and final performance against the demonstration's
+#   length, for RLfD (shaping), RLfD (HAT) and LfD;
+# - tell the *local* reading of a demonstration ($\Phi^D$, the nearest sample) from the *global* one (the C4.5
+#   tree), and say which wins at which length;
+# - test the paper's claims 3 to 6 with criteria fixed in advance, for both readings of RLfD (shaping).
+#
+# **Prerequisites.** Notebooks [05](05_rlfd_shaping_on_cartpole.ipynb) (RLfD (shaping) and look-ahead advice),
+# [06](06_c45_decision_trees.ipynb) (C4.5, LfD) and [07](07_hat.ipynb) (HAT, Figure 1); notebook 05's
+# explanation of how a claim is tested. The [glossary](../docs/glossary.md) explains $\Phi^D$, look-ahead advice
+# and HAT's $B$ and $C$; the paper is [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# **Study time.** About 40 minutes of reading with the two predict-then-run questions, 10 minutes with the
+# dashboard, and about 45 minutes for the exercise. Run time: under a minute.
+#
 # This notebook:
 #
 # 1. looks at what demonstrations of 1 to 4096 steps contain, read locally (each sample in its neighbourhood, as
@@ -39,7 +54,7 @@
 # 4. discusses local against global use of demonstrations (section 6), and leaves you a dashboard to explore.
 #
 # The exercise, [exercises/08_how_much_demonstration](../exercises/08_how_much_demonstration.ipynb), has you write
-# the statistics behind the claims. Run time: under a minute.
+# the statistics behind the claims.
 
 # %%
 import matplotlib.pyplot as plt
@@ -75,6 +90,17 @@ LIVE_LENGTHS = (1, 2, 4, 16, 128, 1024, 4096)
 # reading of the demonstration choose what the teacher chooses: the **local** reading, the action of the nearest
 # demonstrated sample (which is $\arg\max_a \Phi^D(s, a)$, for any σ; notebook 04), and the **global** reading,
 # the C4.5 tree's prediction (the LfD policy and HAT's suggestion; notebook 06 measures the tree as a policy)?
+#
+# **Predict, then run.** With a demonstration of **4** steps, which reading agrees with the teacher more often, the
+# nearest sample or the tree? And with 4096 steps?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# With 4 steps the local reading, clearly (71% against 60% here): four samples already place one push on each side
+# of the balance point, while C4.5 refuses to split on so little evidence. With 4096 steps the two are level, the
+# tree a little ahead (84% against 83%): it has the evidence to grow, and as a summary it is not thrown by the
+# single random moves that the nearest-sample rule repeats in their neighbourhoods.
+# </details>
 
 # %%
 teacher = train_cartpole_demonstrator(seed=LIVE.seed)
@@ -84,6 +110,7 @@ demonstrations = {length: cartpole_demonstrations(length, LIVE) for length in LI
 
 print(f"{'length':>6s} {'both actions':>13s} {'|Φᴰ gap|':>9s} {'tree leaves':>12s} {'local agrees':>13s} "
       f"{'global agrees':>14s}")
+agreement = {}  # length -> (local, global) agreement with the teacher
 for length, demos in demonstrations.items():
     both, gap, leaves, local, global_ = [], [], [], [], []
     for demo in demos:
@@ -97,6 +124,10 @@ for length, demos in demonstrations.items():
         global_.append(np.mean(tree.predict(fresh_states) == fresh.actions))
     print(f"{length:6d} {sum(both):9d} of {len(demos)} {np.mean(gap):9.4f} {np.mean(leaves):12.1f} "
           f"{np.mean(local):13.0%} {np.mean(global_):14.0%}")
+    agreement[length] = np.mean(local), np.mean(global_)
+# the prose: local ahead with a few samples, the global reading level or ahead with the most
+assert agreement[4][0] > agreement[4][1] + 0.05 and agreement[4096][1] >= agreement[4096][0] - 0.01
+assert [round(100 * share) for share in (*agreement[4], *agreement[4096])] == [71, 60, 83, 84]  # the answer below
 
 # %% [markdown]
 # * **One step shows one action**, and both readings then say "always push that way": 50%, a coin. $\Phi^D$ of the
@@ -144,6 +175,14 @@ for metric in ("average", "final"):
         values = [r.curves.mean() if metric == "average" else r.final.mean() for r in per_length]
         print(f"{label + ', ' + metric:36s}" + "".join(f"{value:7.0f}" for value in values))
 
+# the paragraph below, at this scale: one sample, four samples, 4096 samples
+live_final = {label: dict(zip(LIVE_LENGTHS, (r.final.mean() for r in per_length)))
+              for label, per_length in live_results.items()}
+assert live_final["RLfD (shaping)"][1] < min(live_final[LOOK_AHEAD][1], live_final["RLfD (HAT)"][1])
+assert live_final["RLfD (shaping)"][4] > 2 * max(live_final["RLfD (HAT)"][4], live_final["LfD"][4])
+assert min(live_final["RLfD (HAT)"][4096], live_final["LfD"][4096]) > live_final["RLfD (shaping)"][4096]
+assert live_final[LOOK_AHEAD][4096] >= max(live_final["RLfD (HAT)"][4096], live_final["LfD"][4096]) - 5
+
 # %% [markdown]
 # Even at this scale the shape of Figure 2 appears. RLfD (shaping) learns well from four samples, where HAT and
 # LfD, with trees of one or two leaves, get nowhere; HAT and LfD need hundreds to thousands of samples. At 4096
@@ -155,9 +194,10 @@ for metric in ("average", "final"):
 # ## 3 · The paper's scale
 #
 # The package ships `rlfd-teach reproduce cartpole-fig2` at the paper's scale: 13 lengths × 4 learners × 100
-# trials of 1000 episodes, plus RL, about 5000 trials. For each learner and length it keeps every trial's average
-# and final performance. To regenerate (this one takes hours on two cores; trials are cached, so an interrupted
-# run resumes where it stopped):
+# trials of 1000 episodes, plus RL, about 5,300 trials. For each learner and length it keeps every trial's average
+# and final performance. To regenerate (about 28 minutes of CPU, so some 14 minutes on two free cores, as the
+# README measured, and twice that on a busy machine; trials are cached, so an interrupted run resumes where it
+# stopped):
 #
 # ```bash
 # rlfd-teach reproduce cartpole-fig2          # results/cartpole-fig2/: figure, curves, CSVs, summary.md
@@ -200,29 +240,77 @@ plt.show()
 # The paper's claims about Figure 2, each tested with the criterion fixed before any paper-scale run
 # (`rlfd_teach/reproduce/cartpole_claims.py`, the same at every scale): once with the paper's RLfD (shaping) and
 # once with the look-ahead variant standing for "RLfD (shaping)".
+#
+# **Predict, then run.** Claim 6 says that with the longest demonstrations (4096 steps) HAT and LfD beat RLfD
+# (shaping). In section 2's live run, the paper's RLfD (shaping) ended at 4096 steps below HAT and LfD, the
+# look-ahead variant level with them. At the paper's scale, 100 trials per point, will claim 6 hold for either?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# For neither, by its criterion, which asks that *both* HAT and LfD beat shaping significantly. Against the
+# paper's RLfD (shaping) half of it holds: HAT is better by about four steps of 500 (p ≈ 0.01), LfD by two, not
+# significantly. Against the look-ahead variant neither is better. Ten times more trials shrink the live run's
+# gap to a few steps: at 4096 steps every learner is near the cap.
+# </details>
 
 # %%
 readings = {"RLfD (shaping)": "RLfD (shaping) as the paper describes it",
             LOOK_AHEAD: "RLfD (shaping) with look-ahead advice"}
+verdicts = {}
 for shaping, reading in readings.items():
     claims = figure2_claims(lengths, paper_scale, shaping)
-    display(Markdown(claims_markdown(f"Figure 2's claims: {reading}", claims)))
+    display(Markdown(claims_markdown(f"Figure 2's claims: {reading}", claims, heading_level=3)))
+    verdicts[shaping] = {claim.number: claim for claim in claims}
+
+# %% [markdown]
+# %%
+# Every number the next paragraphs quote, from the shipped results
+final_at = {label: dict(zip(lengths, (float(r.final.mean()) for r in results)))
+            for label, results in paper_scale.items()}
+average_at = {label: dict(zip(lengths, (float(r.curves.mean()) for r in results)))
+              for label, results in paper_scale.items()}
+paper_reading, look_ahead = verdicts["RLfD (shaping)"], verdicts[LOOK_AHEAD]
+plateau = [average_at["RLfD (shaping)"][n] for n in lengths if n >= 4]
+print(f"paper's RLfD (shaping), average over learning from 4 steps on: {min(plateau):.0f} to {max(plateau):.0f}")
+print(f"final policies with 2 steps: {final_at['RLfD (shaping)'][2]:.0f} (paper's reading), "
+      f"{final_at[LOOK_AHEAD][2]:.0f} (look-ahead)")
+print(f"final policies with 1 step: {final_at['RLfD (shaping)'][1]:.0f} (paper's reading), "
+      f"{final_at[LOOK_AHEAD][1]:.0f} (look-ahead), {final_at['RLfD (HAT)'][1]:.0f} (HAT); "
+      f"RL's average over learning {figure2['RL/average'].mean():.0f}")
+hat_vs_paper = paper_reading[6].evidence["HAT vs shaping (final)"]
+print(f"at 4096 steps, HAT's final policy beats the paper's RLfD (shaping) by {hat_vs_paper['difference']:.1f} steps "
+      f"(p = {hat_vs_paper['p']:.2g})")
+assert [paper_reading[n].held for n in (3, 4, 5, 6)] == [False, True, True, False]
+assert [look_ahead[n].held for n in (3, 4, 5, 6)] == [True, True, True, False]
+assert look_ahead[3].evidence["smallest length, shaping"] == 4
+assert paper_reading[3].evidence["smallest length, HAT"] == 256
+assert paper_reading[4].evidence["lengths where LfD is near-optimal"] == [2048, 4096]
+shortest = paper_reading[5].evidence["shortest near-optimal length"]
+assert shortest == {"RLfD (shaping)": 4, "RLfD (HAT)": 256, "LfD": 2048}
+assert 335 <= min(plateau) and max(plateau) <= 400
+assert round(hat_vs_paper["difference"]) == 4 and hat_vs_paper["significant"]
+assert not paper_reading[6].evidence["LfD vs shaping (final)"]["significant"]
+assert [round(final_at[label][1]) for label in ("RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)")] == [9, 369, 239]
+assert [round(final_at[label][2]) for label in ("RLfD (shaping)", LOOK_AHEAD)] == [206, 413]
+assert round(figure2["RL/average"].mean()) == 464
+assert not any(look_ahead[6].evidence[key]["significant"] for key in ("HAT vs shaping (final)",
+                                                                     "LfD vs shaping (final)"))
 
 # %% [markdown]
 # What the paper's scale says (`docs/reproduction.md` tabulates every point):
 #
 # * **Claim 3 does not hold for the paper's RLfD (shaping).** Its average performance over learning plateaus between
-#   about 340 and 395 steps whatever the length (notebook 05's fragile policy), so it never reaches the "learning
-#   quickly" level, 90% of the best average, which HAT reaches at 256 steps. **With look-ahead advice it holds**:
+#   about 340 and 395 steps from 4 demonstrated steps on (notebook 05's fragile policy), so it never reaches the
+#   "learning quickly" level, 90% of the best average, which HAT reaches at 256 steps. **With look-ahead advice it holds**:
 #   RLfD (shaping) learns quickly from 4 demonstrated steps, 64 times fewer than HAT needs.
 # * **Claim 4 holds**: LfD's final policy is near-optimal only at 2048 and 4096 steps.
 # * **Claim 5 holds** for both readings: from 4 demonstrated steps on, RLfD (shaping)'s final policy is
 #   near-optimal, with 512 times fewer samples than LfD needs. The paper's "two samples" is almost right: a
 #   two-step demonstration sometimes shows only one action (section 1), and the final policies of the 2-step
 #   trials average 206 steps (the paper's reading) and 413 (look-ahead).
-# * **Claim 6 holds only in part** for the paper's RLfD (shaping): at 4096 steps HAT's final policy is better by
-#   four steps, significantly, LfD's not significantly. **Against the look-ahead variant it does not hold**:
-#   neither HAT nor LfD is better at 4096 steps.
+# * **Claim 6 does not hold** by its criterion, which asks that HAT *and* LfD beat shaping at 4096 steps. For the
+#   paper's RLfD (shaping) half of it holds: HAT's final policy is better by four steps, significantly, LfD's not
+#   significantly. Against the look-ahead variant neither HAT nor LfD is better at 4096 steps.
 #
 # ## 4 · Local and global use of demonstrations
 #
@@ -268,13 +356,25 @@ for shaping, reading in readings.items():
 #
 # The dashboard runs the paper's four methods on Cart Pole for a demonstration length, a demonstrator and a σ you
 # choose (a few trials, a few hundred episodes; runs are cached, so repeating one is instant), and draws the
-# learning curves with 95% bands: Figure 1 at any point of Figure 2's x axis. Try a 2-step and a 4096-step
-# demonstration, or the hand-coded controller as the teacher. It needs a live kernel: run the cell.
+# learning curves with 95% bands: Figure 1 at any point of Figure 2's x axis. Tick **RLfD (shaping, look-ahead)**
+# too, the course's main finding (notebook 05): shaping with the agent acting on $Q + \Phi^D$. Try a 2-step and a
+# 4096-step demonstration, or the hand-coded controller as the teacher. It needs a live kernel: run the cell. The
+# still picture above the live widget is what it shows after one run with look-ahead ticked and 100 episodes, so
+# that a reader of the stored notebook sees it too.
 
-# %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import learning_curve_dashboard
+# %%
+from IPython.display import display
+
+from rlfd_teach.widgets import learning_curve_dashboard, static_picture
 
 dashboard = learning_curve_dashboard()
+dashboard.method_boxes[LOOK_AHEAD].value = True
+dashboard.episodes.value = 100
+dashboard.run()
+display(static_picture(dashboard))
+plt.show()
+
+# %% tags=["nbval-ignore-output"]
 dashboard.widget
 
 # %% [markdown]
