@@ -25,13 +25,29 @@
 # Cart Pole demonstrations LfD beats shaping, "explained by C4.5 smoothing out the inconsistencies present in the
 # demonstrations (5% random moves), while RLfD (shaping) uses each sample individually" (section 5.1).
 #
+# **Learning objectives.** After this notebook you can
+# - compute the class entropy, the information gain, the split information and the gain ratio of a test, and say
+#   why C4.5 divides gain by split information;
+# - find the threshold of a continuous attribute the way C4.5 does, and tell C4.5's tree from scikit-learn's;
+# - fit the tree to a Cart Pole demonstration and run it as the paper's LfD policy.
+#
+# **Prerequisites.** Notebook [04](04_demonstrations_and_the_gaussian_potential.ipynb) (recorded demonstrations,
+# normalised states); logarithms and a little probability. No earlier knowledge of decision trees. The
+# [glossary](../docs/glossary.md) lists the course's terms; the paper is
+# [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# **Study time.** Core path about 40 minutes of reading with the two predict-then-run questions, and about
+# 60 minutes for the exercise. The two **optional deep dives**, the MDL correction of thresholds (in section 4) and
+# pessimistic pruning (section 6), add about 20 minutes; the exercise does not need them, and you may skip them on
+# a first pass. Run time: under a minute (the first run also trains the Cart Pole teacher, once).
+#
 # This notebook builds C4.5 piece by piece with Quinlan's own example, the golf data, and then puts it to work:
 #
 # 1. the class entropy $\mathrm{info}(T)$;
 # 2. information gain, and why C4.5 divides it by the split information (gain ratio);
 # 3. thresholds for continuous attributes;
 # 4. the recursion that grows the tree;
-# 5. pessimistic pruning with $U_{CF}$, and subtree raising;
+# 5. *(optional deep dive)* pessimistic pruning with $U_{CF}$, and subtree raising;
 # 6. C4.5 against scikit-learn's `DecisionTreeClassifier(criterion="entropy")`, on iris and on a Cart Pole
 #    demonstration;
 # 7. LfD: the tree as a Cart Pole policy, and how its quality grows with the demonstration's length.
@@ -39,7 +55,6 @@
 # The library's C4.5 is `rlfd_teach.c45.C45Classifier`, a scikit-learn estimator that builds the trees Weka's J48
 # (C4.5 release 8) builds. The exercise of this stage,
 # [exercises/06_c45_decision_trees](../exercises/06_c45_decision_trees.ipynb), has you write the pieces yourself.
-# Run time: under a minute (the first run also trains the Cart Pole teacher, once).
 
 # %%
 # %matplotlib inline
@@ -126,6 +141,16 @@ plt.show()
 #
 # The library's `criteria` functions take the class counts of each branch. Here are outlook and windy, and the
 # extreme of a many-valued attribute: the day's number, which puts every case in a branch of its own.
+#
+# **Predict, then run.** Of the three tests outlook, windy and the day's number, which has the largest *gain*?
+# Which the largest *gain ratio*? And which will C4.5 choose?
+#
+# <details><summary>Answer (open after you have run the next two cells)</summary>
+#
+# The day's number has both the largest gain (0.940 bits: every branch is pure) and the largest gain ratio (0.247
+# against outlook's 0.156), yet C4.5 chooses outlook: a test must send at least 2 cases down at least two of its
+# branches, which a branch per day cannot. The paragraph after the next cell explains.
+# </details>
 
 # %%
 def branch_counts(values):
@@ -133,12 +158,15 @@ def branch_counts(values):
     return np.array([np.bincount(y[values == value], minlength=2) for value in np.unique(values)])
 
 day_number = np.arange(14)
+scores = {}  # test -> (gain, split info, gain ratio), as printed
 print(f"{'test':10s} {'gain':>7s} {'split info':>11s} {'gain ratio':>11s}")
 for name, values in (("outlook", X[:, OUTLOOK]), ("windy", X[:, WINDY]), ("day", day_number)):
     per_branch = branch_counts(values)
     test_gain = float(gain(per_branch, 14))
     test_split = float(split_info(per_branch.sum(axis=1), 14))
     print(f"{name:10s} {test_gain:7.3f} {test_split:11.3f} {float(gain_ratio(test_gain, test_split)):11.3f}")
+    scores[name] = round(test_gain, 3), round(test_split, 3), round(float(gain_ratio(test_gain, test_split)), 3)
+assert scores["outlook"] == (0.247, 1.577, 0.156) and scores["day"] == (0.940, 3.807, 0.247)  # Quinlan's, the prose
 
 # %% [markdown]
 # Outlook gains 0.247 bits and its 5/4/5 partition costs 1.577, so its gain ratio is 0.156 (Quinlan's numbers).
@@ -158,9 +186,12 @@ print(with_days.export_text([*GOLF_ATTRIBUTES, "day"], GOLF_CLASSES, {**GOLF_NAM
 #
 # A continuous attribute $A$ gets a binary test $A \le t$ (section 2.3). C4.5 sorts the cases on $A$ and tries
 # every cut between two neighbouring *different* values that leaves enough cases on each side (at least 2 here;
-# release 8 asks for 10% of the cases per class, between 2 and 25). The cut of largest gain wins, and then, since
-# picking the best of many cuts is itself a choice that costs information, its gain pays Quinlan's (1996) MDL
-# correction $\log_2(\#\text{cuts}) / |T|$.
+# release 8 asks for 10% of the cases per class, between 2 and 25). The cut of largest gain wins.
+#
+# > **Optional deep dive: the MDL correction.** Picking the best of many cuts is itself a choice that costs
+# > information, so the winning cut's gain pays Quinlan's (1996) MDL correction $\log_2(\#\text{cuts}) / |T|$.
+# > The plot's dashed line is that correction; the rest of the notebook and the exercise only need to know that
+# > a continuous test must beat it.
 #
 # On all 14 days, humidity's cuts gain little, and none survives the correction, so humidity offers no test at the
 # root, where outlook wins:
@@ -176,6 +207,7 @@ def cut_gains(values, labels):
 
 sunny = X[:, OUTLOOK] == 0
 fig, axes = plt.subplots(1, 2, figsize=(10, 3.2), sharey=True)
+best_against_correction = {}  # does the best cut's gain beat the MDL correction?
 for ax, rows, title in ((axes[0], np.ones(14, dtype=bool), "all 14 days"), (axes[1], sunny, "the 5 sunny days")):
     midpoints, gains = cut_gains(X[rows, HUMIDITY], y[rows])
     penalty = mdl_penalty(len(midpoints), rows.sum())
@@ -184,6 +216,8 @@ for ax, rows, title in ((axes[0], np.ones(14, dtype=bool), "all 14 days"), (axes
     ax.set(xlabel="cut of humidity (midpoint)", title=title)
     print(f"{title}: {len(midpoints)} cuts, best gain {gains.max():.3f} at {midpoints[np.argmax(gains)]:g}, "
           f"correction {penalty:.3f}")
+    best_against_correction[title] = gains.max() > penalty
+assert best_against_correction == {"all 14 days": False, "the 5 sunny days": True}  # the prose, before and after
 axes[0].set_ylabel("bits")
 axes[1].legend(frameon=False, fontsize=9)
 fig.tight_layout()
@@ -218,7 +252,10 @@ print(golf_tree.export_text(GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_NAMES))
 
 
 # %% [markdown]
-# ## 6 · Pessimistic pruning
+# ## 6 · Pessimistic pruning (optional deep dive)
+#
+# *This section is optional: the exercise does not need it, and section 7 uses only its conclusion, that C4.5
+# prunes by default and its trees are much smaller than scikit-learn's. Skip to section 7 on a first pass.*
 #
 # A tree grown until its leaves are pure fits its training cases, noise included. C4.5 prunes it by *predicting*
 # the errors of each leaf on new cases (section 4.2): a leaf that misclassifies $E$ of its $N$ training cases is
@@ -260,6 +297,7 @@ for n, e in leaves:
 subtree = sum(n * pessimistic_rate(n, e) for n, e in leaves)
 leaf = 16 * pessimistic_rate(16, 1)
 print(f"\nas a subtree: {subtree:.3f} errors;  as one leaf: {leaf:.3f}  →  {'prune' if leaf <= subtree + 0.1 else 'keep'}")
+assert round(pessimistic_rate(16, 1), 3) == 0.155 and round(leaf, 3) == 2.476 and leaf <= subtree + 0.1  # the prose
 
 # %% [markdown]
 # (Quinlan's book reads $U_{25\%}(1, 16) = 0.157$ from a table, 2.512 errors; J48 computes $z$ exactly and gets
@@ -281,13 +319,21 @@ teacher_choice = np.array([teacher(state) for state in fresh.states])
 print(f"{np.mean(y_demo != [teacher(state) for state in demo.states]):.1%} of the recorded actions are not "
       "the teacher's choice (random moves that happened to differ)\n")
 
+pruning = {}  # tree -> (leaves, fit to the demonstration, agreement with the teacher)
 print(f"{'tree':28s} {'leaves':>6s} {'fit to the demonstration':>25s} {'agrees with the teacher':>24s}")
 for name, tree in (("unpruned", C45Classifier(prune=False)), ("CF = 50%", C45Classifier(confidence_factor=0.5)),
                    ("CF = 25% (default)", C45Classifier()), ("CF = 5%", C45Classifier(confidence_factor=0.05)),
                    ("CF = 25%, no subtree raising", C45Classifier(subtree_raising=False))):
     tree.fit(X_demo, y_demo)
+    pruning[name] = (tree.n_leaves_, np.mean(tree.predict(X_demo) == y_demo),
+                     np.mean(tree.predict(X_fresh) == teacher_choice))
     print(f"{name:28s} {tree.n_leaves_:6d} {np.mean(tree.predict(X_demo) == y_demo):25.3f} "
           f"{np.mean(tree.predict(X_fresh) == teacher_choice):24.3f}")
+unpruned, default = pruning["unpruned"], pruning["CF = 25% (default)"]
+no_raising = pruning["CF = 25%, no subtree raising"]
+# the prose: about a third of the leaves go, the fit drops by under 1%, agreement with the teacher does not drop
+assert 0.25 <= 1 - default[0] / unpruned[0] <= 0.45 and unpruned[1] - default[1] < 0.01 and default[2] >= unpruned[2]
+assert no_raising[0] - default[0] == 1
 
 # %% [markdown]
 # Pruning removes a third of the leaves at almost no cost on the training data, and the pruned trees agree with the
@@ -325,6 +371,7 @@ print("scikit-learn, criterion='entropy':")
 print(sklearn_export_text(sklearn_iris, feature_names=names))
 
 # %%
+iris_results = {}  # tree -> (leaves, mean 10-fold accuracy)
 print(f"{'':32s} {'leaves':>6s} {'10-fold accuracy':>17s}")
 for name, tree in (("C4.5 (J48 defaults)", C45Classifier()),
                    ("scikit-learn entropy", DecisionTreeClassifier(criterion="entropy", random_state=0)),
@@ -334,13 +381,25 @@ for name, tree in (("C4.5 (J48 defaults)", C45Classifier()),
     leaves = tree.fit(iris.data, iris.target)
     n_leaves = leaves.n_leaves_ if hasattr(leaves, "n_leaves_") else leaves.get_n_leaves()
     print(f"{name:32s} {n_leaves:6d} {scores.mean():11.3f} ± {scores.std():.3f}")
+    iris_results[name] = n_leaves, scores.mean()
+assert all(abs(accuracy - 0.96) < 0.015 for _, accuracy in iris_results.values())  # "about 96%"
+assert iris_results["C4.5 (J48 defaults)"][0] <= 0.6 * iris_results["scikit-learn entropy"][0]  # "about half"
 
 
 # %% [markdown]
 # Iris is clean, so pruning hardly matters: both classify about 96% of unseen flowers correctly, the pruned tree
 # with about half the leaves. What counts for LfD is how a tree does *as a policy*: the number of steps it keeps
 # the pole up (500 at most). Here are both kinds of tree fitted on 5 demonstrations of 1024 steps by the teacher
-# (5% random moves), each executed for 5 episodes without random moves:
+# (5% random moves), each executed for 5 episodes without random moves.
+#
+# **Predict, then run.** On these noisy demonstrations scikit-learn's unpruned tree will have about ten times as
+# many leaves as C4.5's. Will it balance the pole longer, shorter, or about as long?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# About as long: the two intervals overlap widely. The random moves are only a few percent of the labels, and the
+# extra leaves mostly split regions where either push will do; the pruned tree is the readable one.
+# </details>
 
 # %%
 def as_policy(tree):
@@ -351,6 +410,7 @@ def n_leaves(tree):
 
 demos_1024 = [record(CARTPOLE, teacher, n_steps=1024, random_move_prob=PAPER.random_move_prob, seed=100 + i)
               for i in range(5)]
+as_policies = {}  # tree -> (mean leaves, 95% CI of the steps balanced)
 print(f"{'tree, per demonstration of 1024 steps':40s} {'leaves':>8s} {'steps balanced [95% CI]':>26s}")
 for name, make_tree in (("C4.5 (J48 defaults)", C45Classifier),
                         ("scikit-learn entropy", lambda: DecisionTreeClassifier(criterion="entropy",
@@ -359,6 +419,9 @@ for name, make_tree in (("C4.5 (J48 defaults)", C45Classifier),
     steps = [episode_lengths(CARTPOLE, as_policy(tree), n_episodes=5, seed=3).mean() for tree in trees]
     mean, low, high = t_interval(steps)
     print(f"{name:40s} {np.mean([n_leaves(tree) for tree in trees]):8.1f} {mean:12.1f} [{low:.0f}, {high:.0f}]")
+    as_policies[name] = np.mean([n_leaves(tree) for tree in trees]), low, high
+(c45_leaves, c45_low, c45_high), (sk_leaves, sk_low, sk_high) = as_policies.values()
+assert c45_low <= sk_high and sk_low <= c45_high and sk_leaves > 10 * c45_leaves  # overlap; ten times smaller
 
 # %% [markdown]
 # As policies the two are about equally good (the intervals overlap widely): the random moves are only a few
@@ -390,6 +453,9 @@ for length in LENGTHS:
 
     mean, low, high = final[int(length)]
     print(f"{int(length):5d} steps: {mean:6.1f} [{low:6.1f}, {high:6.1f}]")
+# the prose: a few dozen steps from a handful of samples, growing with the length, most of the episode at 4096
+assert final[1][0] < 50 and final[4][0] < 50 and final[4096][0] > 0.8 * PAPER.max_steps
+assert final[4096][0] > final[256][0] > final[16][0]
 
 means, lows, highs = (np.array([final[int(n)][k] for n in LENGTHS]) for k in range(3))
 fig, ax = plt.subplots(figsize=(6.5, 3.6))
