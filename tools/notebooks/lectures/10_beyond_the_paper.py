@@ -29,7 +29,22 @@
 # [...] to combine demonstrations from multiple teachers".
 #
 # This last notebook tries each of those ideas at a small scale, live, with 95% confidence intervals over 10
-# trials (wide intervals: these are experiments to start from, not verdicts):
+# trials (wide intervals: these are experiments to start from, not verdicts).
+#
+# **Learning objectives.** After this notebook you can
+# - measure how *consistent* a demonstration is, and say why a global summary (C4.5) suffers from inconsistency
+#   more than a local potential used as a bias;
+# - compute $\Phi^D$ exactly with a k-d tree, and say what discarding similar samples costs;
+# - judge the paper's free parameters (the scale of $\Phi^D$, σ, shape / initialise / both) against the size of a
+#   task's values, and set up a first ensemble experiment of your own.
+#
+# **Prerequisites.** The whole course, in particular notebooks [05](05_rlfd_shaping_on_cartpole.ipynb)
+# (initialise vs shape, look-ahead advice), [08](08_how_much_demonstration.ipynb) (local and global readings) and
+# [09](09_mario.ipynb) (MiniMario). The [glossary](../docs/glossary.md) explains the course's terms; the paper is
+# [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
+#
+# **Study time.** About 60 minutes of reading with the two predict-then-run questions, plus 15 minutes if you
+# record demonstrations of your own; there is no exercise, but every section ends in an experiment to extend.
 #
 # 1. your own demonstrations, in Cart Pole and in MiniMario, and how consistent they are;
 # 2. inconsistent and suboptimal demonstrators: local ($\Phi^D$) against global (C4.5) use of a demonstration;
@@ -39,7 +54,7 @@
 # 6. a small ensemble of potentials;
 # 7. dynamic potentials, and a reading list.
 #
-# Run time: under a minute (MiniMario's compiled learner does 300 episodes in a fraction of a second).
+# Run time: about a minute (MiniMario's compiled learner does 300 episodes in a fraction of a second).
 
 # %%
 import time
@@ -101,17 +116,27 @@ HEADER = f"{'':40s} {'average over learning':>25s}   {'greedy final':>25s}"
 #   as in notebook 05;
 # * **MiniMario**, `rlfd_teach.widgets.mario_player()`: 12 action buttons, one tick (or a few) per press, as in
 #   notebook 09.
+#
+# Above each live widget, a still picture of its first state, for readers of the stored notebook.
 
-# %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import demonstration_recorder
+# %%
+from IPython.display import display
+
+from rlfd_teach.widgets import demonstration_recorder, mario_player, static_picture
 
 recorder = demonstration_recorder(seed=0)
-recorder.widget
+display(static_picture(recorder))
+plt.show()
 
 # %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import mario_player
+recorder.widget
 
+# %%
 player = mario_player()
+display(static_picture(player))
+plt.show()
+
+# %% tags=["nbval-ignore-output"]
 player.widget
 
 
@@ -139,8 +164,15 @@ for label in ("near-optimal RL", "simulated human"):
     teachers[f"MiniMario, {label}, one run"] = (MARIO, play_run(mario_teachers[label], LEVEL, seed=0).demonstration)
 if player.state.n_steps >= 20:
     teachers["MiniMario, your recording"] = (MARIO, player.demonstration())
+shares = {}  # teacher -> consistency
 for label, (domain, demo) in teachers.items():
-    print(f"{label:46s} {len(demo):4d} steps, consistency {consistency(domain.normalise(demo.states), demo.actions):.0%}")
+    share = consistency(domain.normalise(demo.states), demo.actions)
+    shares[label] = share
+    print(f"{label:46s} {len(demo):4d} steps, consistency {share:.0%}")
+# the prose: random moves lower the consistency; the simulated human is the less consistent MiniMario teacher
+cartpole_shares = [shares[f"Cart Pole, hand-coded, {p:.0%} random moves"] for p in (0.0, 0.05, 0.3)]
+assert cartpole_shares == sorted(cartpole_shares, reverse=True)
+assert shares["MiniMario, simulated human, one run"] < shares["MiniMario, near-optimal RL, one run"]
 
 # %% [markdown]
 # Random moves lower the consistency roughly in proportion (a random push agrees with its neighbour half of the
@@ -157,12 +189,24 @@ for label, (domain, demo) in teachers.items():
 # information" better, while "when enough demonstrations are available [...] summarizing them in a global way can
 # be more beneficial". In MiniMario we can make a good teacher inconsistent on purpose: the near-optimal RL agent
 # of notebook 09, whose every action is replaced by a random one with probability $p$. Ten single-run
-# demonstrations per $p$; LfD executes the C4.5 tree of each, RLfD (shaping) initialises with $\Phi^D$ (σ = 0.5):
+# demonstrations per $p$; LfD executes the C4.5 tree of each, RLfD (shaping) initialises with $\Phi^D$ (σ = 0.5).
+#
+# **Predict, then run.** As $p$ grows from 0 to 0.5, the teacher's runs lose about half their points. What happens
+# to LfD's tree, and what to RLfD (shaping)? Will shaping still beat plain RL when half the teacher's actions are
+# random?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# The tree is poor even at $p = 0$ (it scores a small fraction of the teacher's points) and falls below zero at
+# $p = 0.5$: it copies the random moves. RLfD (shaping) gains most from the clean teacher, about a third more points
+# per episode than RL, and degrades gracefully: with half the actions random it is still above RL. A bias is
+# corrected by the reward; an imitation is not.
+# </details>
 
 # %%
 near_optimal, suboptimal = mario_teachers["near-optimal RL"], mario_teachers["suboptimal RL"]
 lines = [f"{'random moves p':>14s} {'teacher points':>26s} {'LfD final':>26s} {'shaping, average':>26s}"]
-noisy = {}
+noisy, lfd_final_by_p, teacher_points_by_p = {}, {}, {}
 for p in (0.0, 0.05, 0.25, 0.5):
     runs = [play_run(near_optimal, LEVEL, seed=int(s), random_move_prob=p)
             for s in np.random.SeedSequence([SEED, 1]).generate_state(10)]
@@ -170,11 +214,17 @@ for p in (0.0, 0.05, 0.25, 0.5):
     lfd_results = run_trials(MARIO, lfd(), n_trials=N_TRIALS, n_episodes=1, seed=SEED, demonstrations=demos,
                              progress=False)
     noisy[p] = mario_trials(PAPER_SHAPING, [prior_table(PAPER_SHAPING, d) for d in demos])
+    lfd_final_by_p[p], teacher_points_by_p[p] = lfd_results.final.mean(), np.mean([r.points for r in runs])
     lines.append(f"{p:14.2f} {ci_text([r.points for r in runs]):>26s} {ci_text(lfd_results.final):>26s} "
                  f"{ci_text(noisy[p][0].mean(axis=1)):>26s}")
 rl_curves, rl_finals = mario_trials(rl(), [np.zeros((MARIO.n_states, MARIO.n_actions))])
 lines.append(f"{'RL, no demonstration':>14s} {'':26s} {'':26s} {ci_text(rl_curves.mean(axis=1)):>26s}")
 print("\n".join(lines))
+rl_average = rl_curves.mean()
+shaping_average = {p: curves.mean() for p, (curves, _) in noisy.items()}
+# the prose: a third more than RL with the clean teacher, still above RL at p = 0.5, the tree far below its teacher
+assert 0.25 <= shaping_average[0.0] / rl_average - 1 <= 0.45 and shaping_average[0.5] >= rl_average
+assert lfd_final_by_p[0.0] < 0.25 * teacher_points_by_p[0.0] and lfd_final_by_p[0.5] < lfd_final_by_p[0.0]
 
 # %% [markdown]
 # The tree imitates, and imitation from a single run is brittle. Even the clean near-optimal run (with $p = 0$
@@ -248,11 +298,15 @@ thinned_table = DemoPotential(MARIO.normalise(mario_demo.states[unique]), mario_
 lines = [f"MiniMario: {len(mario_demo)} samples, {len(unique)} distinct; the Q₀ tables are identical: "
          f"{np.array_equal(full_table, thinned_table)}\n",
          f"{'r':>6s} {'samples kept':>13s} {'max |ΔΦᴰ|':>10s} {'mean |ΔΦᴰ|':>11s}"]
+thinning = {}  # radius -> (samples kept, largest change of Φᴰ)
 for radius in (0.01, 0.02, 0.05, 0.1):
     kept = thin(demo_states, demo_actions, radius)
     change = np.abs(DemoPotential(demo_states[kept], demo_actions[kept], 0.2, 2).table(queries) - by_tree)
     lines.append(f"{radius:6.2f} {len(kept):6d} of {len(demo_states)} {change.max():10.4f} {change.mean():11.5f}")
+    thinning[radius] = len(kept), change.max()
 print("\n".join(lines))
+# the prose: a few hundredths of the range discard most samples and move Φᴰ by a few hundredths at most
+assert thinning[0.02][0] < 0.1 * len(demo_states) and thinning[0.05][1] < 0.05
 
 # %% [markdown]
 # A radius of a few hundredths of the normalised range discards most of a long demonstration and moves $\Phi^D$ by
@@ -266,7 +320,17 @@ print("\n".join(lines))
 # much effect the technique has on learning." Scaling is the simplest: $Q_0 = k\,\Phi^D$. In MiniMario the
 # Q-values the learner must find are in the tens (γ = 0.9, up to 8 points per tick), so with $k = 1$ the prior only
 # breaks ties. The same 10 single-run demonstrations of the suboptimal RL agent as Figure 3, the paper's learner
-# initialised with $k\,\Phi^D$ for several $k$, then with several σ:
+# initialised with $k\,\Phi^D$ for several $k$, then with several σ.
+#
+# **Predict, then run.** $Q_0 = k\,\Phi^D$ with $k$ = 1 (the paper), 10, 30 and 100. Does a larger $k$, which makes
+# the demonstration count more, always help?
+#
+# <details><summary>Answer (open after you have run the next cell)</summary>
+#
+# No. $k = 10$ and 30 gain more than $k = 1$, but $k = 100$ collapses far below RL: initial values larger than
+# any the learner can find come down only as fast as α = 0.01 lets them, and meanwhile the agent is drawn to
+# whatever it has tried least. The best $k$ depends on the size of the task's values.
+# </details>
 
 # %%
 figure3_demos = [r.demonstration for r in demonstrations(suboptimal, LEVEL, 10, seed=SEED)]
@@ -282,6 +346,11 @@ for sigma in (0.02, 0.1, 0.5, 2.0):
     by_sigma[sigma] = mario_trials(method, [prior_table(method, d) for d in figure3_demos])
     lines.append(row(f"Q₀ = Φᴰ, σ = {sigma}", *by_sigma[sigma]))
 print("\n".join(lines))
+scale_average = {k: curves.mean() for k, (curves, _) in by_scale.items()}
+sigma_average = {sigma: curves.mean() for sigma, (curves, _) in by_sigma.items()}
+# the prose: k = 10 and 30 above k = 1, k = 100 far below RL; σ = 0.02 loses most of the gain σ = 0.5 has over RL
+assert min(scale_average[10], scale_average[30]) > scale_average[1] and scale_average[100] < 0.8 * rl_average
+assert sigma_average[0.02] - rl_average < 0.5 * (sigma_average[0.5] - rl_average)
 
 # %%
 fig, (ax_k, ax_s) = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
@@ -336,6 +405,11 @@ init, look = by_variant["initialise (the paper's Mario recipe)"][0], by_variant[
 print(f"\ninitialising and shaping with look-ahead advice: identical episodes in "
       f"{np.mean(np.all(init == look, axis=1)):.0%} of the trials, "
       f"largest difference in an episode's points {np.abs(init - look).max():.0f}")
+variant_average = {label: curves.mean() for label, (curves, _) in by_variant.items()}
+# the prose: shaping alone about RL; both ways of initialising about 200 points above it; identical episodes
+assert abs(variant_average["shape"] - rl_average) < 100 and np.array_equal(init, look)
+assert all(150 <= variant_average[label] - rl_average <= 300
+           for label in ("initialise (the paper's Mario recipe)", "initialise + shape"))
 
 
 # %% [markdown]
@@ -388,6 +462,9 @@ for sigma in (0.02, 0.5, 2.0):
     print(row(f"one member: Q₀ = Φᴰ, σ = {sigma}", *by_sigma[sigma]))
 print(row("the vote of the three", *ensemble))
 print(row("the mean of the three potentials", *averaged))
+# the prose: the vote below every member and below RL; the mean between its members, below σ = 0.5
+assert ensemble[0].mean() < min(min(sigma_average[s] for s in (0.02, 0.5, 2.0)), rl_average)
+assert min(sigma_average[s] for s in (0.02, 0.5, 2.0)) <= averaged[0].mean() < sigma_average[0.5]
 
 # %% [markdown]
 # **Neither cheap ensemble beats its best member.** The vote does worse than every member, and worse than RL: like
@@ -412,27 +489,41 @@ print(row("the mean of the three potentials", *averaged))
 # **Reading list**
 #
 # * T. Brys, A. Harutyunyan, H. B. Suay, S. Chernova, M. E. Taylor, A. Nowé. *Reinforcement Learning from
-#   Demonstration through Shaping.* IJCAI 2015. The paper of this course.
+#   Demonstration through Shaping.* IJCAI 2015, pp. 3352–3358.
+#   [ijcai.org/Proceedings/15/Papers/472.pdf](https://www.ijcai.org/Proceedings/15/Papers/472.pdf). The paper of
+#   this course.
 # * A. Y. Ng, D. Harada, S. Russell. *Policy invariance under reward transformations: theory and application to
-#   reward shaping.* ICML 1999. Potential-based shaping (notebook 03).
-# * E. Wiewiora, G. Cottrell, C. Elkan. *Principled methods for advising reinforcement learning agents.* ICML 2003.
-#   State-action potentials, look-ahead advice; E. Wiewiora, *Potential-based shaping and Q-value initialization are
-#   equivalent*, JAIR 19, 2003.
+#   reward shaping.* ICML 1999 (no DOI;
+#   [author's page](http://www.andrewng.org/portfolio/policy-invariance-under-reward-transformations-theory-and-application-to-reward-shaping/)).
+#   Potential-based shaping (notebook 03).
+# * E. Wiewiora, G. Cottrell, C. Elkan. *Principled methods for advising reinforcement learning agents.* ICML 2003
+#   (no DOI; [Sciweavers entry](http://www.sciweavers.org/publications/principled-methods-advising-reinforcement-learning-agents)).
+#   State-action potentials, look-ahead advice. E. Wiewiora, *Potential-based shaping and Q-value initialization are
+#   equivalent*, JAIR 19, 2003, [doi:10.1613/jair.1190](https://doi.org/10.1613/jair.1190).
 # * M. E. Taylor, H. B. Suay, S. Chernova. *Integrating reinforcement learning with human demonstrations of varying
-#   ability.* AAMAS 2011. HAT (notebook 07).
-# * S. Devlin, D. Kudenko. *Dynamic potential-based reward shaping.* AAMAS 2012.
+#   ability.* AAMAS 2011 (IFAAMAS proceedings; no DOI). HAT (notebook 07).
+# * S. Devlin, D. Kudenko. *Dynamic potential-based reward shaping.* AAMAS 2012
+#   ([OpenReview entry](https://openreview.net/forum?id=xKG_z_eSeKP)).
 # * T. Brys, A. Nowé, D. Kudenko, M. E. Taylor. *Combining multiple correlated reward and shaping signals by
-#   measuring confidence.* AAAI 2014; T. Brys, A. Harutyunyan, P. Vrancx, M. E. Taylor, D. Kudenko, A. Nowé,
-#   *Multi-objectivization of reinforcement learning problems by reward shaping*, IJCNN 2014. Ensembles of shapings.
-# * A. Harutyunyan, T. Brys, P. Vrancx, A. Nowé. *Off-policy reward shaping with ensembles.* arXiv:1502.03248,
-#   2015. Several shapings learned off-policy in parallel, combined by voting.
+#   measuring confidence.* AAAI 2014 (AAAI-14 proceedings). T. Brys, A. Harutyunyan, P. Vrancx, M. E. Taylor,
+#   D. Kudenko, A. Nowé, *Multi-objectivization of reinforcement learning problems by reward shaping*, IJCNN 2014,
+#   [doi:10.1109/IJCNN.2014.6889732](https://doi.org/10.1109/IJCNN.2014.6889732). Ensembles of shapings.
+# * A. Harutyunyan, T. Brys, P. Vrancx, A. Nowé. *Off-policy reward shaping with ensembles.* 2015,
+#   [arXiv:1502.03248](https://arxiv.org/abs/1502.03248). Several shapings learned off-policy in parallel, combined
+#   by voting.
 # * A. Harutyunyan, S. Devlin, P. Vrancx, A. Nowé. *Expressing arbitrary reward functions as potential-based
-#   advice.* AAAI 2015. A dynamic potential learned alongside the agent.
+#   advice.* AAAI 2015, [doi:10.1609/aaai.v29i1.9628](https://doi.org/10.1609/aaai.v29i1.9628). A dynamic potential
+#   learned alongside the agent.
 # * B. D. Argall, S. Chernova, M. Veloso, B. Browning. *A survey of robot learning from demonstration.* Robotics and
-#   Autonomous Systems 57, 2009.
-# * T. Hester et al. *Deep Q-learning from demonstrations.* AAAI 2018; A. Nair et al., *Overcoming exploration in
-#   reinforcement learning with demonstrations*, ICRA 2018. Demonstrations in deep RL, a few years later.
-# * R. S. Sutton, A. G. Barto. *Reinforcement Learning: An Introduction*, 2nd ed., 2018. Q(λ), tile coding.
+#   Autonomous Systems 57(5), 2009, [doi:10.1016/j.robot.2008.10.024](https://doi.org/10.1016/j.robot.2008.10.024).
+# * T. Hester et al. *Deep Q-learning from demonstrations.* AAAI 2018,
+#   [arXiv:1704.03732](https://arxiv.org/abs/1704.03732); A. Nair et al., *Overcoming exploration in reinforcement
+#   learning with demonstrations*, ICRA 2018, [arXiv:1709.10089](https://arxiv.org/abs/1709.10089). Demonstrations in
+#   deep RL, a few years later.
+# * R. S. Sutton, A. G. Barto. *Reinforcement Learning: An Introduction*, 2nd ed., MIT Press, 2018, free online at
+#   [incompleteideas.net/book/the-book-2nd.html](http://incompleteideas.net/book/the-book-2nd.html). Q(λ), tile
+#   coding.
+# * J. R. Quinlan. *C4.5: Programs for Machine Learning.* Morgan Kaufmann, 1993 (notebook 06).
 #
 # ## What you should now understand
 #
