@@ -68,7 +68,7 @@ import io
 
 import matplotlib.pyplot as plt
 import numpy as np
-from IPython.display import Image
+from IPython.display import Image, display
 from PIL import Image as PILImage
 
 from rlfd_teach.demos.mario_demonstrators import DEMONSTRATOR_TYPES, paper_demonstrators, play_run
@@ -614,12 +614,17 @@ Image(data=gif.getvalue(), format="gif")
 # The player below is MiniMario tick by tick: each press of one of the 12 action buttons plays one (or, with the
 # selector, 2, 4 or 8) ticks with that action, so your reaction time does not matter, only your decisions. Every
 # tick is one recorded pair (s, a), s being the six features the learner sees. Play a run or two to the flag, then
-# run the next cell. The player needs a live kernel.
+# run the next cell. The player needs a live kernel; the still picture above it is its first screen, for readers of
+# the stored notebook.
 
-# %% tags=["nbval-ignore-output"]
-from rlfd_teach.widgets import mario_player
+# %%
+from rlfd_teach.widgets import mario_player, static_picture
 
 player = mario_player()
+display(static_picture(player))
+plt.show()
+
+# %% tags=["nbval-ignore-output"]
 player.widget
 
 # %% [markdown]
