@@ -198,8 +198,9 @@ assert shares["MiniMario, simulated human, one run"] < shares["MiniMario, near-o
 #
 # <details><summary>Answer (open after you have run the next cell)</summary>
 #
-# The tree is poor even at $p = 0$ (it scores a small fraction of the teacher's points) and falls below zero at
-# $p = 0.5$: it copies the random moves. RLfD (shaping) gains most from the clean teacher, about a third more points
+# With a clean teacher the tree nearly matches it (the ten runs are one and the same, and the tree copies that
+# run); with only 5% random moves it collapses to a small fraction of the teacher's points, and at $p = 0.5$ it
+# falls below zero: it copies the random moves. RLfD (shaping) gains most from the clean teacher, about a third more points
 # per episode than RL, and degrades gracefully: with half the actions random it is still above RL. A bias is
 # corrected by the reward; an imitation is not.
 # </details>
@@ -225,14 +226,17 @@ rl_average = rl_curves.mean()
 shaping_average = {p: curves.mean() for p, (curves, _) in noisy.items()}
 # the prose: a third more than RL with the clean teacher, still above RL at p = 0.5, the tree far below its teacher
 assert 0.25 <= shaping_average[0.0] / rl_average - 1 <= 0.45 and shaping_average[0.5] >= rl_average
-assert lfd_final_by_p[0.0] < 0.25 * teacher_points_by_p[0.0] and lfd_final_by_p[0.5] < lfd_final_by_p[0.0]
+# the prose: the tree nearly matches a clean teacher, collapses with 5% random moves, is below zero at p = 0.5
+assert lfd_final_by_p[0.0] > 0.9 * teacher_points_by_p[0.0]
+assert lfd_final_by_p[0.05] < 0.25 * teacher_points_by_p[0.05] and lfd_final_by_p[0.5] < 0
 
 # %% [markdown]
-# The tree imitates, and imitation from a single run is brittle. Even the clean near-optimal run (with $p = 0$
-# the ten runs are one and the same: the greedy teacher and the game are deterministic) gives a tree that scores a
-# small fraction of the teacher's points. One run visits only about a hundred abstract states; the tree must
-# generalise to all others, and one wrong action in a state the agent keeps returning to (in front of a pipe)
-# ruins the episode. With more random moves the tree copies them and falls further. RLfD (shaping) learns from
+# The tree imitates, and imitation from a single run is brittle. The clean near-optimal run (with $p = 0$ the ten
+# runs are one and the same: the greedy teacher and the game are deterministic) is copied almost exactly: the tree
+# replays the teacher's path. But 5% random moves are enough to ruin it: one run visits only about a hundred
+# abstract states, the random moves put the teacher in states it then leaves at once, the tree must generalise
+# from those, and one wrong action in a state the agent keeps returning to (in front of a pipe) ruins the episode.
+# With more random moves the tree copies them and falls further. RLfD (shaping) learns from
 # the game's points and uses the demonstration only as its starting bias: it gains most from the clean teacher
 # (about a third more points per episode than RL over these 300 episodes) and degrades gracefully, still at or
 # above RL when half of the teacher's actions are random. This is the paper's argument for using demonstrations
