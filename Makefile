@@ -47,8 +47,9 @@ lab: setup
 # --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).
 NBVAL := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 EVERY_TEST := -m pytest -n 2 --dist loadscope $(NBVAL) tests notebooks solutions
+# The venv's bin first on PATH: tools the tests start by name (nbgrader runs `alembic`) are the locked ones.
 test: setup
-	$(BIN)/python $(EVERY_TEST)
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python $(EVERY_TEST)
 
 # Every test against the newest versions pyproject.toml allows, without the lock, in a venv of its own
 # (CI's weekly `newest` job).  It prints the versions it installed first.

@@ -163,7 +163,13 @@ check.mario_initial_q(mario_initial_q, seed=919)
 # 200 episodes against plain RL. Row $i$ of the table is the state with index $i$, so `all_features` from section 1
 # are the queries in table order.
 
-# %%
+# %% [markdown]
+# The learning run starts from *your* tables. A last-digit difference in a table can change which of two nearly
+# equal actions is greedy and so the whole trajectory on another machine, so this cell's numbers are not stored
+# for comparison; it asserts its claims instead: your tables equal the library's to 1e-12, and starting from your
+# $\Phi^D$ beats starting from zeros.
+
+# %% tags=["nbval-ignore-output"]
 suboptimal = train_rl_demonstrator("suboptimal", PAPER)
 demos = [run.demonstration for run in demonstrations(suboptimal, PAPER.level(), 10, seed=2015)]
 shaping = rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False)
@@ -172,14 +178,9 @@ difference = max(np.abs(t - prior_table(shaping, d)).max() for t, d in zip(table
 # the last digits of exp differ between CPUs, so compare at a tolerance rather than print the difference
 print(f"your table has shape {tables[0].shape}; it equals the library's to within 1e-12 in all ten: "
       f"{difference < 1e-12}")
+assert difference < 1e-12, "your table differs from the library's; check the three functions"
 
 
-# %% [markdown]
-# The learning run below starts from *your* tables. A last-digit difference in a table can change which of two
-# nearly equal actions is greedy and so the whole trajectory on another machine, so its numbers are not stored for
-# comparison; the cell checks the claim instead: starting from your $\Phi^D$ beats starting from zeros.
-
-# %% tags=["nbval-ignore-output"]
 def learn(method, tables, n_trials=10, n_episodes=200, seed=9):
     averages = []
     for i, trial in enumerate(np.random.SeedSequence(seed).spawn(n_trials)):
