@@ -221,7 +221,7 @@ def check_learning_curve_dashboard(page: NotebookPage, dashboard: Locator) -> di
     ran = re.fullmatch(r"ran: (?P<methods>[^;]+); .+, length = (?P<length>[^;]+); σ = (?P<sigma>[^;]+); "
                        r"(?P<trials>\d+) trials × (?P<episodes>\d+) episodes", settings.strip())
     assert ran, f"the run settings read {settings!r}"
-    assert ran["methods"].split(", ") == ticked, f"ticked {ticked}, ran {ran['methods']}"
+    assert ran["methods"] == ", ".join(ticked), f"ticked {ticked}, ran {ran['methods']}"
     received = {name: ran[name] for name in sliders}
     assert {name: number(value) for name, value in received.items()} == {
         name: number(value) for name, value in shown.items()}, f"sliders show {shown}, the kernel ran {received}"

@@ -38,8 +38,8 @@ def local_links(notebook_path):
 def first_heading(notebook_path) -> str:
     """The text of the notebook's first Markdown heading, up to its first formula: ``04 · The demonstration potential``."""
     notebook = nbformat.read(notebook_path, as_version=4)
-    source = next(cell.source for cell in notebook.cells if cell.cell_type == "markdown")
-    return re.match(r"#+\s*([^$\n]*)", source).group(1).strip()
+    headings = (re.match(r"#+\s*([^$\n]*)", cell.source) for cell in notebook.cells if cell.cell_type == "markdown")
+    return next(heading for heading in headings if heading).group(1).strip()  # past the "Generated from" banner
 
 
 @pytest.mark.parametrize("folder", LINK_FOLDERS)
