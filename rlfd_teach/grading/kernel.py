@@ -100,7 +100,8 @@ def remove_leftovers(workdir=None, unnamed_after_s: float = 86400.0) -> list[Pat
     it is ``unnamed_after_s`` seconds old.
     """
     removed = []
-    for folder in Path(workdir or tempfile.gettempdir()).glob(f"{FOLDER_PREFIX}*"):
+    homes = {Path(workdir or tempfile.gettempdir()), Path(tempfile.gettempdir())}  # channels live in the temp dir
+    for folder in (found for home in sorted(homes) for found in home.glob(f"{FOLDER_PREFIX}*")):
         owner = folder.name[len(FOLDER_PREFIX):].partition("-")[0]
         try:
             age = time.time() - folder.stat().st_mtime
@@ -253,8 +254,9 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
     if workdir is not None:
         Path(workdir).mkdir(parents=True, exist_ok=True)
     folder = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=workdir)).resolve()
-    channel = folder / "c"
-    channel.mkdir()
+    # The channel holds the kernel's Unix sockets, whose paths may not exceed 107 bytes: it lives in the system's
+    # temporary folder, not under a work folder of any depth.
+    channel = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-c-")).resolve()
     log = open(folder / "kernel.log", "wb")
     client = manager = None
     try:
@@ -286,4 +288,5 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
                 pass
             await manager.cleanup_resources()
         log.close()
+        remove_tree(channel)
         remove_tree(folder)
