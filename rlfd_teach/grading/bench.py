@@ -60,7 +60,11 @@ def synthetic_submission(solution: nbformat.NotebookNode, answers: dict | None =
             if info.get("solution"):
                 cell.source = answers.get(info["grade_id"], ANSWERS[info["grade_id"]])
     if extra_cell is not None:
-        notebook.cells.insert(2, nbformat.v4.new_code_cell(extra_cell, id="extra"))
+        after = next((i for i, cell in enumerate(notebook.cells) if cell.get("id") == "imports"), None)
+        if after is None:
+            raise ValueError("extra_cell: the solution has no cell with id 'imports' to insert it after; "
+                             "give the solution's import cell that id")
+        notebook.cells.insert(after + 1, nbformat.v4.new_code_cell(extra_cell, id="extra"))
     return notebook
 
 

@@ -256,7 +256,10 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
     folder = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=workdir)).resolve()
     # The channel holds the kernel's Unix sockets, whose paths may not exceed 107 bytes: it lives in the system's
     # temporary folder, not under a work folder of any depth.
+    # mkdtemp makes it 0700; root inside bubblewrap keeps no CAP_DAC_OVERRIDE, so it must be able to enter the folder
+    # as "others" to read sandbox.json once the folder belongs to the kernel's uid.
     channel = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-c-")).resolve()
+    channel.chmod(0o755)
     log = open(folder / "kernel.log", "wb")
     client = manager = None
     try:
