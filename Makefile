@@ -46,7 +46,7 @@ lab: setup
 # Every test: unit, theory, reproduction (reduced scale), notebooks (nbval), grading, browser.
 # --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).
 NBVAL := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
-EVERY_TEST := -m pytest -n 2 --dist loadscope $(NBVAL) tests notebooks solutions
+EVERY_TEST := -m pytest -n 2 --dist loadscope --durations=40 $(NBVAL) tests notebooks solutions
 # The venv's bin first on PATH: tools the tests start by name (nbgrader runs `alembic`) are the locked ones.
 test: setup
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python $(EVERY_TEST)
