@@ -190,17 +190,7 @@ CASES = [
     ("active_tiles", "x wrong shape", lambda: active_tiles(make_tile_coder(4), [0.5] * 3), ValueError, ["x", "(4,)", "(3,)"]),
 ]
 
-#: Doors that still accept these inputs; their modules belong to another change (see the closing report).
-#: strict=True: the moment a door is fixed the mark fails, and comes off.
-NOT_YET_STRICT = {
-    ("run_trials", "seed bool"), ("t_interval", "samples NaN"), ("t_interval", "samples inf"),
-    ("t_interval", "samples empty"), ("t_interval", "confidence 1.5"), ("t_interval", "confidence bool"),
-}
-CASES = [pytest.param(*case, marks=pytest.mark.xfail(strict=True, raises=pytest.fail.Exception,
-                                                     reason="experiments are not yet strict here"))
-         if case[:2] in NOT_YET_STRICT else case for case in CASES]
-IDS = [f"{case.values[0] if hasattr(case, 'values') else case[0]}: "
-       f"{case.values[1] if hasattr(case, 'values') else case[1]}" for case in CASES]
+IDS = [f"{case[0]}: {case[1]}" for case in CASES]
 
 
 @pytest.mark.parametrize("door, case, call, error, words", CASES, ids=IDS)

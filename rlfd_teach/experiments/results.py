@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import stats
 
+from ..validation import check_interval
+
 
 def t_interval(samples: np.ndarray, confidence: float = 0.95,
                axis: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -23,7 +25,15 @@ def t_interval(samples: np.ndarray, confidence: float = 0.95,
     >>> float(mean), round(float(high - mean), 4)
     (2.0, 2.4841)
     """
+    confidence = check_interval("confidence", confidence, 0.0, 1.0, low_open=True, high_open=True,
+                                hint="e.g. 0.95 for a 95% interval")
     samples = np.asarray(samples, dtype=np.float64)
+    if samples.size == 0:
+        raise ValueError("samples is empty: an interval needs at least one sample (two for its width)")
+    if np.isnan(samples).any():
+        raise ValueError("samples contains NaN: drop the failed trials, or find where the NaN came from")
+    if np.isinf(samples).any():
+        raise ValueError("samples contains infinite values: a mean and its interval are then undefined")
     n = samples.shape[axis]
     mean = samples.mean(axis=axis)
     if n < 2:

@@ -136,6 +136,7 @@ def plan_trials(domain, method: Method, n_trials: int = 10, n_episodes: int | No
         raise TypeError(f"method must be a rlfd_teach.methods.Method (got {type(method).__name__}); "
                         "use e.g. rlfd_teach.methods.rl() or rlfd_shaping(sigma=0.2)")
     n_trials = check_int("n_trials", n_trials, 1)
+    seed = check_int("seed", seed, 0, hint="the root of every trial's SeedSequence: a non-negative integer")
     eval_episodes = check_int("eval_episodes", eval_episodes, 0)
     params = _override(domain, params)
     n_episodes = check_int("n_episodes", params.n_episodes if n_episodes is None else n_episodes, 1)
