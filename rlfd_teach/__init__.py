@@ -34,8 +34,8 @@ _gymnasium.register(id="rlfd_teach/MiniMario-v0", entry_point="rlfd_teach.domain
 #: The curated public API: name -> the module it lives in.
 PUBLIC_API = {
     # the paper's methods as data (a prior and the ways it enters learning)
-    **dict.fromkeys(("Method", "PriorUse", "PAPER_SIGMA", "prior_use", "rl", "rlfd_shaping", "rlfd_hat", "lfd"),
-                    "rlfd_teach.methods"),
+    **dict.fromkeys(("Method", "PriorUse", "PAPER_SIGMA", "prior_use", "rl", "rlfd_shaping", "rlfd_hat", "lfd",
+                     "paper_methods"), "rlfd_teach.methods"),
     # domains
     **dict.fromkeys(("CARTPOLE",), "rlfd_teach.domains.cartpole"),
     **dict.fromkeys(("MARIO",), "rlfd_teach.domains.mario.params"),
@@ -47,11 +47,15 @@ PUBLIC_API = {
     **dict.fromkeys(("train_cartpole_demonstrator",), "rlfd_teach.demos.rl_demonstrator"),
     # priors and how they enter learning
     **dict.fromkeys(("DemoPotential", "HATPrior", "build_prior"), "rlfd_teach.priors"),
+    "time_kdtree_query": "rlfd_teach.priors.bench",
     "shaping_reward": "rlfd_teach.priors.prior_step",
     "C45Classifier": "rlfd_teach.c45",
     # learners and experiments
     **dict.fromkeys(("run_q_learning", "run_q_lambda"), "rlfd_teach.learners.tabular"),
+    "epsilon_greedy": "rlfd_teach.learners.policy",
     **dict.fromkeys(("run_trials", "Results", "t_interval"), "rlfd_teach.experiments"),
+    "trial_seeds": "rlfd_teach.experiments.runner",
+    "choose_split": "rlfd_teach.checks.tasks.c45",  # lecture 06's exercise is given the split search
     # figures and the paper's results
     **dict.fromkeys(("plot_learning_curves", "plot_against_length", "colour", "smooth"), "rlfd_teach.plots"),
     "REPRODUCTIONS": "rlfd_teach.reproduce",  # run one with rlfd_teach.reproduce.reproduce(NAME, out)

@@ -94,11 +94,12 @@ def bench_c45(n_samples: int = 4096) -> dict:
 def bench_fig1(n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2) -> dict:
     """Figure 1 at paper scale, no cache: wall time of each arm and in all, on ``n_jobs`` cores."""
     from .experiments import run_trials
-    from .reproduce.cartpole import FIGURE1_LENGTH, Scale, cartpole_demonstrations, paper_methods
+    from .methods import paper_methods
+    from .reproduce.cartpole import FIGURE1_LENGTH, Scale, cartpole_demonstrations
 
     demonstrations = cartpole_demonstrations(FIGURE1_LENGTH, Scale(n_trials=n_trials))
     measured = {}
-    for label, method in paper_methods().items():
+    for label, method in paper_methods("cartpole").items():
         run_trials("cartpole", method, n_trials=n_jobs, n_episodes=2, demonstrations=demonstrations,
                    cache=False, progress=False, n_jobs=n_jobs)  # warm the workers (compile, fit trees)
         start = time.perf_counter()

@@ -233,3 +233,21 @@ def rlfd_hat(bonus: float = 1.0, rest: float = 0.0, initialise_as: str = "offset
 def lfd() -> Method:
     """LfD: execute the C4.5 decision tree's policy, no learning."""
     return Method("LfD", prior="hat", prior_params=(("B", 1.0), ("C", 0.0)), learn=False)
+
+
+def paper_methods(domain: str) -> dict[str, Method]:
+    """The four methods of section 5, by label, with the paper's parameters for ``domain``.
+
+    Cart Pole: "For the shaping component, σ = 0.2", Φᴰ initialises *and* shapes (section 5.1).
+    Mario: σ = 0.5, and shaping *initialises only* ("we only use it to initialize the Q-function", 5.2).
+    HAT uses B = 1 and C = 0 in both.
+
+    >>> sorted(paper_methods("mario"))
+    ['LfD', 'RL', 'RLfD (HAT)', 'RLfD (shaping)']
+    >>> paper_methods("mario")["RLfD (shaping)"].shape
+    False
+    """
+    check_choice("domain", domain, PAPER_SIGMA, hint="the paper's domains are 'cartpole' and 'mario'")
+    shaping = (rlfd_shaping(PAPER_SIGMA["cartpole"]) if domain == "cartpole"
+               else rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False))
+    return {"RL": rl(), "RLfD (shaping)": shaping, "RLfD (HAT)": rlfd_hat(), "LfD": lfd()}

@@ -5,6 +5,7 @@
 edited without its source (or the reverse), when a banner is missing, or when a half of a pair is missing.
 """
 
+import ast
 import importlib.util
 import shutil
 import sys
@@ -143,3 +144,16 @@ def test_names_select_notebooks_and_unknown_names_are_errors():
     assert {pair.notebook.parts[0] for pair in sync.select(["03"], PAIRS)} == {"notebooks", "solutions"}
     with pytest.raises(SystemExit, match="no notebook matches 99_nothing"):
         sync.select(["99_nothing"], PAIRS)
+
+
+def test_the_notebooks_import_the_library_from_at_most_ten_module_paths():
+    """The course's public face (issue 15): `from rlfd_teach import ...` and a few domain-specific modules."""
+    paths = {}
+    for source in sorted((ROOT / "tools" / "notebooks").glob("*/*.py")):
+        for node in ast.walk(ast.parse(source.read_text())):
+            modules = ([node.module] if isinstance(node, ast.ImportFrom) and node.module
+                       else [alias.name for alias in node.names] if isinstance(node, ast.Import) else [])
+            for module in modules:
+                if module.split(".")[0] == "rlfd_teach":
+                    paths.setdefault(module, []).append(source.name)
+    assert len(paths) <= 10, "\n".join(f"{module}: {sorted(set(files))}" for module, files in sorted(paths.items()))

@@ -13,16 +13,27 @@ pessimistic pruning, subtree raising), ``predict``, ``export`` (J48's printout),
 ``flat`` (the numba view).
 """
 
+import importlib
+
 from .flat import FlatTree, empty_flat_tree, flat_tree_predict, flat_tree_predict_one
 
-__all__ = ["C45Classifier", "FlatTree", "empty_flat_tree", "flat_tree_predict", "flat_tree_predict_one"]
+#: Names loaded on first use, by the module they live in: the estimator needs scikit-learn (about 2 s to
+#: import), while the numba view of a tree, which every learner's kernel imports through the priors, does not.
+#: Lecture 06 builds the tree from the criteria, the split search and Quinlan's golf data.
+LAZY = {
+    "C45Classifier": "classifier",
+    **dict.fromkeys(("info", "gain", "split_info", "gain_ratio", "mdl_penalty", "added_errors"), "criteria"),
+    **dict.fromkeys(("admissible_cuts", "minimum_split_weight"), "splits"),
+    "grow_tree": "grow",
+    **dict.fromkeys(("GOLF_ATTRIBUTES", "GOLF_CLASSES", "GOLF_VALUES", "golf_data"), "golf"),
+}
+
+__all__ = ["FlatTree", "empty_flat_tree", "flat_tree_predict", "flat_tree_predict_one", *LAZY]
 
 
 def __getattr__(name: str):
-    # The estimator needs scikit-learn (about 2 s to import); the numba view of a tree, which
-    # every learner's kernel imports through the priors, does not.  So the estimator loads on use.
-    if name == "C45Classifier":
-        from .classifier import C45Classifier
-
-        return C45Classifier
+    if name in LAZY:
+        value = getattr(importlib.import_module(f"{__name__}.{LAZY[name]}"), name)
+        globals()[name] = value
+        return value
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -19,23 +19,13 @@ from ..demos import record
 from ..demos.rl_demonstrator import train_cartpole_demonstrator
 from ..domains.cartpole import CARTPOLE, PAPER
 from ..experiments import run_trials
-from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
+from ..methods import PAPER_SIGMA, paper_methods, rlfd_shaping
 from ..plots import plot_against_length, plot_learning_curves
 from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
 from .report import write_reproduction
 from .summaries import Scale, ci_summary, rl_band, scale_note, trial_rows
 
 FIGURE2_LENGTHS = tuple(2**k for k in range(13))  # 1, 2, 4, ..., 4096
-
-
-def paper_methods() -> dict:
-    """The four methods of section 5 with the paper's Cart Pole parameters."""
-    return {
-        "RL": rl(),
-        "RLfD (shaping)": rlfd_shaping(PAPER_SIGMA["cartpole"]),
-        "RLfD (HAT)": rlfd_hat(),
-        "LfD": lfd(),
-    }
 
 
 TRIAL_HEADER = ["method", "demonstration_length"]
@@ -69,7 +59,7 @@ def run_with_figure1_demonstrations(methods: dict, scale: Scale, name: str, prog
 
 def figure1(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     """Figure 1: learning curves of RL, RLfD (shaping), RLfD (HAT), and the LfD level, 128-step demonstration."""
-    methods = {**paper_methods(), LOOK_AHEAD: look_ahead_method()}
+    methods = {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
     results = run_with_figure1_demonstrations(methods, scale, "cartpole-fig1", progress)
 
     figure, ax = plt.subplots(figsize=(6.4, 4.0))
@@ -95,7 +85,7 @@ def figure1(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
 
 def figure2(out: Path, scale: Scale = Scale(), lengths=FIGURE2_LENGTHS, progress: bool = True) -> dict:
     """Figure 2: (a) average and (b) final performance against demonstration length 1 ... 4096."""
-    methods = {**paper_methods(), LOOK_AHEAD: look_ahead_method()}
+    methods = {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
     learners = (SHAPING, LOOK_AHEAD, "RLfD (HAT)", "LfD")
     total = (1 + len(learners) * len(lengths)) * scale.n_trials
     per_length = {label: [] for label in learners}

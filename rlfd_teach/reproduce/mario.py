@@ -31,7 +31,7 @@ from ..demos.mario_demonstrators import (
 )
 from ..domains.mario.params import MARIO, PAPER
 from ..experiments import run_trials
-from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
+from ..methods import paper_methods, rl
 from ..plots import colour, plot_learning_curves
 from .claims import Claim, welch_greater
 from .report import write_reproduction
@@ -44,16 +44,6 @@ PAPER_POINTS = {"suboptimal RL": 962.0, "hand-coded": 1250.4, "human": 1923.6, "
 #: "A small initial improvement": the first tenth of the learning episodes.
 EARLY_FRACTION = 0.1
 LEARNERS = ("RLfD (shaping)", "RLfD (HAT)", "LfD")
-
-
-def paper_methods() -> dict:
-    """The four methods with the paper's MiniMario parameters: shaping *initialises only* (section 5.2)."""
-    return {
-        "RL": rl(),
-        "RLfD (shaping)": rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False),
-        "RLfD (HAT)": rlfd_hat(),
-        "LfD": lfd(),
-    }
 
 
 def _run(method, scale: Scale, demos, bar):
@@ -117,7 +107,7 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     The demonstrations are single runs of the suboptimal RL agent.
     """
     row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", PAPER, scale.seed), scale, 0)
-    methods = paper_methods()
+    methods = paper_methods("mario")
     with tqdm(total=len(methods) * scale.n_trials, desc="mario-fig3", unit="trial", disable=not progress) as bar:
         results = {label: _run(method, scale, row["demonstrations"], bar) for label, method in methods.items()}
 
@@ -209,7 +199,7 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
         rows.append(_human_row(human_demonstrations) if real_human else _demonstrator_row(label, demonstrator, scale,
                                                                                             index))
     types = [row["label"] for row in rows]
-    methods = paper_methods()
+    methods = paper_methods("mario")
     results = {label: {} for label in LEARNERS}
     with tqdm(total=(1 + len(LEARNERS) * len(rows)) * scale.n_trials, desc="mario-fig4", unit="trial",
               disable=not progress) as bar:
@@ -321,7 +311,7 @@ def bench_mario_learning(n_episodes: int = 3000, n_trials: int = 100, fig3_episo
     row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", PAPER, scale.seed), scale, 0)
     get_reusable_executor().shutdown(wait=True)
     cpu, wall = cpu_seconds(), time.perf_counter()
-    for method in paper_methods().values():
+    for method in paper_methods("mario").values():
         run_trials(MARIO, method, n_trials=n_trials, n_episodes=fig3_episodes, seed=scale.seed,
                    demonstrations=row["demonstrations"], n_jobs=n_jobs, cache=False, progress=False)
     measured["fig3_wall_s"] = time.perf_counter() - wall

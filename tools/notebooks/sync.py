@@ -145,6 +145,7 @@ def sync(pair: Pair, *, execute: bool = True, timeout: int = 600) -> nbformat.No
     if execute:
         NotebookClient(notebook, kernel_name="python3", timeout=timeout, record_timing=False,
                        resources={"metadata": {"path": str(notebook_path.parent)}}).execute()
+        coalesce_streams(notebook)
         _check_outputs(notebook, pair)
     _drop_volatile_metadata(notebook)
     write_notebook(notebook, notebook_path)
@@ -190,6 +191,26 @@ def _check_outputs(notebook: nbformat.NotebookNode, pair: Pair) -> None:
                 raise RuntimeError(f"{where} printed a warning (nbval would compare it):\n{output.text}")
         if any(WIDGET_VIEW in output.get("data", {}) for output in cell.outputs):
             cell.outputs = []  # a widget's view shows nothing without its state, which is not stored
+
+
+def coalesce_streams(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """Join consecutive ``stdout`` (or ``stderr``) outputs of a cell into one.
+
+    How a kernel chunks what a cell prints depends on timing (a loaded machine flushes more often), so without
+    this a rerun could store the same text in other pieces and write other bytes.
+    """
+    for cell in notebook.cells:
+        joined = []
+        for output in cell.get("outputs", []):
+            previous = joined[-1] if joined else None
+            if (output.output_type == "stream" and previous is not None and previous.output_type == "stream"
+                    and previous.name == output.name):
+                previous.text += output.text
+            else:
+                joined.append(output)
+        if "outputs" in cell:
+            cell.outputs = joined
+    return notebook
 
 
 def _drop_volatile_metadata(notebook: nbformat.NotebookNode) -> None:

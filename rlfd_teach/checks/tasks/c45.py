@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from ...c45.criteria import added_errors, estimated_errors, gain, gain_ratio as library_gain_ratio, info, split_info
+from ...c45.golf import GOLF_ATTRIBUTES, golf_data
 from ...c45.grow import grow_tree as library_grow_tree
 from ...c45.splits import (admissible_cuts, best_split, branch_class_weights, continuous_split, make_search_space,
                            minimum_split_weight, reported_threshold)
@@ -23,38 +24,6 @@ from ..task import Check, Mistake, Symptom, Task, different_shape
 
 #: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
 EXERCISE = "06_c45_decision_trees"
-
-# -- Quinlan's golf data -----------------------------------------------------------------------------------------------
-
-GOLF_ATTRIBUTES = ("outlook", "temperature", "humidity", "windy")
-GOLF_VALUES = {"outlook": ("sunny", "overcast", "rain"), "windy": ("false", "true")}
-GOLF_CLASSES = ("Don't Play", "Play")
-_GOLF = np.array([
-    # outlook, temperature, humidity, windy, class   (Quinlan 1993, Figure 1-2)
-    [0, 75, 70, 1, 1], [0, 80, 90, 1, 0], [0, 85, 85, 0, 0], [0, 72, 95, 0, 0], [0, 69, 70, 0, 1],
-    [1, 72, 90, 1, 1], [1, 83, 78, 0, 1], [1, 64, 65, 1, 1], [1, 81, 75, 0, 1],
-    [2, 71, 80, 1, 0], [2, 65, 70, 1, 0], [2, 75, 80, 0, 1], [2, 68, 80, 0, 1], [2, 70, 96, 0, 1],
-])
-
-
-def golf_data() -> tuple[np.ndarray, np.ndarray]:
-    """Quinlan's golf data (C4.5, Figure 1-2): 14 days, 4 attributes, play or not.
-
-    Returns
-    -------
-    X : ndarray of float64, shape (14, 4)
-        Columns :data:`GOLF_ATTRIBUTES`; outlook and windy are codes into :data:`GOLF_VALUES`.
-    y : ndarray of int64, shape (14,)
-        Index into :data:`GOLF_CLASSES` (1 = Play).
-
-    Examples
-    --------
-    >>> X, y = golf_data()
-    >>> X.shape, int(y.sum())
-    ((14, 4), 9)
-    """
-    return _GOLF[:, :4].astype(np.float64), _GOLF[:, 4].astype(np.int64)
-
 
 def _golf_name(values, labels) -> str | None:
     """'outlook on Quinlan's golf data' (etc.) when ``values, labels`` are a golf column, or one of its sunny days."""

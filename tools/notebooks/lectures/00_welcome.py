@@ -126,7 +126,7 @@ plt.show()
 # tree and initialises $Q$ with a bonus for the tree's action.
 
 # %%
-from rlfd_teach.methods import lfd, rl, rlfd_hat, rlfd_shaping
+from rlfd_teach import lfd, rl, rlfd_hat, rlfd_shaping
 
 print(f"{'method':16s} {'prior b(s, a)':16s} {'initialise Q₀ = b':>18s} {'shape with F':>13s} {'learns':>7s}")
 for method in (rl(), rlfd_shaping(sigma=0.2), rlfd_hat(), lfd()):

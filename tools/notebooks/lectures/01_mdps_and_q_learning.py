@@ -49,12 +49,9 @@ import inspect
 import matplotlib.pyplot as plt
 import numpy as np
 
+from rlfd_teach import epsilon_greedy, run_q_learning, t_interval, trial_seeds
 from rlfd_teach.domains.gridworld import (ACTIONS, greedy_actions, greedy_path, make_gridworld, render_layout,
                                           render_policy, render_values, value_iteration)
-from rlfd_teach.experiments import t_interval
-from rlfd_teach.experiments.runner import trial_seeds
-from rlfd_teach.learners import policy
-from rlfd_teach.learners.tabular import run_q_learning
 
 plt.rcParams.update({"figure.dpi": 90, "axes.grid": True, "grid.alpha": 0.3})
 
@@ -148,7 +145,7 @@ print(f"\n{len(path) - 1} moves;  V*(S) = {solution.v[path[0]]:.6f} = 0.9^12 = {
 # compiled by numba (the same Python runs interpreted with `NUMBA_DISABLE_JIT=1`):
 
 # %%
-print(inspect.getsource(policy.epsilon_greedy.py_func))
+print(inspect.getsource(epsilon_greedy.py_func))
 
 # %% [markdown]
 # Now learn the room: $\alpha = 0.5$, $\varepsilon = 0.1$, $Q_0 = 0$, one seeded run of 100 episodes. Watch the

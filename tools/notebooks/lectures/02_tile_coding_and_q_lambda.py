@@ -45,13 +45,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Rectangle
 
-from rlfd_teach.domains import cartpole
-from rlfd_teach.domains.gridworld import make_gridworld, render_values
-from rlfd_teach.experiments import run_trials, t_interval
-from rlfd_teach.learners.tabular import run_q_lambda
-from rlfd_teach.methods import rl
-from rlfd_teach.plots import smooth
-from rlfd_teach.tiles import active_tiles, make_tile_coder
+import rlfd_teach.domains.cartpole as cartpole
+from rlfd_teach import active_tiles, make_tile_coder, rl, run_q_lambda, run_trials, smooth, t_interval
+from rlfd_teach.domains.gridworld import make_gridworld
 
 plt.rcParams.update({"figure.dpi": 90, "axes.grid": True, "grid.alpha": 0.3})
 np.set_printoptions(precision=4, suppress=True)

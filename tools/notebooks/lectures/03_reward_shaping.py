@@ -60,11 +60,9 @@ import gymnasium
 import matplotlib.pyplot as plt
 import numpy as np
 
+from rlfd_teach import run_q_lambda, run_q_learning, t_interval, trial_seeds
 from rlfd_teach.domains.gridworld import (ACTIONS, build_mdp, evaluate_policy, greedy_actions, greedy_path,
                                           make_gridworld, render_layout, render_values, value_iteration)
-from rlfd_teach.experiments import t_interval
-from rlfd_teach.experiments.runner import trial_seeds
-from rlfd_teach.learners.tabular import run_q_lambda, run_q_learning
 
 plt.rcParams.update({"figure.dpi": 90, "axes.grid": True, "grid.alpha": 0.3})
 TIES = 1e-8  # actions whose values differ by less than this are ties (value iteration is exact to 1e-10)

@@ -52,13 +52,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 from sklearn.neighbors import KDTree
 
-from rlfd_teach import PAPER_SIGMA
-from rlfd_teach.demos import Demonstration, RandomPolicy, episode_lengths, hand_coded_cartpole, record
-from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
+from rlfd_teach import (PAPER_SIGMA, Demonstration, DemoPotential, RandomPolicy, episode_lengths, hand_coded_cartpole,
+                        record, rl, rlfd_shaping, time_kdtree_query, train_cartpole_demonstrator)
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER, STATE_NAMES
-from rlfd_teach.methods import rl, rlfd_shaping
-from rlfd_teach.priors import DemoPotential
-from rlfd_teach.priors.bench import time_kdtree_query
 
 plt.rcParams.update({"figure.dpi": 90})
 np.set_printoptions(precision=4, suppress=True)

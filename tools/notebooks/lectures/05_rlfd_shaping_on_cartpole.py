@@ -53,21 +53,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from rlfd_teach import PAPER_SIGMA
-from rlfd_teach.demos import record
-from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
+from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, active_tiles, colour, plot_learning_curves, record, rl,
+                        rlfd_shaping, run_trials, smooth, t_interval, train_cartpole_demonstrator)
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
-from rlfd_teach.experiments import Results, run_trials, t_interval
 from rlfd_teach.experiments.cartpole import make_agent
-from rlfd_teach.methods import rl, rlfd_shaping
-from rlfd_teach.plots import colour, plot_learning_curves, smooth
-from rlfd_teach.priors import DemoPotential
-from rlfd_teach.reproduce import shipped
-from rlfd_teach.reproduce.ablation import variants
-from rlfd_teach.reproduce.cartpole import FIGURE1_LENGTH, LOOK_AHEAD, Scale, cartpole_demonstrations
-from rlfd_teach.reproduce.cartpole_claims import figure1_claims
-from rlfd_teach.reproduce.claims import claims_markdown
-from rlfd_teach.tiles import active_tiles
+from rlfd_teach.reproduce import (FIGURE1_LENGTH, LOOK_AHEAD, Scale, cartpole_demonstrations, claims_markdown,
+                                  figure1_claims, shipped, variants)
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
@@ -113,7 +104,7 @@ TABLE_HEADER = (f"{'':34s} {'average over learning':>22s}   {'greedy final':>20s
 # a method 1% better, 12% better, and 80 steps worse:
 
 # %%
-from rlfd_teach.reproduce.claims import welch_greater
+from rlfd_teach.reproduce import welch_greater
 
 rng = np.random.default_rng(0)
 baseline = rng.normal(450, 10, size=100)

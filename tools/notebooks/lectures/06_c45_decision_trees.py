@@ -67,16 +67,10 @@ from sklearn.model_selection import cross_val_score
 from sklearn.tree import DecisionTreeClassifier
 from sklearn.tree import export_text as sklearn_export_text
 
-from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.c45.criteria import added_errors, gain, gain_ratio, info, mdl_penalty, split_info
-from rlfd_teach.c45.grow import grow_tree
-from rlfd_teach.c45.splits import admissible_cuts, minimum_split_weight
-from rlfd_teach.checks.tasks.c45 import GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, golf_data
-from rlfd_teach.demos import episode_lengths, record
-from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER, STATE_NAMES
-from rlfd_teach.experiments import run_trials, t_interval
-from rlfd_teach.methods import lfd
+from rlfd_teach import episode_lengths, lfd, record, run_trials, t_interval, train_cartpole_demonstrator
+from rlfd_teach.c45 import (GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, C45Classifier, added_errors, admissible_cuts,
+                            gain, gain_ratio, golf_data, grow_tree, info, mdl_penalty, minimum_split_weight, split_info)
+from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
 
 plt.rcParams.update({"figure.dpi": 90, "axes.grid": True, "grid.alpha": 0.3})
 np.set_printoptions(precision=4, suppress=True)

@@ -59,19 +59,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from rlfd_teach import PAPER_SIGMA
+from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, build_prior, colour, episode_lengths, lfd,
+                        plot_learning_curves, record, rl, rlfd_hat, rlfd_shaping, run_trials, smooth, t_interval,
+                        train_cartpole_demonstrator)
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.demos import episode_lengths, record
-from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER, STATE_NAMES
-from rlfd_teach.experiments import Results, run_trials, t_interval
-from rlfd_teach.methods import lfd, rl, rlfd_hat, rlfd_shaping
-from rlfd_teach.plots import colour, plot_learning_curves, smooth
-from rlfd_teach.priors import DemoPotential, HATPrior, build_prior
-from rlfd_teach.reproduce import shipped
-from rlfd_teach.reproduce.cartpole import FIGURE1_LENGTH, LOOK_AHEAD, Scale, cartpole_demonstrations
-from rlfd_teach.reproduce.cartpole_claims import figure1_claims
-from rlfd_teach.reproduce.claims import claims_markdown
+from rlfd_teach.domains.cartpole import CARTPOLE, STATE_NAMES
+from rlfd_teach.reproduce import (FIGURE1_LENGTH, LOOK_AHEAD, Scale, cartpole_demonstrations, claims_markdown,
+                                  figure1_claims, shipped)
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)

@@ -61,19 +61,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from rlfd_teach import PAPER_SIGMA
+from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, lfd, plot_against_length, record, rlfd_hat, rlfd_shaping,
+                        run_trials, t_interval, train_cartpole_demonstrator)
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.demos import record
-from rlfd_teach.demos.rl_demonstrator import train_cartpole_demonstrator
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
-from rlfd_teach.experiments import Results, run_trials, t_interval
-from rlfd_teach.methods import lfd, rlfd_hat, rlfd_shaping
-from rlfd_teach.plots import plot_against_length
-from rlfd_teach.priors import DemoPotential
-from rlfd_teach.reproduce import shipped
-from rlfd_teach.reproduce.cartpole import LOOK_AHEAD, Scale, cartpole_demonstrations, look_ahead_method
-from rlfd_teach.reproduce.cartpole_claims import figure2_claims
-from rlfd_teach.reproduce.claims import claims_markdown
+from rlfd_teach.domains.cartpole import CARTPOLE
+from rlfd_teach.reproduce import (LOOK_AHEAD, Scale, cartpole_demonstrations, claims_markdown, figure2_claims,
+                                  look_ahead_method, shipped)
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)

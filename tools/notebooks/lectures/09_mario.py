@@ -71,15 +71,12 @@ import numpy as np
 from IPython.display import Image, display
 from PIL import Image as PILImage
 
+from rlfd_teach import colour, paper_methods, plot_learning_curves, run_trials, smooth, t_interval
 from rlfd_teach.demos.mario_demonstrators import DEMONSTRATOR_TYPES, paper_demonstrators, play_run
-from rlfd_teach.domains.mario import ACTION_MEANINGS, abstraction, engine, level_to_text, render
-from rlfd_teach.domains.mario.params import MARIO, PAPER, abstract_features_of_index, normalise
-from rlfd_teach.experiments import Results, run_trials, t_interval
+from rlfd_teach.domains.mario import (ACTION_MEANINGS, MARIO, PAPER, abstract_features_of_index, abstraction, engine,
+                                      level_to_text, normalise, render)
 from rlfd_teach.experiments.mario import make_agent
-from rlfd_teach.plots import colour, plot_learning_curves, smooth
-from rlfd_teach.reproduce import shipped
-from rlfd_teach.reproduce.claims import welch_greater
-from rlfd_teach.reproduce.mario import PAPER_POINTS, paper_methods
+from rlfd_teach.reproduce import PAPER_POINTS, shipped, welch_greater
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
@@ -222,7 +219,7 @@ demonstrators = paper_demonstrators(PAPER)
 run = play_run(demonstrators["suboptimal RL"], LEVEL, seed=0)
 demo = run.demonstration
 pairs = {(tuple(state), action) for state, action in zip(demo.states.astype(int).tolist(), demo.actions.tolist())}
-methods = paper_methods()
+methods = paper_methods("mario")
 q0 = prior_table(methods["RLfD (shaping)"], demo)
 hat = prior_table(methods["RLfD (HAT)"], demo)
 agree = np.mean(q0.argmax(axis=1) == hat.argmax(axis=1))

@@ -62,16 +62,12 @@ import time
 import matplotlib.pyplot as plt
 import numpy as np
 
-from rlfd_teach import PAPER_SIGMA
-from rlfd_teach.demos import hand_coded_cartpole, record
+from rlfd_teach import (PAPER_SIGMA, DemoPotential, colour, hand_coded_cartpole, lfd, record, rl, rlfd_shaping,
+                        run_trials, smooth, t_interval)
 from rlfd_teach.demos.mario_demonstrators import demonstrations, paper_demonstrators, play_run
 from rlfd_teach.domains.cartpole import CARTPOLE
-from rlfd_teach.domains.mario.params import MARIO, PAPER
-from rlfd_teach.experiments import run_trials, t_interval
+from rlfd_teach.domains.mario import MARIO, PAPER
 from rlfd_teach.experiments.mario import MarioAgent, prior_table
-from rlfd_teach.methods import lfd, rl, rlfd_shaping
-from rlfd_teach.plots import colour, smooth
-from rlfd_teach.priors import DemoPotential
 
 # %matplotlib inline
 plt.rcParams.update({"figure.dpi": 80})

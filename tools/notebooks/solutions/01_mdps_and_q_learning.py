@@ -41,7 +41,6 @@ import numpy as np
 from rlfd_teach import checks as check
 from rlfd_teach.domains.gridworld import greedy_actions, make_gridworld, render_policy, render_values
 
-
 # %% [markdown]
 # ## 1 · ε-greedy, as probabilities
 #

@@ -40,7 +40,6 @@ import numpy as np
 from rlfd_teach import checks as check
 from rlfd_teach.domains.gridworld import make_gridworld, render_values
 
-
 # %% [markdown]
 # ## 1 · Asymmetric offsets
 #

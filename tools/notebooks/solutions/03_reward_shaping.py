@@ -45,8 +45,7 @@
 import numpy as np
 
 from rlfd_teach import checks as check
-from rlfd_teach.domains.gridworld import ACTIONS, greedy_actions, make_gridworld, value_iteration
-
+from rlfd_teach.domains.gridworld import ACTIONS, make_gridworld, value_iteration
 
 # %% [markdown]
 # ## 1 · The shaped reward table

@@ -39,8 +39,8 @@
 # and the received value, and a hint.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
 
 from rlfd_teach import checks as check
 

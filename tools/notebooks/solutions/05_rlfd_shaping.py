@@ -39,14 +39,10 @@
 # %%
 import numpy as np
 
-from rlfd_teach import PAPER_SIGMA
+from rlfd_teach import PAPER_SIGMA, DemoPotential, active_tiles, hand_coded_cartpole, make_tile_coder, record
 from rlfd_teach import checks as check
-from rlfd_teach.demos import hand_coded_cartpole, record
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
 from rlfd_teach.domains.gridworld import ACTIONS, greedy_actions, make_gridworld, value_iteration
-from rlfd_teach.priors import DemoPotential
-from rlfd_teach.tiles import active_tiles, make_tile_coder
-
 
 # %% [markdown]
 # ## 1 · Initialising a tile-coded learner: Q-value reuse

@@ -45,7 +45,8 @@ import numpy as np
 from sklearn.datasets import load_iris
 
 from rlfd_teach import checks as check
-from rlfd_teach.checks.tasks.c45 import GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, choose_split, golf_data
+from rlfd_teach import choose_split
+from rlfd_teach.c45 import GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, golf_data
 
 X_golf, y_golf = golf_data()
 print(f"{'':4s}" + "".join(f"{name:>13s}" for name in GOLF_ATTRIBUTES) + "   class")

@@ -33,15 +33,11 @@
 # %%
 import numpy as np
 
-from rlfd_teach import PAPER_SIGMA
+from rlfd_teach import PAPER_SIGMA, DemoPotential, hand_coded_cartpole, record, t_interval
 from rlfd_teach import checks as check
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.demos import hand_coded_cartpole, record
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
-from rlfd_teach.experiments import t_interval
-from rlfd_teach.priors import DemoPotential
 from rlfd_teach.reproduce import shipped
-
 
 # %% [markdown]
 # ## 1 · The HAT prior

@@ -36,8 +36,7 @@ import numpy as np
 from scipy import stats
 
 from rlfd_teach import checks as check
-from rlfd_teach.reproduce import shipped
-from rlfd_teach.reproduce.claims import NEAR_OPTIMAL_FRACTION, smallest_length, welch_greater
+from rlfd_teach.reproduce import NEAR_OPTIMAL_FRACTION, shipped, smallest_length, welch_greater
 
 rng = np.random.default_rng(2015)
 figure2 = shipped.load("cartpole-fig2")

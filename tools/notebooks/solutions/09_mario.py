@@ -35,14 +35,11 @@
 # %%
 import numpy as np
 
-from rlfd_teach import PAPER_SIGMA
+from rlfd_teach import PAPER_SIGMA, rl, rlfd_shaping, t_interval
 from rlfd_teach import checks as check
 from rlfd_teach.demos.mario_demonstrators import demonstrations, train_rl_demonstrator
-from rlfd_teach.domains.mario.params import MARIO, PAPER, abstract_features_of_index
-from rlfd_teach.experiments import t_interval
+from rlfd_teach.domains.mario import MARIO, PAPER, abstract_features_of_index
 from rlfd_teach.experiments.mario import MarioAgent, prior_table
-from rlfd_teach.methods import rl, rlfd_shaping
-
 
 # %% [markdown]
 # ## 1 · The tabular index
