@@ -1,7 +1,7 @@
 """The stored notebook outputs hold on other CPUs and BLAS builds, proved on this one machine.
 
 Every notebook of ``notebooks/`` and ``solutions/`` is executed again, in a child pytest with nbval
-(the same rules and sanitiser as ``make test``, one worker), under a numeric environment that
+(the same rules and sanitiser as ``make test``, two workers), under a numeric environment that
 differs from the one the outputs were stored in:
 
 - ``NPY_DISABLE_CPU_FEATURES``: numpy's highest SIMD targets this CPU has (AVX-512 here, read from
@@ -12,7 +12,8 @@ differs from the one the outputs were stored in:
   for this CPU is reused; the child gets an empty ``RLFD_TEACH_CACHE`` all the same, so no trial
   result cached by an unperturbed run hides a difference either.
 
-It takes minutes (a fresh numba cache, one worker); ``pytest -m portability`` runs it alone.
+It takes minutes (a fresh numba cache; in ``make test`` it is usually the last test to finish, so its child
+uses two workers of its own); ``pytest -m portability`` runs it alone.
 """
 
 from __future__ import annotations
@@ -87,13 +88,13 @@ def failed_cells(pytest_output: str) -> list[str]:
 
 
 def run_notebooks(environment: dict[str, str]) -> tuple[int, str]:
-    """nbval over every notebook, the way ``make test`` runs it, in one worker: (exit code, output).
+    """nbval over every notebook, the way ``make test`` runs it (two workers, one per notebook): (exit code, output).
 
     The child runs in its own process group, killed whole if it outlives :data:`CHILD_TIMEOUT_S`; the
     test then fails with what it had reported so far.
     """
-    command = [sys.executable, "-m", "pytest", "-n", "0", "-q", "-rf", "-p", "no:cacheprovider", "--nbval",
-               "--nbval-current-env", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg", *NOTEBOOK_FOLDERS]
+    command = [sys.executable, "-m", "pytest", "-n", "2", "--dist", "loadscope", "-q", "-rf", "-p", "no:cacheprovider",
+               "--nbval", "--nbval-current-env", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg", *NOTEBOOK_FOLDERS]
     with subprocess.Popen(command, cwd=ROOT, env=environment, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True, start_new_session=True) as child:
         try:

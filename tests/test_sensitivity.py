@@ -176,3 +176,16 @@ def test_the_shipped_sweep_holds_every_reading_of_its_summary():
         assert shipped[f"{label}/RL/average"].shape == (n_trials,)
         assert shipped[f"{label}/{study.SHAPING}/final"].shape == (len(study.LENGTHS), n_trials)
     assert shipped["default/RL/mean_curve"].ndim == 1
+    # The verdicts ship with the arrays (notebook 10 shows them): one per reading, consistent with the arrays.
+    readings = {reading["label"]: reading for reading in shipped["meta"]["readings"]}
+    assert set(readings) == labels
+    at_128 = study.LENGTHS.index(study.FIGURE1_LENGTH)
+    for label, reading in readings.items():
+        claims = reading["claims"]
+        assert reading["claims held"] == sum(claim["held"] for claim in claims.values())
+        rl_mean = shipped[f"{label}/RL/average"].astype(float).mean()
+        shaping = shipped[f"{label}/{study.SHAPING}/average"].astype(float)  # readings with curves: length 128 only
+        shaping_mean = (shaping[at_128] if shaping.ndim == 2 else shaping).mean()
+        assert claims["1"]["effect"] == pytest.approx((shaping_mean - rl_mean) / rl_mean, rel=1e-4, abs=1e-6), label
+    for label in shipped["meta"]["smallest readings where all claims hold"]:
+        assert readings[label]["claims held"] == len(study.CLAIM_NUMBERS)

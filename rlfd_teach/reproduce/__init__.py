@@ -18,6 +18,7 @@ LAZY = {
     **dict.fromkeys(("FIGURE1_LENGTH", "LOOK_AHEAD", "cartpole_demonstrations", "look_ahead_method"), "cartpole"),
     **dict.fromkeys(("figure1_claims", "figure2_claims"), "cartpole_claims"),
     "variants": "ablation",
+    "claims_heat_map": "sensitivity",
     "PAPER_POINTS": "mario",
     **dict.fromkeys(("NEAR_OPTIMAL_FRACTION", "claims_markdown", "smallest_length", "welch_greater"), "claims"),
 }

@@ -281,16 +281,20 @@ def smallest_readings(verdicts: dict) -> list[Reading]:
     return [reading for reading in all_held if len(reading.changes()) == fewest]
 
 
-def heat_map(verdicts: dict):
-    """Readings × claims: green where the claim held, red where not, annotated with the effect size."""
-    labels = [reading.label for reading in verdicts]
-    held = np.array([[float(bool(c.held)) for c in claims] for claims in verdicts.values()])
+def claims_heat_map(readings: list[dict]):
+    """Readings × claims: green where the claim held, red where not, annotated with the effect size.
+
+    ``readings`` is the summary's (and the shipped results') ``"readings"``: per reading its ``"label"`` and, by
+    claim number, whether it ``"held"``, its ``"effect"`` and ``"p"`` (:func:`claim_effect`).
+    """
+    labels = [reading["label"] for reading in readings]
+    held = np.array([[float(reading["claims"][str(n)]["held"]) for n in CLAIM_NUMBERS] for reading in readings])
     figure, ax = plt.subplots(figsize=(8.5, 0.42 * len(labels) + 1.6))
     ax.imshow(held, cmap="RdYlGn", vmin=-0.25, vmax=1.25, aspect="auto")
-    for row, claims in enumerate(verdicts.values()):
-        for column, claim in enumerate(claims):
-            effect, p = claim_effect(claim)
-            text = _effect_text(claim.number, effect) + ("" if p is None else f"\np={p:.2g}")
+    for row, reading in enumerate(readings):
+        for column, number in enumerate(CLAIM_NUMBERS):
+            claim = reading["claims"][str(number)]
+            text = _effect_text(number, claim["effect"]) + ("" if claim["p"] is None else f"\np={claim['p']:.2g}")
             ax.text(column, row, text, ha="center", va="center", fontsize=6.5)
     ax.set_xticks(range(len(CLAIM_NUMBERS)), [f"claim {n}" for n in CLAIM_NUMBERS])
     ax.set_yticks(range(len(labels)), labels, fontsize=7.5)
@@ -382,8 +386,9 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
                 + (", ".join(r.label for r in promising(verdicts)) or "none") + ".\n\n" + claims_table(verdicts))
     claims = {None: verdicts[DEFAULT],
               **{reading.label: verdicts[reading] for reading in verdicts if reading != DEFAULT}}
-    write_reproduction(out, "sensitivity", heat_map(verdicts), arrays, ["reading", *TRIAL_HEADER], trial_rows, None,
-                       summary, claims, "Cart Pole: under which reading do the paper's claims hold?", preamble,
+    write_reproduction(out, "sensitivity", claims_heat_map(summary["readings"]), arrays, ["reading", *TRIAL_HEADER],
+                       trial_rows, None, summary, claims, "Cart Pole: under which reading do the paper's claims hold?",
+                       preamble,
                        shipped_arrays=shipped_arrays(results, [DEFAULT, *smallest]),
                        reading_title="The same claims under the reading '{label}'",
                        reading_note="Each change is from the default reading (docs/reproduction.md); same criteria.")

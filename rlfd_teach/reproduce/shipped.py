@@ -3,7 +3,7 @@
 A reproduction's raw ``curves.npz`` holds every trial's every episode (megabytes).
 The notebooks need much less: per method, the mean learning curve with its 95% CI
 band, and each trial's average and final performance.  :func:`compact` keeps
-exactly that (as float32), plus the run's scale and seed, in ``package_data.npz``;
+exactly that (as float32), plus the run's scale and seed (and a sweep's verdicts), in ``package_data.npz``;
 ``rlfd-teach reproduce NAME --ship`` copies it to ``rlfd_teach/data/NAME.npz`` and
 :func:`load` reads it back.
 """
@@ -20,11 +20,15 @@ import numpy as np
 from ..experiments.results import t_interval
 
 DATA_PACKAGE = "rlfd_teach.data"
+#: Parts of a summary that are shipped whole, when a reproduction has them: the sensitivity study's verdicts
+#: (claims held, effect and p per reading), which its stage-2 readings and its answer are made of.
+VERDICT_KEYS = ("readings", "promising", "smallest readings where all claims hold")
 
 
 def compact(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, np.ndarray]:
     """Mean curves with CI bands and per-trial summaries instead of every trial's every episode."""
-    small = {"meta": np.array(json.dumps({"figure": summary["figure"], "scale": summary["scale"]}, sort_keys=True))}
+    meta = {key: summary[key] for key in ("figure", "scale", *VERDICT_KEYS) if key in summary}
+    small = {"meta": np.array(json.dumps(meta, sort_keys=True))}
     for key, value in arrays.items():
         if key.endswith("/curves"):
             label = key[: -len("/curves")]
