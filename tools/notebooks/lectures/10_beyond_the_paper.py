@@ -36,14 +36,16 @@
 #   more than a local potential used as a bias;
 # - compute $\Phi^D$ exactly with a k-d tree, and say what discarding similar samples costs;
 # - judge the paper's free parameters (the scale of $\Phi^D$, σ, shape / initialise / both) against the size of a
-#   task's values, and set up a first ensemble experiment of your own.
+#   task's values, and set up a first ensemble experiment of your own;
+# - say which of the paper's unstated choices its Cart Pole conclusions turn on, and how a sensitivity study with
+#   criteria fixed in advance finds out.
 #
 # **Prerequisites.** The whole course, in particular notebooks [05](05_rlfd_shaping_on_cartpole.ipynb)
 # (initialise vs shape, look-ahead advice), [08](08_how_much_demonstration.ipynb) (local and global readings) and
 # [09](09_mario.ipynb) (MiniMario). The [glossary](../docs/glossary.md) explains the course's terms; the paper is
 # [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** About 60 minutes of reading with the two predict-then-run questions, plus 15 minutes if you
+# **Study time.** About 70 minutes of reading with the two predict-then-run questions, plus 15 minutes if you
 # record demonstrations of your own; there is no exercise, but every section ends in an experiment to extend.
 #
 # 1. your own demonstrations, in Cart Pole and in MiniMario, and how consistent they are;
@@ -52,7 +54,8 @@
 # 4. the free parameters: the scale of $\Phi^D$ and σ;
 # 5. shaping, initialising, or both, and look-ahead advice;
 # 6. a small ensemble of potentials;
-# 7. dynamic potentials, and a reading list.
+# 7. which unstated choices decide the Cart Pole results (the sensitivity study);
+# 8. dynamic potentials, and a reading list.
 #
 # Run time: about a minute (MiniMario's compiled learner does 300 episodes in a fraction of a second).
 
@@ -478,7 +481,80 @@ assert min(sigma_average[s] for s in (0.02, 0.5, 2.0)) <= averaged[0].mean() < s
 # Combining demonstrations of *several teachers* (section 7 of the paper) fits the same mould: one member per
 # teacher.
 #
-# ## 7 · Dynamic potentials, and where to read on
+# ## 7 · Which unstated choices decide the Cart Pole results?
+#
+# Notebook 05 found that, as we set Cart Pole up, the paper's first claim does not hold: RLfD (shaping) does not
+# learn much faster than RL. Our RL baseline may simply be stronger than the paper's: $Q_0 = 0$ is *optimistic*
+# under a reward of 0 per step and −1 on failure (every untried action looks at least as good as a tried one), and
+# the paper states neither its episode cap, nor its reward in full, nor its RL numbers. So the course asks: is
+# there a reasonable reading of what the paper leaves open under which Figures 1 and 2 look like the paper's?
+#
+# `rlfd-teach reproduce cartpole-sensitivity` varies, each alone from our default, σ, what the shaped agent acts on
+# ($Q$ or $Q + \Phi$), $a'$ in $F$, the demonstrator, the episode cap (with a fixed budget of steps per trial),
+# the reward's form, $\theta_0$ (zero, or *pessimistic*: the return of the worst episode) and how "initialise" is
+# realised under tile coding; then it combines the *promising* changes by a rule fixed before any run. Every
+# reading is judged by exactly the criteria of Figures 1 and 2 (claims 3–6 at lengths 2, 8, 128 and 2048), never
+# tuned per reading. The course ships one run of the sweep; its verdicts, as a table and a heat map:
+
+# %%
+from rlfd_teach.reproduce import claims_heat_map, shipped
+
+sweep = shipped.load("cartpole-sensitivity")
+meta = sweep["meta"]
+readings = {reading["label"]: reading for reading in meta["readings"]}
+print(f"the shipped sweep: {meta['scale']['n_trials']} trials × {meta['scale']['n_episodes']} episodes per point, "
+      f"{len(readings)} readings\n")
+print(f"{'reading':52s} {'held':>4s}   {'claim 1: shaping vs RL':>22s}   which claims hold")
+for label, reading in readings.items():
+    gain = reading["claims"]["1"]
+    held = [number for number, claim in reading["claims"].items() if claim["held"]]
+    print(f"{label:52s} {reading['claims held']:>2d}/6   {gain['effect']:+12.0%} (p = {gain['p']:.2g})"
+          f"   {', '.join(held) or 'none'}")
+claims_heat_map(meta["readings"])
+plt.show()
+
+# %% [markdown]
+# What the sweep answers, read from the verdicts above (each sentence below is computed from them):
+
+# %%
+from IPython.display import Markdown
+
+singles = {label: r for label, r in readings.items() if ";" not in label}
+best_single = max((label for label in singles if label != "default"),
+                  key=lambda label: singles[label]["claims"]["1"]["effect"])
+most_held = max(r["claims held"] for r in readings.values())
+held_most = [label for label, r in readings.items() if r["claims held"] == most_held]
+never = [n for n in ("1", "2", "3", "4", "5", "6") if not any(r["claims"][n]["held"] for r in readings.values())]
+rl_default = sweep["default/RL/average"].astype(float).mean()
+rl_best = sweep[f"{best_single}/RL/average"].astype(float).mean()
+smallest = meta["smallest readings where all claims hold"]
+display(Markdown("\n".join([
+    f"* **All six claims hold under:** {', '.join(f'`{label}`' for label in smallest)}." if smallest else
+    "* **No reading in the grid makes all six claims hold.**",
+    f"* The most claims held by one reading: **{most_held} of 6**, under "
+    f"{', '.join(f'`{label}`' for label in held_most)}.",
+    f"* Claims that hold under no reading: {', '.join(never) or 'none'}.",
+    f"* The single change that raises claim 1's effect most: **`{best_single}`** "
+    f"({singles[best_single]['claims']['1']['effect']:+.0%}, against {readings['default']['claims']['1']['effect']:+.0%} "
+    f"by default). RL then averages {rl_best:.0f} steps per episode, against {rl_default:.0f} by default.",
+])))
+# the prose below: pessimistic θ₀ is the change that matters most for claim 1, because it weakens RL;
+# σ alone never makes claim 1 hold
+assert best_single == "initial_q = pessimistic" and singles[best_single]["claims"]["1"]["held"]
+assert rl_best < rl_default / 2
+assert not any(singles[f"sigma = {sigma}"]["claims"]["1"]["held"] for sigma in (0.05, 0.1, 0.5))
+
+# %% [markdown]
+# **Read with care.** The shipped run has fewer trials than the paper's 100 per point (the line above the table
+# gives its scale), so a Welch test detects only clear effects, and a verdict near its threshold may flip at full
+# scale. These verdicts are a hypothesis for the paper-scale run (`--trials 100 --episodes 1000`, on a Dask
+# cluster: `docs/reproduction.md`), not a result. Two things hold at every scale we ran (2, then 10 trials) all the
+# same. The choice that turns claim 1 around is $\theta_0$: a pessimistic start removes the optimism that made our
+# RL baseline strong, and then a demonstration helps enormously, which is what the paper's Figure 1 shows. And σ,
+# the parameter the paper discusses most, never makes claim 1 hold on its own. A reproduction that omits "how Q was
+# initialised" and "what an episode's cap was" omits the choices its conclusions turn on.
+#
+# ## 8 · Dynamic potentials, and where to read on
 #
 # A potential need not stay fixed. Devlin and Kudenko (2012) showed that a potential that changes during learning,
 # $F = \gamma\,\Phi(s', t') - \Phi(s, t)$ with $t$ the time of each visit, still leaves the Nash equilibria (and,
@@ -536,6 +612,8 @@ assert min(sigma_average[s] for s in (0.02, 0.5, 2.0)) <= averaged[0].mean() < s
 #   in MiniMario the paper's scale 1 is a gentle tie-breaker.
 # * Shaping with state-action potentials needs look-ahead advice to keep the optimal policy; initialising alone
 #   does not, which makes it the safe choice when the Q-function is a table.
+# * A reproduction's verdicts can turn on choices its paper does not state: in Cart Pole, how Q is initialised
+#   decides whether a demonstration helps much, and a sweep judged by fixed criteria is how to find that out.
 # * Ensembles and dynamic potentials are the paper's and its successors' answers to "this requires tuning"; a
 #   cheap ensemble of *advice* (a vote, a mean) is not one of *learners*, and did not beat its best member here.
 #
