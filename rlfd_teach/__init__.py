@@ -21,9 +21,8 @@ Examples
 
 __version__ = "0.1.0"
 
-import importlib
-
 from . import _numba_cache
+from .lazy import lazy_getattr
 
 _numba_cache.configure()
 
@@ -71,16 +70,8 @@ PUBLIC_MODULES = {"checks": "rlfd_teach.checks", "widgets": "rlfd_teach.widgets"
 __all__ = sorted([*PUBLIC_API, *PUBLIC_MODULES])
 
 
-def __getattr__(name: str):
-    """Load a name of :data:`PUBLIC_API` (or a module of :data:`PUBLIC_MODULES`) the first time it is asked for."""
-    if name in PUBLIC_MODULES:
-        value = importlib.import_module(PUBLIC_MODULES[name])
-    elif name in PUBLIC_API:
-        value = getattr(importlib.import_module(PUBLIC_API[name]), name)
-    else:
-        raise AttributeError(f"module 'rlfd_teach' has no attribute {name!r}; the public API is rlfd_teach.__all__")
-    globals()[name] = value
-    return value
+#: Loads a name of :data:`PUBLIC_API` (or a module of :data:`PUBLIC_MODULES`) the first time it is asked for.
+__getattr__ = lazy_getattr(globals(), PUBLIC_API, PUBLIC_MODULES, hint="; the public API is rlfd_teach.__all__")
 
 
 def __dir__() -> list[str]:

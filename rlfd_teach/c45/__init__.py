@@ -13,8 +13,7 @@ pessimistic pruning, subtree raising), ``predict``, ``export`` (J48's printout),
 ``flat`` (the numba view).
 """
 
-import importlib
-
+from ..lazy import lazy_getattr
 from .flat import FlatTree, empty_flat_tree, flat_tree_predict, flat_tree_predict_one
 
 #: Names loaded on first use, by the module they live in: the estimator needs scikit-learn (about 2 s to
@@ -31,9 +30,4 @@ LAZY = {
 __all__ = ["FlatTree", "empty_flat_tree", "flat_tree_predict", "flat_tree_predict_one", *LAZY]
 
 
-def __getattr__(name: str):
-    if name in LAZY:
-        value = getattr(importlib.import_module(f"{__name__}.{LAZY[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__getattr__ = lazy_getattr(globals(), {name: f"{__name__}.{module}" for name, module in LAZY.items()})

@@ -11,9 +11,10 @@ from __future__ import annotations
 import importlib
 from pathlib import Path
 
+from ..lazy import lazy_getattr
+
 #: What the lectures use of the reproductions, loaded on first use: name -> the module it lives in.
 LAZY = {
-    "shipped": "shipped",
     "Scale": "summaries",
     **dict.fromkeys(("FIGURE1_LENGTH", "LOOK_AHEAD", "cartpole_demonstrations", "look_ahead_method"), "cartpole"),
     **dict.fromkeys(("figure1_claims", "figure2_claims"), "cartpole_claims"),
@@ -22,15 +23,8 @@ LAZY = {
     "PAPER_POINTS": "mario",
     **dict.fromkeys(("NEAR_OPTIMAL_FRACTION", "claims_markdown", "smallest_length", "welch_greater"), "claims"),
 }
-
-
-def __getattr__(name: str):
-    if name in LAZY:
-        module = importlib.import_module(f"{__name__}.{LAZY[name]}")
-        value = module if name == LAZY[name] else getattr(module, name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__getattr__ = lazy_getattr(globals(), {name: f"{__name__}.{module}" for name, module in LAZY.items()},
+                           modules={"shipped": f"{__name__}.shipped"})
 
 
 #: Reproductions: name -> "module:function(out, scale, progress)".
