@@ -13,6 +13,8 @@ import importlib
 import json
 import time
 
+from .validation import check_int
+
 #: Further benchmarks: name -> "module:function" returning a dict of measurements.
 SUITES = {
     "kernel": "rlfd_teach.bench:bench_kernel",
@@ -20,6 +22,7 @@ SUITES = {
     "kdtree": "rlfd_teach.bench:bench_kdtree",
     "c45": "rlfd_teach.bench:bench_c45",
     "fig1": "rlfd_teach.bench:bench_fig1",
+    "fig2": "rlfd_teach.bench:bench_fig2",
     "sweep": "rlfd_teach.bench:bench_sweep",
     "mario": "rlfd_teach.mario_bench:bench_mario",
     "mario-learning": "rlfd_teach.reproduce.mario:bench_mario_learning",
@@ -110,6 +113,40 @@ def bench_fig1(n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2) -> 
     return measured
 
 
+def bench_fig2(n_trials: int = 4, n_episodes: int = 1000, lengths=None) -> dict:
+    """Figure 2's cost in CPU-seconds at paper scale, estimated from ``n_trials`` trials of each point.
+
+    Figure 2 at paper scale is 100 trials of RL and 100 of each of its four learners (shaping,
+    shaping with look-ahead, HAT, LfD) at each of 13 lengths: 5,300 trials of 1000 episodes.  Here
+    every point's first ``n_trials`` trials (the paper's seeds, so its first demonstrations) run
+    on one core in this process, without the cache, and their process CPU time, scaled by
+    100 / ``n_trials``, estimates the paper-scale run.  Compiling, recording the demonstrations
+    and fitting the trees happen before the timing.  The estimate is per point, so a learner's
+    cost at each length is reported too (``fig2_cpu_s[label]``, summed over lengths).
+    """
+    from .experiments import run_trials
+    from .methods import paper_methods
+    from .reproduce.cartpole import FIGURE2_LENGTHS, LOOK_AHEAD, Scale, cartpole_demonstrations, look_ahead_method
+
+    n_trials = check_int("n_trials", n_trials, 1, 100)
+    methods = {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
+    scale = Scale()  # the paper's: its seeds and its demonstrations
+    points = [("RL", None)] + [(label, length) for length in (FIGURE2_LENGTHS if lengths is None else lengths)
+                               for label in methods if label != "RL"]
+    demonstrations = {length: cartpole_demonstrations(length, scale) for _, length in points if length}
+    cpu = {label: 0.0 for label in methods}
+    for label, length in points:
+        options = dict(seed=scale.seed, demonstrations=demonstrations.get(length), cache=False, progress=False)
+        run_trials("cartpole", methods[label], n_trials=1, n_episodes=2, **options)  # compile, fit the tree
+        start = time.process_time()
+        run_trials("cartpole", methods[label], n_trials=n_trials, n_episodes=n_episodes, **options)
+        cpu[label] += (time.process_time() - start) * scale.n_trials / n_trials
+    measured = {f"fig2_cpu_s[{label}]": seconds for label, seconds in cpu.items()}
+    measured["fig2_cpu_s[paper scale, estimated]"] = sum(cpu.values())
+    measured["fig2_trials_timed"] = n_trials * len(points)
+    return measured
+
+
 def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask: bool = True) -> dict:
     """The sensitivity sweep's cost: trials per second per core, and Dask's overhead against joblib.
 
@@ -171,13 +208,16 @@ def register(subparsers) -> None:
                         help="episodes of the pure-Python reference learner (kernel suite; default 40)")
     parser.add_argument("--kernel-episodes", type=int, default=2000, metavar="N",
                         help="episodes of the compiled kernel (kernel suite; default 2000)")
+    parser.add_argument("--fig2-trials", type=int, default=4, metavar="N",
+                        help="trials timed per point of Figure 2 (fig2 suite; 1 to 100, default 4)")
     parser.set_defaults(func=main)
 
 
 def main(args) -> int:
     """``rlfd-teach bench``: run the chosen suites and print their numbers (or JSON)."""
     measurements = {}
-    options = {"kernel": {"reference_episodes": args.reference_episodes, "kernel_episodes": args.kernel_episodes}}
+    options = {"kernel": {"reference_episodes": args.reference_episodes, "kernel_episodes": args.kernel_episodes},
+               "fig2": {"n_trials": args.fig2_trials}}
     for name in args.suite or ["kernel"]:
         measurements.update(run_suite(name, **options.get(name, {})))
     if args.json:

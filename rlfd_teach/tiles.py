@@ -89,7 +89,7 @@ def make_tile_coder(n_dims: int, n_tilings: int = 16, tiles_per_dim: int = 10) -
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def active_tiles_into(coder: TileCoder, x: np.ndarray, out: np.ndarray) -> None:
     """Write the ``n_tilings`` active feature indices of input ``x`` (in [0, 1]^d) into ``out``.
 

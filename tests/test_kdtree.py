@@ -3,7 +3,14 @@
 import numpy as np
 import pytest
 
-from rlfd_teach.priors.kdtree import LEAF_SIZE, build_kd_forest, empty_forest, nearest_squared_distance, tree_depth
+from rlfd_teach.priors.kdtree import (
+    LEAF_SIZE,
+    build_kd_forest,
+    empty_forest,
+    nearest_point,
+    nearest_squared_distance,
+    tree_depth,
+)
 
 
 def brute_force_squared_distance(points, query):
@@ -85,3 +92,27 @@ def test_tree_layout_keeps_every_point_once_and_respects_the_splits(n_points):
         right_block = forest.points[forest.node_start[left + 1] : forest.node_stop[left + 1]]
         assert len(left_block) + len(right_block) == len(block)
         assert np.all(left_block[:, dim] <= value) and np.all(right_block[:, dim] >= value)
+
+
+def test_a_search_from_any_start_row_finds_the_same_nearest_point():
+    """The start row only gives the first bound: any row of the tree, or none, or a row of another tree, same answer."""
+    rng = np.random.default_rng(11)
+    points = 0.5 + 0.05 * np.cumsum(rng.normal(size=(700, 4)), axis=0) / 5
+    labels = rng.integers(0, 2, len(points))
+    forest = build_kd_forest(points, labels, n_trees=2)
+    queries = np.vstack([rng.uniform(-0.5, 1.5, size=(100, 4)), points[:10]])
+    for tree in range(2):
+        rows = range(forest.node_start[forest.tree_start[tree]], forest.node_stop[forest.tree_start[tree]])
+        foreign = forest.node_start[forest.tree_start[1 - tree]]  # a row of the other tree: ignored
+        for query in queries:
+            expected = brute_force_squared_distance(points[labels == tree], query)
+            answers = {nearest_point(forest, tree, query, start)[0]
+                       for start in (-1, rows[0], rows[-1], int(rng.integers(rows[0], rows[-1] + 1)), foreign, 10**9)}
+            assert answers == {nearest_squared_distance(forest, tree, query)}
+            assert answers.pop() == pytest.approx(expected, abs=1e-12)
+            squared, row = nearest_point(forest, tree, query, -1)
+            assert row in rows and float(np.sum((forest.points[row] - query) ** 2)) == pytest.approx(squared, abs=1e-15)
+
+
+def test_an_empty_tree_has_no_nearest_row():
+    assert nearest_point(empty_forest(2, 3), 0, np.zeros(3), 0) == (np.inf, -1)

@@ -150,6 +150,19 @@ def test_calling_the_potential_uses_the_learners_kernel():
     assert [phi(state, a) for a in range(phi.n_actions)] == out.tolist()
 
 
+def test_the_search_memory_along_a_trajectory_changes_no_value():
+    """The learners pass ``nearest`` (last state's nearest rows): every value equals the memoryless call's, bit for bit."""
+    phi, rng = random_potential(2, n_samples=400)
+    trajectory = np.clip(0.5 + np.cumsum(rng.normal(scale=0.03, size=(300, 4)), axis=0), 0.0, 1.0)
+    nearest = np.full(phi.n_actions, -1, dtype=np.int64)
+    with_memory, without = np.empty(phi.n_actions), np.empty(phi.n_actions)
+    for state in trajectory:
+        prior_values(phi.spec(), state, with_memory, nearest)
+        prior_values(phi.spec(), state, without)
+        assert with_memory.tolist() == without.tolist()
+        assert np.all(nearest >= 0)  # it remembered a sample of each demonstrated action
+
+
 def test_prior_values_is_not_a_public_door():
     """It trusts its arguments (it is the learners' hot path), so it is not in the public API."""
     import rlfd_teach.priors as priors

@@ -97,7 +97,7 @@ def empty_flat_tree() -> FlatTree:
     return make_flat_tree([-1], [np.nan], [False], [0], [0], [], [], [0])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def flat_tree_predict_one(tree: FlatTree, x: np.ndarray) -> int:
     """The class index (into ``classes_``) the tree predicts for one input ``x``.
 

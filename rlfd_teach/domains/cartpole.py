@@ -106,7 +106,7 @@ def initial_value(params: CartPoleParams) -> float:
     return min(failure, step * (params.max_steps - 1) + failure, step * params.max_steps)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def physics_step(state: np.ndarray, action: int) -> bool:
     """Advance ``state`` = (x, ẋ, θ, θ̇) by one Euler step of τ in place; return *terminated*.
 
@@ -136,14 +136,14 @@ def physics_step(state: np.ndarray, action: int) -> bool:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def random_start(state: np.ndarray) -> None:
     """Draw the start state uniformly from [−0.05, 0.05]⁴, as Gymnasium's reset does."""
     for i in range(STATE_DIM):
         state[i] = -START_HALF_WIDTH + 2.0 * START_HALF_WIDTH * np.random.random()
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def normalise_into(state: np.ndarray, out: np.ndarray) -> None:
     """Clip ``state`` to the tiling bounds and rescale it to [0, 1]⁴, into ``out``."""
     for i in range(STATE_DIM):

@@ -26,6 +26,8 @@ Reaching the step cap *truncates* the episode: the target still bootstraps from 
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
@@ -38,7 +40,7 @@ from .policy import epsilon_greedy, is_greedy, target_action
 from .traces import Traces, apply_traces, clear_traces, visit
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def linear_q(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: PriorUse, action: int) -> float:
     """Q(s, a) = Σ_{i∈F(s)} θ[a, i], + b(s, a) when initialising (:func:`.prior_step.value_with_prior`)."""
     total = 0.0
@@ -47,13 +49,27 @@ def linear_q(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: Pri
     return value_with_prior(total, prior[action], use)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def linear_q_into(weights: np.ndarray, tiles: np.ndarray, prior: np.ndarray, use: PriorUse,
                   out: np.ndarray) -> np.ndarray:
     """Q(s, ·) of every action into ``out`` (see :func:`linear_q`); returns ``out``."""
     for a in range(weights.shape[0]):
         out[a] = linear_q(weights, tiles, prior, use, a)
     return out
+
+
+class StepBuffers(NamedTuple):
+    """The arrays one learning step writes, allocated once per call of :func:`cartpole_q_lambda`."""
+
+    state: np.ndarray  # (4,) the physical state (x, ẋ, θ, θ̇)
+    features: np.ndarray  # (4,) the state normalised to [0, 1]
+    tiles: np.ndarray  # (n_tilings,) int64, F(S)
+    next_tiles: np.ndarray  # (n_tilings,) int64, F(S')
+    b: np.ndarray  # (n_actions,) b(S, ·)
+    next_b: np.ndarray  # (n_actions,) b(S', ·)
+    next_q: np.ndarray  # (n_actions,) Q(S', ·)
+    acting: np.ndarray  # (n_actions,) the values acted on
+    nearest: np.ndarray  # (n_actions,) int64, the k-d search's memory (see prior_values)
 
 
 @njit(cache=True)
@@ -86,21 +102,32 @@ def cartpole_q_lambda(
     step the pole falls and ``step_reward`` on every other step (the paper's sparse signal:
     0 and −1; see :data:`rlfd_teach.domains.cartpole.REWARDS`).
     """
+    buffers = StepBuffers(
+        np.empty(STATE_DIM), np.empty(STATE_DIM), np.empty(coder.n_tilings, dtype=np.int64),
+        np.empty(coder.n_tilings, dtype=np.int64), np.empty(N_ACTIONS), np.empty(N_ACTIONS), np.empty(N_ACTIONS),
+        np.empty(N_ACTIONS), np.full(N_ACTIONS, -1, dtype=np.int64),
+    )
+    run_episodes(weights, traces, coder, prior, use, learn, alpha, gamma, epsilon, n_episodes, max_steps, seed,
+                 steps_out, step_reward, failure_reward, buffers)
+
+
+@njit(cache=True, _nrt=False)
+def run_episodes(weights, traces, coder, prior, use, learn, alpha, gamma, epsilon, n_episodes, max_steps, seed,
+                 steps_out, step_reward, failure_reward, buffers: StepBuffers) -> None:
+    """The loop of :func:`cartpole_q_lambda`, in ``buffers``; compiled without numba's reference counting.
+
+    Every helper it calls is inlined, so the step runs with no call and no reference-count
+    update (numba refuses to compile an allocation here, which keeps it that way).
+    """
     np.random.seed(seed)
-    state = np.empty(STATE_DIM)
-    features = np.empty(STATE_DIM)
-    tiles = np.empty(coder.n_tilings, dtype=np.int64)
-    next_tiles = np.empty(coder.n_tilings, dtype=np.int64)
-    b = np.empty(N_ACTIONS)
-    next_b = np.empty(N_ACTIONS)
-    next_q = np.empty(N_ACTIONS)
-    acting = np.empty(N_ACTIONS)
+    state, features, tiles, next_tiles = buffers.state, buffers.features, buffers.tiles, buffers.next_tiles
+    b, next_b, next_q, acting, nearest = buffers.b, buffers.next_b, buffers.next_q, buffers.acting, buffers.nearest
     for episode in range(n_episodes):
         clear_traces(traces)
         random_start(state)
         normalise_into(state, features)
         active_tiles_into(coder, features, tiles)
-        prior_values(prior, features, b)
+        prior_values(prior, features, b, nearest)
         acting_values_into(linear_q_into(weights, tiles, b, use, next_q), b, use, acting)
         action = epsilon_greedy(acting, epsilon)
         steps = max_steps
@@ -111,7 +138,7 @@ def cartpole_q_lambda(
             if not terminated:
                 normalise_into(state, features)
                 active_tiles_into(coder, features, next_tiles)
-                prior_values(prior, features, next_b)
+                prior_values(prior, features, next_b, nearest)
                 acting_values_into(linear_q_into(weights, next_tiles, next_b, use, next_q), next_b, use, acting)
                 next_action = epsilon_greedy(acting, epsilon)
                 best = target_action(acting, next_action)
@@ -125,7 +152,9 @@ def cartpole_q_lambda(
                 break
             if not is_greedy(acting, next_action):
                 clear_traces(traces)
-            tiles[:] = next_tiles
-            b[:] = next_b
+            for i in range(tiles.shape[0]):  # S ← S' (element by element: no runtime here)
+                tiles[i] = next_tiles[i]
+            for a in range(b.shape[0]):
+                b[a] = next_b[a]
             action = next_action
         steps_out[episode] = steps

@@ -58,14 +58,14 @@ def make_traces(n_actions: int, n_features: int, n_active: int, gamma_lambda: fl
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def clear_traces(traces: Traces) -> None:
     """E ← 0 (a cut after a non-greedy action, or a new episode)."""
     traces.cursor[0] = 0
     traces.cursor[2] = traces.cursor[1]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def visit(traces: Traces, features: np.ndarray, action: int) -> None:
     """e(i) ← 1 for every feature i of (s, a): replacing traces.  Call once per step, before :func:`apply_traces`."""
     traces.cursor[1] += 1
@@ -82,7 +82,7 @@ def visit(traces: Traces, features: np.ndarray, action: int) -> None:
         traces.last_visit[action, i] = clock
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def apply_traces(traces: Traces, weights: np.ndarray, step: float) -> None:
     """θ ← θ + step · e, with step = αδ and e = (γλ)^age; traces K steps old are dropped."""
     clock = traces.cursor[1]

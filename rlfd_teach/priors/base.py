@@ -44,7 +44,7 @@ class Prior(ABC):
         if self._compiled_prior_values is None:
             self._compiled_prior_values = prior_values_for_python(self.spec())
         out = np.empty(self.n_actions)
-        self._compiled_prior_values(self.spec(), state, out)
+        self._compiled_prior_values(self.spec(), state, out, None)
         return float(out[action])
 
     def table(self, states) -> np.ndarray:

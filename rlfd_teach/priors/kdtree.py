@@ -25,7 +25,16 @@ from each node it goes down the *near* child first, visits the *far* child only 
 both the splitting plane and the far child's bounding box are closer than the best
 distance so far, and climbs back to the parent otherwise.  Which child it came from
 tells it what to do next.  (The box test matters for queries far from every
-demonstration, where the plane test alone would visit nearly every leaf.)
+demonstration, where the plane test alone would visit nearly every leaf.)  The near
+child is skipped too when its box is no closer than the best distance so far.
+
+A search may start from a known point (``start_row``): its distance is the first
+"best so far".  Along a trajectory the nearest sample of the previous state is close
+to the nearest sample of this one, so the search starts with a tight bound and prunes
+more cells.  The start changes how much is visited, never the result: the answer is
+the minimum of the same sums of squares, and a cell is only skipped when no point in
+it can be strictly closer (its box distance, computed with the same roundings, is a
+lower bound of every point's).
 """
 
 from __future__ import annotations
@@ -161,15 +170,29 @@ def _box_squared_distance(forest: KDForest, node: int, query: np.ndarray) -> flo
 
 
 @njit(cache=True, inline="always")
-def nearest_squared_distance(forest: KDForest, tree: int, query: np.ndarray) -> float:
-    """``min ‖query − p‖²`` over the points p of tree ``tree``; ``inf`` for an empty tree.
+def _squared_distance(forest: KDForest, row: int, query: np.ndarray) -> float:
+    """``‖query − points[row]‖²``, summed coordinate by coordinate from 0."""
+    squared = 0.0
+    for k in range(query.shape[0]):
+        difference = query[k] - forest.points[row, k]
+        squared += difference * difference
+    return squared
 
-    Exact: the same sums of squares as a brute-force scan, found by visiting only the
-    cells that can hold a closer point.
+
+@njit(cache=True, inline="always")
+def nearest_point(forest: KDForest, tree: int, query: np.ndarray, start_row: int = -1) -> tuple[float, int]:
+    """``(min ‖query − p‖², row of such a p)`` over the points p of tree ``tree``; ``(inf, -1)`` if it is empty.
+
+    ``start_row``, when it is a row of this tree (e.g. the answer for the previous state of a
+    trajectory), gives the first bound; any other value starts from ``inf``.  Exact either
+    way: the same sums of squares as a brute-force scan, found by visiting only the cells that
+    can hold a strictly closer point.
     """
     first = forest.tree_start[tree]
     n_nodes = forest.tree_start[tree + 1] - first
-    best = np.inf
+    best, best_row = np.inf, -1
+    if n_nodes > 0 and forest.node_start[first] <= start_row < forest.node_stop[first]:
+        best, best_row = _squared_distance(forest, start_row, query), start_row
     node = 0 if n_nodes > 0 else -1  # -1: above the root, the search is over
     came_from = -1
     while node >= 0:
@@ -178,20 +201,20 @@ def nearest_squared_distance(forest: KDForest, tree: int, query: np.ndarray) -> 
         left = 2 * node + 1
         if left >= n_nodes:  # a leaf: compare with each of its points, then climb
             for row in range(forest.node_start[here], forest.node_stop[here]):
-                squared = 0.0
-                for k in range(query.shape[0]):
-                    difference = query[k] - forest.points[row, k]
-                    squared += difference * difference
+                squared = _squared_distance(forest, row, query)
                 if squared < best:
-                    best = squared
+                    best, best_row = squared, row
             came_from = node
             node = parent
             continue
         gap = query[forest.split_dim[here]] - forest.split_value[here]
         near = left if gap < 0.0 else left + 1
-        if came_from == parent:  # arriving from above: search the near side first
-            came_from = node
-            node = near
+        if came_from == parent:  # arriving from above: search the near side first, unless its box is too far
+            if _box_squared_distance(forest, first + near, query) < best:
+                came_from = node
+                node = near
+            else:
+                came_from = near  # as if the near side were searched: next, the far side's turn
             continue
         far = 2 * left + 1 - near
         # The far box lies beyond the plane, so its distance is at least gap²: test the cheap bound first.
@@ -201,5 +224,10 @@ def nearest_squared_distance(forest: KDForest, tree: int, query: np.ndarray) -> 
             continue
         came_from = node  # both sides done, or the far side is too far: climb
         node = parent
-    return best
+    return best, best_row
 
+
+@njit(cache=True, inline="always")
+def nearest_squared_distance(forest: KDForest, tree: int, query: np.ndarray) -> float:
+    """``min ‖query − p‖²`` over the points p of tree ``tree``; ``inf`` for an empty tree (see :func:`nearest_point`)."""
+    return nearest_point(forest, tree, query, -1)[0]

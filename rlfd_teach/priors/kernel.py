@@ -21,12 +21,12 @@ import numpy as np
 from numba import njit
 
 from ..c45 import flat_tree_predict_one
-from .kdtree import nearest_squared_distance
+from .kdtree import nearest_point
 from .spec import KIND_DEMO_POTENTIAL, KIND_TREE, PriorSpec
 
 
-@njit(cache=True, _nrt=False)
-def prior_values(spec: PriorSpec, state: np.ndarray, out: np.ndarray) -> None:
+@njit(cache=True, _nrt=False, inline="always")
+def prior_values(spec: PriorSpec, state: np.ndarray, out: np.ndarray, nearest=None) -> None:
     """Fill ``out[a] = b(state, a)`` for every action a (allocation-free).
 
     - kind 1, Φᴰ (section 3): ``Φᴰ(s, a) = max_{(sᵈ, a)} exp(−‖s − sᵈ‖² / 2σ)``, computed
@@ -43,10 +43,19 @@ def prior_values(spec: PriorSpec, state: np.ndarray, out: np.ndarray) -> None:
         The state, normalised to [0, 1] as for the prior's demonstration.
     out : ndarray of shape (n_actions,)
         Receives the values.
+    nearest : ndarray of int64, shape (n_actions,), optional
+        Kind 1, for a learner that walks a trajectory: ``nearest[a]`` is the row of the
+        demonstrated sample found nearest to the previous state for action a (−1: none yet).
+        Each search starts from it and stores its own answer there.  It makes the searches
+        cheaper, never their results (:func:`~rlfd_teach.priors.kdtree.nearest_point`).
     """
     if spec.kind == KIND_DEMO_POTENTIAL:
         for action in range(spec.n_actions):
-            out[action] = math.exp(-nearest_squared_distance(spec.forest, action, state) * spec.inv_two_sigma)
+            start = -1 if nearest is None else nearest[action]
+            squared, row = nearest_point(spec.forest, action, state, start)
+            if nearest is not None:
+                nearest[action] = row
+            out[action] = math.exp(-squared * spec.inv_two_sigma)
     elif spec.kind == KIND_TREE:
         suggested = spec.class_to_action[flat_tree_predict_one(spec.tree, state)]
         for action in range(spec.n_actions):
@@ -69,11 +78,12 @@ def prior_values_for_python(spec: PriorSpec):
     Calling a numba function from Python first works out the numba type of every argument, and
     for a ``PriorSpec`` (a NamedTuple of some 20 arrays) that costs more than the search itself.
     The compiled entry point for those types skips it; it still checks and unboxes each argument.
-    Pass it a float64 state of shape (n_dims,) and a float64 ``out`` of shape (n_actions,), both
-    writable and C-contiguous, as :meth:`Prior.__call__ <rlfd_teach.priors.Prior.__call__>` does.
+    Pass it a float64 state of shape (n_dims,), a float64 ``out`` of shape (n_actions,), both
+    writable and C-contiguous, and ``None``, as :meth:`Prior.__call__ <rlfd_teach.priors.Prior.__call__>` does.
     With ``NUMBA_DISABLE_JIT=1`` it is :func:`prior_values` itself.
     """
     if not isinstance(prior_values, numba.core.dispatcher.Dispatcher):
         return prior_values
     example_state, example_out = np.zeros(spec.n_dims), np.zeros(spec.n_actions)
-    return prior_values.compile(tuple(numba.typeof(value) for value in (spec, example_state, example_out)))
+    types = tuple(numba.typeof(value) for value in (spec, example_state, example_out))
+    return prior_values.compile(types + (numba.types.none,))  # ``nearest=None``: one state at a time

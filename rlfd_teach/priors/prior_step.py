@@ -30,7 +30,7 @@ from numba import njit
 from .kernel import prior_values
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shaping_reward(potential: float, next_potential: float, gamma: float, next_is_terminal: bool) -> float:
     """F = γΦ(s′, a′) − Φ(s, a), or γΦ(s′) − Φ(s); Φ of a terminal s′ counts as 0.
 
@@ -82,7 +82,7 @@ def initial_q_table(prior: np.ndarray, use) -> np.ndarray:
     return prior.copy() if use.initialise else np.zeros_like(prior)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def value_with_prior(learned: float, prior_value: float, use) -> float:
     """Q(s, a) = θᵀφ(s, a) + b(s, a) when ``use.initialise`` (θ₀ = 0 gives Q₀ = b), else θᵀφ(s, a).
 
@@ -98,7 +98,7 @@ def value_with_prior(learned: float, prior_value: float, use) -> float:
     return learned + prior_value if use.initialise else learned
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def acting_values_into(q_values: np.ndarray, prior_values: np.ndarray, use, out: np.ndarray) -> np.ndarray:
     """The values the agent acts on, into ``out``: Q(s, ·) + b(s, ·) with ``use.look_ahead``, else Q(s, ·).
 
@@ -117,7 +117,7 @@ def acting_values_into(q_values: np.ndarray, prior_values: np.ndarray, use, out:
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shaped_target(reward: float, gamma: float, terminal: bool, next_q: np.ndarray, potential: float,
                   next_potentials: np.ndarray, next_action: int, best: int, use) -> float:
     """Q-learning's target r + F + γ Q(s′, a*), with Q(s′, ·) = 0 and b(s′, ·) = 0 when s′ is terminal.
