@@ -96,11 +96,11 @@ def active_tiles_into(coder: TileCoder, x: np.ndarray, out: np.ndarray) -> None:
     Inputs outside [0, 1] are clipped, so the edge tiles absorb everything beyond the bounds.
     """
     for t in range(coder.n_tilings):
-        index = t * coder.tiles_per_tiling
-        for i in range(x.shape[0]):
-            scaled = min(max(x[i], 0.0), 1.0) * coder.tiles_per_dim
-            index += int(scaled + coder.offsets[t, i]) * coder.strides[i]  # int() is floor for values >= 0
-        out[t] = index
+        out[t] = t * coder.tiles_per_tiling
+    for i in range(x.shape[0]):  # dimension by dimension: x_i is clipped and scaled once for all tilings
+        scaled = min(max(x[i], 0.0), 1.0) * coder.tiles_per_dim
+        for t in range(coder.n_tilings):
+            out[t] += int(scaled + coder.offsets[t, i]) * coder.strides[i]  # int() is floor for values >= 0
 
 
 def active_tiles(coder: TileCoder, x) -> np.ndarray:

@@ -35,3 +35,41 @@ def test_a_reduced_rerun_matches_the_shipped_format_and_seed(name, tmp_path, mon
         assert value.ndim == shipped[key].ndim, key
         if key.endswith(("mean_curve", "ci_low", "ci_high")) or key == "lengths":
             assert value.shape[:-1] == shipped[key].shape[:-1], key  # all but the episode axis
+
+
+# Points of the shipped Cart Pole figures and how many of their first trials to rerun: the long demonstrations
+# (where the k-d search and the C4.5 tree work hardest) and the 128-step one of Figure 1.  HAT's second trial at
+# 4096 steps is the one a stale digest got wrong after the J48 split-point fix.
+RERUN_POINTS = [
+    ("cartpole-fig2", "RL", None, 1),
+    ("cartpole-fig2", "RLfD (shaping)", 4096, 2),
+    ("cartpole-fig2", "RLfD (shaping, look-ahead)", 2048, 1),
+    ("cartpole-fig2", "RLfD (HAT)", 4096, 2),
+    ("cartpole-fig2", "LfD", 4096, 2),
+    ("cartpole-fig1", "RLfD (HAT)", 128, 2),
+    ("cartpole-fig1", "RLfD (shaping)", 128, 1),
+]
+
+
+@pytest.mark.parametrize("name, label, length, n_trials", RERUN_POINTS)
+def test_the_shipped_cartpole_figures_are_what_the_code_computes(name, label, length, n_trials):
+    """The first trials of a shipped point, rerun at the paper's scale and seed without the cache, equal it exactly.
+
+    Each trial's average and final performance are means of whole step counts, so equality is exact on any CPU
+    whose trajectories are the same (tests/test_notebooks_portable.py perturbs the numeric environment).
+    """
+    from rlfd_teach.experiments import run_trials
+    from rlfd_teach.methods import paper_methods
+    from rlfd_teach.reproduce.cartpole import FIGURE2_LENGTHS, LOOK_AHEAD, cartpole_demonstrations, look_ahead_method
+    from rlfd_teach.reproduce.summaries import Scale
+
+    shipped = load(name)
+    scale = Scale(**shipped["meta"]["scale"])
+    method = look_ahead_method() if label == LOOK_AHEAD else paper_methods("cartpole")[label]
+    demonstrations = None if length is None else cartpole_demonstrations(length, scale)
+    rerun = run_trials("cartpole", method, n_trials=n_trials, n_episodes=scale.n_episodes, seed=scale.seed,
+                       demonstrations=demonstrations, cache=False, progress=False)
+    point = () if name == "cartpole-fig1" or length is None else (FIGURE2_LENGTHS.index(length),)
+    for kind, values in (("average", rerun.curves.mean(axis=1)), ("final", rerun.final)):
+        expected = shipped[f"{label}/{kind}"][point][:n_trials]
+        np.testing.assert_array_equal(values.astype(expected.dtype), expected, err_msg=f"{name} {label} {kind}")
