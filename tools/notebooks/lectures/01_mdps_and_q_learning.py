@@ -142,7 +142,8 @@ print(f"\n{len(path) - 1} moves;  V*(S) = {solution.v[path[0]]:.6f} = 0.9^12 = {
 # **Exploration.** To learn about actions it does not yet rate highly, the agent acts *ε-greedily*: with
 # probability $\varepsilon$ a uniformly random action, otherwise a greedy one, $\arg\max_a Q(s, a)$, with ties
 # broken uniformly at random (Sutton & Barto 2018, section 2.2). This is the code every learner of the course runs,
-# compiled by numba (the same Python runs interpreted with `NUMBA_DISABLE_JIT=1`):
+# compiled by numba (the same Python runs interpreted with `NUMBA_DISABLE_JIT=1`); `inline="always"` pastes it into
+# each learner's compiled loop instead of calling it, which saves the cost of a call at every step:
 
 # %%
 print(inspect.getsource(epsilon_greedy.py_func))
