@@ -125,11 +125,10 @@ def bench_fig2(n_trials: int = 4, n_episodes: int = 1000, lengths=None) -> dict:
     cost at each length is reported too (``fig2_cpu_s[label]``, summed over lengths).
     """
     from .experiments import run_trials
-    from .methods import paper_methods
-    from .reproduce.cartpole import FIGURE2_LENGTHS, LOOK_AHEAD, Scale, cartpole_demonstrations, look_ahead_method
+    from .reproduce.cartpole import FIGURE2_LENGTHS, Scale, cartpole_demonstrations, figure_methods
 
     n_trials = check_int("n_trials", n_trials, 1, 100)
-    methods = {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
+    methods = figure_methods()
     scale = Scale()  # the paper's: its seeds and its demonstrations
     points = [("RL", None)] + [(label, length) for length in (FIGURE2_LENGTHS if lengths is None else lengths)
                                for label in methods if label != "RL"]

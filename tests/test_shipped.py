@@ -59,13 +59,12 @@ def test_the_shipped_cartpole_figures_are_what_the_code_computes(name, label, le
     whose trajectories are the same (tests/test_notebooks_portable.py perturbs the numeric environment).
     """
     from rlfd_teach.experiments import run_trials
-    from rlfd_teach.methods import paper_methods
-    from rlfd_teach.reproduce.cartpole import FIGURE2_LENGTHS, LOOK_AHEAD, cartpole_demonstrations, look_ahead_method
+    from rlfd_teach.reproduce.cartpole import FIGURE2_LENGTHS, cartpole_demonstrations, figure_methods
     from rlfd_teach.reproduce.summaries import Scale
 
     shipped = load(name)
     scale = Scale(**shipped["meta"]["scale"])
-    method = look_ahead_method() if label == LOOK_AHEAD else paper_methods("cartpole")[label]
+    method = figure_methods()[label]
     demonstrations = None if length is None else cartpole_demonstrations(length, scale)
     rerun = run_trials("cartpole", method, n_trials=n_trials, n_episodes=scale.n_episodes, seed=scale.seed,
                        demonstrations=demonstrations, cache=False, progress=False)

@@ -38,6 +38,11 @@ def look_ahead_method():
     return rlfd_shaping(PAPER_SIGMA["cartpole"], next_action="greedy", look_ahead=True)
 
 
+def figure_methods() -> dict:
+    """The arms of Figures 1 and 2: the paper's four methods and RLfD (shaping) with look-ahead advice."""
+    return {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
+
+
 def cartpole_demonstrations(length: int, scale: Scale) -> list:
     """``scale.demos_used`` distinct ``length``-step demonstrations by the near-optimal RL agent, 5% random moves."""
     demonstrator = train_cartpole_demonstrator(seed=scale.seed)
@@ -59,7 +64,7 @@ def run_with_figure1_demonstrations(methods: dict, scale: Scale, name: str, prog
 
 def figure1(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     """Figure 1: learning curves of RL, RLfD (shaping), RLfD (HAT), and the LfD level, 128-step demonstration."""
-    methods = {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
+    methods = figure_methods()
     results = run_with_figure1_demonstrations(methods, scale, "cartpole-fig1", progress)
 
     figure, ax = plt.subplots(figsize=(6.4, 4.0))
@@ -85,7 +90,7 @@ def figure1(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
 
 def figure2(out: Path, scale: Scale = Scale(), lengths=FIGURE2_LENGTHS, progress: bool = True) -> dict:
     """Figure 2: (a) average and (b) final performance against demonstration length 1 ... 4096."""
-    methods = {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
+    methods = figure_methods()
     learners = (SHAPING, LOOK_AHEAD, "RLfD (HAT)", "LfD")
     total = (1 + len(learners) * len(lengths)) * scale.n_trials
     per_length = {label: [] for label in learners}
