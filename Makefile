@@ -35,9 +35,14 @@ lock:
 # `make lab`: the course as a student needs it.  The server's root is the repository, so the lectures'
 # links to ../exercises/ and ../solutions/ open; the first page is the welcome notebook; the settings
 # defaults in jupyter/overrides.json switch off JupyterLab's news prompt and update check (read from the
-# repository: nothing is written to the home folder).  tests/browser starts its server with these options.
+# repository: nothing is written to the home folder).  nbgrader is the instructors' tool (`rlfd-teach release`
+# and `grade` use it from Python), so its menus (formgrader, course list, create assignment) are hidden from
+# students: jupyter/page_config.json disables its lab extension and NBGRADER_OFF its server extensions.
+# tests/browser starts its server with these options.
+NBGRADER_OFF := $(foreach part,formgrader validate_assignment assignment_list course_list,\
+                  --ServerApp.jpserver_extensions=nbgrader.server_extensions.$(part)=False)
 LAB_OPTIONS := '--ServerApp.root_dir=$(CURDIR)' --LabApp.default_url=/lab/tree/notebooks/00_welcome.ipynb \
-               '--LabApp.app_settings_dir=$(CURDIR)/jupyter'
+               '--LabApp.app_settings_dir=$(CURDIR)/jupyter' $(NBGRADER_OFF)
 # JupyterLab refuses to run as root unless told to (containers, CI machines).
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root,)
 lab: setup

@@ -244,6 +244,7 @@ def test_the_grade_command_writes_a_gradebook_and_a_summary(tmp_path, capsys):
     assert args.func(args) == 0
     out = capsys.readouterr().out
     assert "graded 2 submission(s) of 04_demo_potential" in out and "empty 1, not-a-notebook 1" in out
+    assert "book.csv: 2 students" in out and "mean 0.00 of" in out  # the class's progress follows the summary
     rows = list(csv.DictReader(open(tmp_path / "book.csv")))
     assert [(row["student"], row["status"], row["total"]) for row in rows] == [("ann", "empty", "0"),
                                                                               ("ben", "not-a-notebook", "0")]
@@ -254,6 +255,29 @@ def test_the_grade_command_writes_a_gradebook_and_a_summary(tmp_path, capsys):
     with pytest.raises(ValueError, match="--jobs"):
         args.jobs = 0
         args.func(args)
+
+
+def test_class_progress_counts_each_tasks_full_marks_from_a_gradebook(tmp_path, capsys):
+    from rlfd_teach.cli import main
+
+    tasks = load_assignment(SOLUTION).tasks
+    first, second = tasks[0], tasks[1]
+    book = tmp_path / "book.csv"
+    names = [graded.task.name for graded in tasks]
+    with open(book, "w", newline="") as file:
+        writer = csv.writer(file)
+        writer.writerow(["student", "status", *names, "total", "detail"])
+        writer.writerow(["ann", "graded", *[graded.points for graded in tasks], 0, ""])
+        writer.writerow(["ben", "graded", 0, *[graded.points for graded in tasks[1:]], 0, ""])
+        writer.writerow(["cem", "timeout", *[""] * len(tasks), 0, "ran out of time"])
+    argv = ["class-progress", str(book), "--assignment", ASSIGNMENT, "--solutions", str(ROOT / "solutions")]
+    assert main(argv) == 0
+    lines = {line.split()[0]: line for line in capsys.readouterr().out.splitlines()[2:]}
+    assert " 1/3 " in lines[first.task.name] and f"mean {first.points / 3:.2f} of {first.points:g}" in \
+        lines[first.task.name]
+    assert " 2/3 " in lines[second.task.name]
+    assert main(["class-progress", str(tmp_path / "none.csv"), "--assignment", ASSIGNMENT]) == 2
+    assert "does not exist" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("source, found", [

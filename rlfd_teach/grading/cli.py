@@ -1,4 +1,4 @@
-"""``rlfd-teach grade``: the instructor's one command."""
+"""``rlfd-teach grade``: the instructor's one command; ``rlfd-teach class-progress``: where the class stands."""
 
 from __future__ import annotations
 
@@ -42,6 +42,33 @@ def register(subparsers) -> None:
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(func=main)
 
+    progress = subparsers.add_parser(
+        "class-progress", help="per task, how many students of a gradebook earned all its points",
+        description="Read a gradebook written by `rlfd-teach grade` and show, for each task of the assignment, "
+                    "how many students earned all of its points and the mean points earned.")
+    progress.add_argument("gradebook", type=Path, help="the gradebook CSV of `rlfd-teach grade`")
+    progress.add_argument("--assignment", required=True,
+                          help="the exercise the gradebook grades, e.g. 04_demo_potential, or a solution's path")
+    progress.add_argument("--solutions", type=Path, default=Path("solutions"), help="folder of solution notebooks")
+    progress.set_defaults(func=class_progress)
+
+
+def _class_progress_table(gradebook: Path, assignment):
+    from ..checks.progress import gradebook_progress
+
+    return gradebook_progress(gradebook, {graded.task.name: graded.points for graded in assignment.tasks})
+
+
+def class_progress(args: argparse.Namespace) -> int:
+    """``rlfd-teach class-progress GRADEBOOK --assignment NAME``: print the class's progress table."""
+    from .assignment import load_assignment
+
+    if not args.gradebook.is_file():
+        raise FileNotFoundError(f"gradebook {args.gradebook} does not exist; write it with `rlfd-teach grade "
+                                f"SUBMISSIONS --assignment {args.assignment} --out {args.gradebook}`")
+    print(_class_progress_table(args.gradebook, load_assignment(args.assignment, args.solutions)).text())
+    return 0
+
 
 def main(args: argparse.Namespace) -> int:
     from ..validation import check_int, check_positive
@@ -57,8 +84,9 @@ def main(args: argparse.Namespace) -> int:
                     memory_mb=check_int("--memory", args.memory, 256), disk_mb=check_int("--disk", args.disk, 1),
                     processes=check_int("--processes", args.processes, 16))
     seed = args.seed if args.seed is not None else os.environ.get(SEED_VARIABLE)
+    assignment = load_assignment(args.assignment, args.solutions)
     try:
-        summary = grade(args.submissions, load_assignment(args.assignment, args.solutions), out=args.out,
+        summary = grade(args.submissions, assignment, out=args.out,
                         feedback=args.feedback, jobs=args.jobs, regrade=args.regrade,
                         seed=None if seed is None else int(seed), limits=limits, progress=not args.no_progress,
                         unsafe_no_sandbox=args.unsafe_no_sandbox)
@@ -66,6 +94,8 @@ def main(args: argparse.Namespace) -> int:
         print(f"rlfd-teach grade: {error}", file=sys.stderr)
         return 2
     print(summary)
+    if args.out.is_file():
+        print(_class_progress_table(args.out, assignment).text())
     print(f"gradebook: {args.out}   feedback: {args.feedback}/")
     if summary.statuses.get(GRADER_ERROR) or summary.unrecorded:
         print(f"{summary.statuses.get(GRADER_ERROR, 0)} submission(s) hit a grader error and "

@@ -1,4 +1,6 @@
-"""``make lab`` opens the course as a student needs it: the welcome notebook first, every link reachable, no news prompt.
+"""``make lab`` opens the course as a student needs it.
+
+The welcome notebook first, every link reachable, no news prompt, and none of nbgrader's instructor menus.
 
 The server is started with the Makefile's own options (:func:`~.server.course_lab_options`) in a
 throwaway copy of the repository, so what is checked here is what ``make lab`` serves.
@@ -6,7 +8,9 @@ throwaway copy of the repository, so what is checked here is what ``make lab`` s
 
 import json
 import re
+import urllib.error
 import urllib.parse
+import urllib.request
 
 import nbformat
 import pytest
@@ -90,3 +94,18 @@ def test_the_news_prompt_is_switched_off(open_notebook, jupyter_lab):
     page = open_notebook("notebooks/00_welcome.ipynb")
     page.page.wait_for_timeout(2_000)  # the prompt is emitted once the settings have loaded
     expect(page.page.get_by_text(NEWS_PROMPT)).to_have_count(0)
+
+
+NBGRADER_COMMANDS = ("nbgrader:open-formgrader", "nbgrader:open-create-assignment", "nbgrader:open-course-list",
+                     "nbgrader:open-assignment-list")
+
+
+def test_nbgraders_instructor_tools_are_hidden_from_students(open_notebook, jupyter_lab):
+    page = open_notebook("notebooks/00_welcome.ipynb")
+    commands = page.page.evaluate("names => names.map(name => window.jupyterapp.commands.hasCommand(name))",
+                                  ["docmanager:open", *NBGRADER_COMMANDS])
+    assert commands == [True] + [False] * len(NBGRADER_COMMANDS)  # the lab's own commands are there, nbgrader's not
+    plugins = page.page.evaluate("() => window.jupyterapp.listPlugins().filter(id => id.includes('nbgrader'))")
+    assert plugins == []
+    with pytest.raises(urllib.error.HTTPError, match="404"):  # nor is its server side: no formgrader to open
+        urllib.request.urlopen(f"{jupyter_lab.url}/formgrader", timeout=5.0)
