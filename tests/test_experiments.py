@@ -69,6 +69,19 @@ def test_a_different_configuration_is_not_served_from_the_cache(isolated_cache):
     assert short.config["params"].alpha != other_alpha.config["params"].alpha
 
 
+def test_a_result_is_not_served_in_another_numeric_environment(isolated_cache, monkeypatch):
+    from rlfd_teach.experiments import cache
+
+    first = run_trials("cartpole", rl(), n_trials=1, n_episodes=10, seed=5, progress=False)
+    assert len(list(isolated_cache.glob("*.npz"))) == 1
+    here = cache.numeric_environment()
+    assert {"machine", "libc", "numpy", "numpy simd", "numba", "llvmlite"} <= set(here)
+    monkeypatch.setattr(cache, "numeric_environment", lambda: {**here, "numpy simd": "X86_V2"})  # a smaller CPU
+    again = run_trials("cartpole", rl(), n_trials=1, n_episodes=10, seed=5, progress=False)
+    assert len(list(isolated_cache.glob("*.npz"))) == 2  # computed again and kept apart, not read
+    np.testing.assert_array_equal(first.curves, again.curves)  # (here the same numbers: one real machine)
+
+
 def test_trial_i_uses_demonstration_i_mod_n(isolated_cache):
     demos = [record(CARTPOLE, hand_coded_cartpole, 20, 0.05, seed=s) for s in range(2)]
     results = run_trials("cartpole", rlfd_shaping(0.2), n_trials=4, n_episodes=3, demonstrations=demos, progress=False)
