@@ -189,3 +189,15 @@ def test_the_shipped_sweep_holds_every_reading_of_its_summary():
         assert claims["1"]["effect"] == pytest.approx((shaping_mean - rl_mean) / rl_mean, rel=1e-4, abs=1e-6), label
     for label in shipped["meta"]["smallest readings where all claims hold"]:
         assert readings[label]["claims held"] == len(study.CLAIM_NUMBERS)
+
+
+def test_the_docs_table_is_the_shipped_runs():
+    from pathlib import Path
+
+    from rlfd_teach.reproduce.shipped import load
+
+    docs = (Path(__file__).resolve().parents[1] / "docs" / "reproduction.md").read_text(encoding="utf-8")
+    block = study.docs_block(load("cartpole-sensitivity")["meta"])
+    assert block.startswith(study.DOCS_BLOCK[0]) and block.endswith(study.DOCS_BLOCK[1])
+    assert block in docs, "docs/reproduction.md's sensitivity table is not the shipped run's: run " \
+                          "`python tools/sensitivity_docs.py`"

@@ -325,6 +325,35 @@ def claims_table(verdicts: dict) -> str:
     return "\n".join(lines)
 
 
+DOCS_BLOCK = ("<!-- sensitivity table: written by rlfd_teach.reproduce.sensitivity.docs_block from the shipped "
+              "digest -->", "<!-- end of the sensitivity table -->")
+
+
+def docs_block(meta: dict) -> str:
+    """docs/reproduction.md's summary of a sweep: its scale, then per reading the claims held and claim 1's test.
+
+    ``meta`` is the shipped digest's ``"meta"`` (the summary of :func:`sensitivity`); the readings under
+    which the most claims hold are in bold.  A test compares the docs with this, so the table there
+    is always the shipped run's.
+    """
+    readings, scale = meta["readings"], meta["scale"]
+    most = max(reading["claims held"] for reading in readings)
+    lines = [DOCS_BLOCK[0],
+             f"Scale: {scale['n_trials']} trials ({min(scale['n_demos'], scale['n_trials'])} demonstrations) × "
+             f"{scale['n_episodes']} episodes per point, seed {scale['seed']}; {len(readings)} readings.", "",
+             "| reading | held | claim 1: shaping vs RL (Welch p) | which hold |", "|---|---|---|---|"]
+    for reading in readings:
+        gain = reading["claims"]["1"]
+        held = [number for number, claim in reading["claims"].items() if claim["held"]]
+        label = f"**{reading['label']}**" if reading["claims held"] == most else reading["label"]
+        lines.append(f"| {label} | {reading['claims held']} | {gain['effect']:+.0%}, p = {gain['p']:.2g} | "
+                     f"{', '.join(held) or 'none'} |")
+    lines += ["", "Promising by the fixed rule: " + (", ".join(meta["promising"]) or "none") + ". All six claims hold "
+              "under: " + (", ".join(meta["smallest readings where all claims hold"]) or "no reading") + ".",
+              DOCS_BLOCK[1]]
+    return "\n".join(lines)
+
+
 def shipped_arrays(results: dict, with_curves: list[Reading]) -> dict:
     """What the course needs: every arm's per-trial average and final by length.
 
