@@ -201,3 +201,38 @@ def test_the_docs_table_is_the_shipped_runs():
     assert block.startswith(study.DOCS_BLOCK[0]) and block.endswith(study.DOCS_BLOCK[1])
     assert block in docs, "docs/reproduction.md's sensitivity table is not the shipped run's: run " \
                           "`python tools/sensitivity_docs.py`"
+
+
+# One trial of each of several shipped readings, chosen to cover every open question's code path: the long cap
+# (episodes cut to the step budget), another reward, the pessimistic θ₀, the fitted initialisation, another
+# demonstrator, look-ahead advice and a wide σ; every arm, short and long demonstrations.
+SHIPPED_RERUNS = [
+    ("cap = 10000", "RL", None),
+    ("reward = alive", study.SHAPING, 128),
+    ("initial_q = pessimistic", study.HAT, 128),
+    ("initialise_as = fitted", study.SHAPING, 8),
+    ("demonstrator = hand-coded, 5% random", study.LFD, 2048),
+    ("acting = Q + Φ", study.SHAPING, 2048),
+    ("sigma = 0.5", study.SHAPING, 2),
+]
+
+
+@pytest.mark.parametrize("label, arm, length", SHIPPED_RERUNS)
+def test_the_shipped_sweep_is_what_the_code_computes(label, arm, length):
+    """The first trial of a shipped reading's point, rerun at its scale and seed without the cache, equals it exactly.
+
+    (Trial 0's seed and demonstration do not depend on the number of trials, so this holds at any shipped scale.)
+    """
+    from rlfd_teach.reproduce.shipped import load
+
+    shipped = load("cartpole-sensitivity")
+    scale = Scale(**shipped["meta"]["scale"])
+    reading = next(reading for reading in study.single_readings() if reading.label == label)
+    demonstrations = None if length is None else study.sensitivity_demonstrations(reading.demonstrator, length, scale)
+    rerun = run_trials(CARTPOLE, reading.methods()[arm], n_trials=1, n_episodes=reading.n_episodes(scale),
+                       seed=scale.seed, demonstrations=demonstrations, cache=False, progress=False,
+                       **reading.domain_params)
+    point = () if length is None else (study.LENGTHS.index(length),)
+    for kind, values in (("average", rerun.curves.mean(axis=1)), ("final", rerun.final)):
+        expected = shipped[f"{label}/{arm}/{kind}"][point][:1]
+        np.testing.assert_array_equal(values.astype(expected.dtype), expected, err_msg=f"{label} {arm} {kind}")
