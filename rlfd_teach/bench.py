@@ -146,14 +146,17 @@ def bench_fig2(n_trials: int = 4, n_episodes: int = 1000, lengths=None) -> dict:
     return measured
 
 
-def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask: bool = True) -> dict:
+def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask: bool = True,
+                repeats: int = 3) -> dict:
     """The sensitivity sweep's cost: trials per second per core, and Dask's overhead against joblib.
 
     One reading's trials (RL, and shaping, HAT and LfD at each of the study's lengths), no cache:
     first on one core in this process (the default reading, and the 10,000-step cap with its step
-    budget), then the default on ``n_jobs`` joblib processes and on a Dask
-    LocalCluster of ``n_jobs`` workers (both warmed first; ``dask=False`` skips the cluster).  The
-    overhead is Dask's wall time over joblib's, minus 1.
+    budget), then the default on ``n_jobs`` joblib processes and on a Dask LocalCluster of
+    ``n_jobs`` workers.  Each is warmed by one untimed batch of the same trials (every worker has
+    then compiled its kernels and fitted its trees), then timed ``repeats`` times; the best time
+    counts, as on a shared machine only the best is free of other jobs.  ``dask=False`` skips the
+    cluster.  The overhead is Dask's wall time over joblib's, minus 1.
     """
     import dataclasses
 
@@ -163,29 +166,30 @@ def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask
 
     scale = Scale(n_trials=n_trials, n_episodes=n_episodes, n_jobs=n_jobs)
 
-    def timed(backend, reading=DEFAULT, warm=True) -> tuple[float, int]:
-        if warm:  # compile, load the kernels and fit the trees in every worker, outside the timing
-            Sweep(Scale(n_trials=n_jobs, n_episodes=2, n_jobs=n_jobs), backend, None, cache=False).run([reading])
+    def best_time(backend, reading=DEFAULT) -> tuple[float, int]:
         sweep = Sweep(scale, backend, None, cache=False)
-        for length in (2, 8, 128, 2048):  # record the demonstrations outside the timing too
+        for length in (2, 8, 128, 2048):  # record the demonstrations outside the timing
             sweep.demonstrations(reading.demonstrator, length)
-        start = time.perf_counter()
-        results = sweep.run([reading])[reading]
+        walls = []
+        for _ in range(1 + repeats):  # the first batch warms every worker up
+            start = time.perf_counter()
+            results = sweep.run([reading])[reading]
+            walls.append(time.perf_counter() - start)
         n = results["RL"].n_trials + sum(r.n_trials for label, rs in results.items() if label != "RL" for r in rs)
-        return time.perf_counter() - start, n
+        return min(walls[1:]), n
 
     measured = {}
     with trial_backend(None, 1) as backend:
-        wall, n = timed(backend)
+        wall, n = best_time(backend)
         measured["sweep_trials_per_s_per_core[default]"] = n / wall
-        wall, n = timed(backend, dataclasses.replace(DEFAULT, cap=10_000))
+        wall, n = best_time(backend, dataclasses.replace(DEFAULT, cap=10_000))
         measured["sweep_trials_per_s_per_core[cap 10000]"] = n / wall
     with trial_backend(None, n_jobs) as backend:
-        joblib_wall, _ = timed(backend)
+        joblib_wall, _ = best_time(backend)
     measured[f"sweep_wall_s[joblib, {n_jobs} jobs]"] = joblib_wall
     if dask:
         with trial_backend("local", n_jobs) as backend:
-            dask_wall, _ = timed(backend)
+            dask_wall, _ = best_time(backend)
         measured[f"sweep_wall_s[dask, {n_jobs} workers]"] = dask_wall
         measured["sweep_dask_overhead"] = dask_wall / joblib_wall - 1
     return measured

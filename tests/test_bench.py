@@ -24,7 +24,7 @@ def test_the_sweep_suite_reports_trials_per_core():
     """Without its Dask half (a LocalCluster costs more CPU than the suite should; test_distributed covers Dask)."""
     from rlfd_teach.bench import bench_sweep
 
-    measured = bench_sweep(n_trials=1, n_episodes=3, n_jobs=1, dask=False)
+    measured = bench_sweep(n_trials=1, n_episodes=3, n_jobs=1, dask=False, repeats=1)
     assert set(measured) == {"sweep_trials_per_s_per_core[default]", "sweep_trials_per_s_per_core[cap 10000]",
                              "sweep_wall_s[joblib, 1 jobs]"}
     assert all(value > 0 for value in measured.values())
