@@ -44,7 +44,7 @@ def numeric_environment() -> dict[str, str]:
         simd = ",".join(target for target in __cpu_dispatch__ if __cpu_features__.get(target))
     except ImportError:  # a NumPy without this (private) table: its version alone has to do
         simd = "unknown"
-    return {"machine": platform.machine(), "libc": "-".join(platform.libc_ver()) or sys.platform,
+    return {"machine": platform.machine(), "libc": "-".join(filter(None, platform.libc_ver())) or sys.platform,
             "python": "%d.%d" % sys.version_info[:2], "numpy": numpy.__version__, "numpy simd": simd,
             "numba": numba.__version__, "llvmlite": llvmlite.__version__}
 
