@@ -336,11 +336,11 @@ def docs_block(meta: dict) -> str:
     which the most claims hold are in bold.  A test compares the docs with this, so the table there
     is always the shipped run's.
     """
-    readings, scale = meta["readings"], meta["scale"]
+    readings, scale = meta["readings"], Scale(**meta["scale"])
     most = max(reading["claims held"] for reading in readings)
     lines = [DOCS_BLOCK[0],
-             f"Scale: {scale['n_trials']} trials ({min(scale['n_demos'], scale['n_trials'])} demonstrations) × "
-             f"{scale['n_episodes']} episodes per point, seed {scale['seed']}; {len(readings)} readings.", "",
+             f"Scale: {scale.n_trials} trials ({scale.demos_used} demonstrations) × "
+             f"{scale.n_episodes} episodes per point, seed {scale.seed}; {len(readings)} readings.", "",
              "| reading | held | claim 1: shaping vs RL (Welch p) | which hold |", "|---|---|---|---|"]
     for reading in readings:
         gain = reading["claims"]["1"]
