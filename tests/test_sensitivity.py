@@ -203,6 +203,45 @@ def test_the_docs_table_is_the_shipped_runs():
                           "`python tools/sensitivity_docs.py`"
 
 
+
+def test_the_docs_answer_states_the_shipped_numbers():
+    """Every number of docs/reproduction.md's answer paragraphs, recomputed from the shipped digest."""
+    from pathlib import Path
+
+    from rlfd_teach.reproduce.shipped import load
+
+    docs = " ".join((Path(__file__).resolve().parents[1] / "docs" / "reproduction.md").read_text(encoding="utf-8")
+                    .split())
+    sweep = load("cartpole-sensitivity")
+    at_128, at_longest = study.LENGTHS.index(study.FIGURE1_LENGTH), len(study.LENGTHS) - 1
+
+    def mean(label, arm, kind="average", at=at_128):
+        values = sweep[f"{label}/{arm}/{kind}"].astype(float)
+        return (values[at] if values.ndim == 2 else values).mean()
+
+    def final(label, arm):
+        return mean(label, arm, "final", at_longest)
+
+    pessimistic, alive = "initial_q = pessimistic", "reward = alive"
+    look_ahead, short_cap = "acting = Q + Φ; initial_q = pessimistic", "cap = 200; initial_q = pessimistic"
+    stated = [
+        f"it averages {mean(pessimistic, 'RL'):.0f} steps per episode over the 1000 episodes instead of "
+        f"{mean('default', 'RL'):.0f}",
+        f"shaping {mean(pessimistic, study.SHAPING):.0f} steps per episode",
+        f"shaping's final policy balances every episode ({final(look_ahead, study.SHAPING):.1f}), and HAT "
+        f"({final(look_ahead, study.HAT):.1f}) and LfD ({final(look_ahead, study.LFD):.1f}) cannot beat it",
+        f"({mean(short_cap, study.LFD):.0f} steps per episode, more than half the 200-step cap)",
+        f"(HAT {final(short_cap, study.HAT):.1f} and LfD {final(short_cap, study.LFD):.1f} against shaping's "
+        f"{final(short_cap, study.SHAPING):.1f},",
+        f"balances for {final('cap = 10000', study.SHAPING):,.0f} steps",
+        f"HAT ({final(alive, study.HAT):.1f}) and LfD ({final(alive, study.LFD):.1f}) end above shaping "
+        f"({final(alive, study.SHAPING):.1f})",
+        f"RL averages {mean(alive, 'RL'):.0f} steps per episode instead of {mean('default', 'RL'):.0f}",
+        f"HAT ({mean(alive, study.HAT):.0f}) now beats shaping ({mean(alive, study.SHAPING):.0f})",
+    ]
+    assert [phrase for phrase in stated if phrase not in docs] == []
+    assert final(look_ahead, study.SHAPING) == 500.0  # "balances every episode"
+
 # One trial of each of several shipped readings, chosen to cover every open question's code path: the long cap
 # (episodes cut to the step budget), another reward, the pessimistic θ₀, the fitted initialisation, another
 # demonstrator, look-ahead advice and a wide σ; every arm, short and long demonstrations.

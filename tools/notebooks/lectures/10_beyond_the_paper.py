@@ -527,6 +527,8 @@ held_most = [label for label, r in readings.items() if r["claims held"] == most_
 never = [n for n in ("1", "2", "3", "4", "5", "6") if not any(r["claims"][n]["held"] for r in readings.values())]
 rl_default = sweep["default/RL/average"].astype(float).mean()
 rl_best = sweep[f"{best_single}/RL/average"].astype(float).mean()
+rl_alive = sweep["reward = alive/RL/average"].astype(float).mean()
+claim_6 = {label: r["claims"]["6"] for label, r in readings.items() if r["claims"]["6"]["held"]}
 smallest = meta["smallest readings where all claims hold"]
 display(Markdown("\n".join([
     f"* **All six claims hold under:** {', '.join(f'`{label}`' for label in smallest)}." if smallest else
@@ -535,24 +537,40 @@ display(Markdown("\n".join([
     f"{', '.join(f'`{label}`' for label in held_most)}.",
     f"* Claims that hold under no reading: {', '.join(never) or 'none'}.",
     f"* The single change that raises claim 1's effect most: **`{best_single}`** "
-    f"({singles[best_single]['claims']['1']['effect']:+.0%}, against {readings['default']['claims']['1']['effect']:+.0%} "
-    f"by default). RL then averages {rl_best:.0f} steps per episode, against {rl_default:.0f} by default.",
+    f"({singles[best_single]['claims']['1']['effect']:+.0%}, against "
+    f"{readings['default']['claims']['1']['effect']:+.0%} by default). RL then averages {rl_best:.0f} steps per episode, against {rl_default:.0f} by default.",
+    f"* Under `reward = alive` (+1 per step) RL averages {rl_alive:.0f} steps per episode.",
+    "* Claim 6 (HAT and LfD beat shaping at 2048 steps; effect: the smaller final gain of HAT and of LfD over "
+    "shaping) holds under: "
+    + "; ".join(f"`{label}` ({claim['effect']:+.1%}, p = {claim['p']:.2g})" for label, claim in claim_6.items()) + ".",
 ])))
 # the prose below: pessimistic θ₀ is the change that matters most for claim 1, because it weakens RL;
-# σ alone never makes claim 1 hold
+# σ alone never makes claim 1 hold; +1 per step also weakens RL and is the one single change under which claim 6
+# holds, at the price of claim 2 (HAT beats shaping); without that reward, claim 6 holds only by a fraction of a
+# percent at the 200-step cap; no reading makes all six hold
 assert best_single == "initial_q = pessimistic" and singles[best_single]["claims"]["1"]["held"]
 assert rl_best < rl_default / 2
 assert not any(singles[f"sigma = {sigma}"]["claims"]["1"]["held"] for sigma in (0.05, 0.1, 0.5))
+assert singles["reward = alive"]["claims"]["1"]["held"] and rl_alive < rl_default
+assert [label for label in claim_6 if ";" not in label] == ["reward = alive"]
+assert all(claim["effect"] < 0.01 for label, claim in claim_6.items() if "reward = alive" not in label)
+assert singles["reward = alive"]["claims"]["2"]["effect"] < 0 and not smallest
 
 # %% [markdown]
-# **Read with care.** The shipped run has fewer trials than the paper's 100 per point (the line above the table
-# gives its scale), so a Welch test detects only clear effects, and a verdict near its threshold may flip at full
-# scale. These verdicts are a hypothesis for the paper-scale run (`--trials 100 --episodes 1000`, on a Dask
-# cluster: `docs/reproduction.md`), not a result. Two things hold at every scale we ran (2, then 10 trials) all the
-# same. The choice that turns claim 1 around is $\theta_0$: a pessimistic start removes the optimism that made our
-# RL baseline strong, and then a demonstration helps enormously, which is what the paper's Figure 1 shows. And σ,
-# the parameter the paper discusses most, never makes claim 1 hold on its own. A reproduction that omits "how Q was
-# initialised" and "what an episode's cap was" omits the choices its conclusions turn on.
+# **Read with care.** The shipped run is at the paper's scale, 100 trials per point and 1000 episodes (the line
+# above the table), so its Welch tests are as strong as those of Figures 1 and 2. A verdict decided at a threshold
+# is still fragile, though. Where claim 6 holds without the +1-per-step reward, HAT and LfD beat shaping by a
+# fraction of a percent at the 200-step cap, where every learner balances almost every episode. Three things held
+# at every scale we ran (2, 10 and 100 trials). First, the choice that turns claim 1 around is $\theta_0$: a
+# pessimistic start removes the optimism that made our RL baseline strong, and then a demonstration helps
+# enormously, which is what the paper's Figure 1 shows. Second, σ, the parameter the paper discusses most, never
+# makes claim 1 hold on its own. Third, no reading in the grid makes all six claims hold.
+#
+# The +1-per-step reward, Gymnasium's default, is worth a second look. Every return is then positive, so $Q_0 = 0$
+# is pessimistic too, and RL is weaker for the same reason. It is the one single change under which claim 6
+# holds, yet it costs claim 2: shaping no longer beats HAT. The paper calls its reward "a very sparse signal",
+# which fits the default's 0 per step and −1 on failure better than +1 per step. A reproduction that omits how Q
+# was initialised, what an episode's cap was and what the reward was omits the choices its conclusions turn on.
 #
 # ## 8 · Dynamic potentials, and where to read on
 #
