@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 LOCK   := requirements/lock.txt
 
-.PHONY: setup lock lab test newest release bench clean
+.PHONY: setup lock lab lab-here test newest release bench clean
 
 setup: $(STAMP)
 
@@ -47,6 +47,10 @@ LAB_OPTIONS := '--ServerApp.root_dir=$(CURDIR)' --LabApp.default_url=/lab/tree/n
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root,)
 lab: setup
 	$(BIN)/jupyter lab $(LAB_OPTIONS) $(ALLOW_ROOT)
+
+# The same course server from an environment of your own (conda: README), with its `jupyter` on PATH.
+lab-here:
+	jupyter lab $(LAB_OPTIONS) $(ALLOW_ROOT)
 
 # Every test: unit, theory, reproduction (reduced scale), notebooks (nbval), grading, browser.
 # --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).

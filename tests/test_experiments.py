@@ -141,3 +141,21 @@ def test_reproduce_and_run_trials_share_one_n_jobs_rule(tmp_path):
 
     with pytest.raises(ValueError, match="n_jobs must be a positive number of processes or -1"):
         reproduce("cartpole-fig1", tmp_path, n_jobs=0)
+
+
+def test_the_progress_bar_counts_and_times_only_the_trials_that_run(isolated_cache):
+    """Shared and cached trials leave the bar's total, so its rate and time left are those of the real work."""
+    import io
+
+    from rlfd_teach.experiments.backends import JoblibBackend
+    from rlfd_teach.experiments.progress import TrialBar
+
+    plan = runner.plan_trials("cartpole", rl(), n_trials=3, n_episodes=5)
+    with TrialBar(6, "first run", file=io.StringIO()) as bar:
+        runner.run_plans([plan, plan], JoblibBackend(1), bar)  # the same three trials twice: they run once
+    assert (bar.n, bar.total, bar.reused) == (3, 3, 3)
+    output = io.StringIO()
+    with TrialBar(3, "rerun", file=output) as bar:
+        runner.run_plans([plan], JoblibBackend(1), bar)  # every trial from the cache
+    assert (bar.n, bar.total, bar.reused) == (0, 0, 3)
+    assert "3 reused from the cache or shared" in output.getvalue()

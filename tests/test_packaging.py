@@ -146,6 +146,8 @@ def test_two_commands_and_ci_entry_point():
     makefile = (ROOT / "Makefile").read_text()
     assert re.search(r"^lab: setup$", makefile, re.M) and re.search(r"^test: setup$", makefile, re.M)
     assert re.search(r"^\t\$\(BIN\)/jupyter lab \$\(LAB_OPTIONS\)", makefile, re.M)
+    # conda's route: the same options, the environment's own jupyter, no .venv set-up
+    assert re.search(r"^lab-here:$\n\tjupyter lab \$\(LAB_OPTIONS\) \$\(ALLOW_ROOT\)$", makefile, re.M)
     assert "make test" in (ROOT / ".ci" / "run").read_text()
     readme = (ROOT / "README.md").read_text()
     assert "make lab" in readme and "make test" in readme

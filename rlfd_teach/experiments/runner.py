@@ -15,13 +15,13 @@ import importlib
 import json
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from ..domains import get_domain
 from ..methods import Method
 from ..validation import check_int, check_n_jobs
 from . import cache as result_cache
 from .backends import JoblibBackend, current_backend
+from .progress import TrialBar, count_reused
 from .results import Results
 
 #: The function that runs one trial of each domain, imported on first use.
@@ -149,7 +149,8 @@ def run_plans(plans: list[TrialPlan], backend, bar=None) -> list[Results]:
 
     Trials already in the cache are read here and never sent to a worker, so a rerun of a
     finished sweep needs no workers at all; identical trials in several plans run once.
-    ``bar`` (anything with ``update()``, or None) counts every trial.
+    ``bar`` (a :class:`~.progress.TrialBar`, anything else with ``update()``, or None) counts
+    the trials as they finish; those that need not run leave a TrialBar's total (:func:`.progress.count_reused`).
     """
     jobs = [job for plan in plans for job in plan.jobs]
     keys = [_job_key(job) for job in jobs]
@@ -158,8 +159,7 @@ def run_plans(plans: list[TrialPlan], backend, bar=None) -> list[Results]:
         if key not in outcomes:
             outcomes[key] = _cached(job, key)
     missing = {key: job for job, key in zip(jobs, keys) if outcomes[key] is None}
-    if bar is not None:
-        bar.update(len(jobs) - len(missing))
+    count_reused(bar, len(jobs) - len(missing))
     for key, outcome in zip(missing, backend.map(_run_one, list(missing.values()), bar)):
         outcomes[key] = outcome
     flat = [outcomes[key] for key in keys]
@@ -208,8 +208,9 @@ def run_trials(
     cache:
         Reuse results of identical trials stored on disk (``~/.cache/rlfd-teach/results``).
     progress:
-        Show a tqdm progress bar; or pass an open bar (anything with ``update()``)
-        to count these trials in a larger run.
+        Show a progress bar of the trials that run (those from the cache leave its total); or
+        pass an open bar (a :class:`~rlfd_teach.experiments.progress.TrialBar`, or anything with
+        ``update()``) to count these trials in a larger run.
     **params:
         Overrides of the domain's learning parameters, e.g. ``alpha=0.1`` or ``max_steps=200``.
         The prior's parameters belong to the method (``rlfd_shaping(sigma=0.5)``,
@@ -231,8 +232,8 @@ def run_trials(
     plan = plan_trials(domain, method, n_trials, n_episodes, seed=seed, demonstrations=demonstrations,
                        eval_episodes=eval_episodes, cache=cache, **params)
     n_jobs = check_n_jobs(n_jobs)
-    bar = progress if hasattr(progress, "update") else tqdm(
-        total=plan.n_trials, desc=method.name, unit="trial", disable=not progress, leave=False)
+    bar = progress if hasattr(progress, "update") else TrialBar(plan.n_trials, method.name, bool(progress),
+                                                                 leave=False)
     backend = current_backend() or JoblibBackend(n_jobs)
     (results,) = run_plans([plan], backend, bar)
     if bar is not progress:

@@ -13,12 +13,12 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from tqdm.auto import tqdm
 
 from ..demos import record
 from ..demos.rl_demonstrator import train_cartpole_demonstrator
 from ..domains.cartpole import CARTPOLE, PAPER
 from ..experiments import run_trials
+from ..experiments.progress import TrialBar
 from ..methods import PAPER_SIGMA, paper_methods, rlfd_shaping
 from ..plots import plot_against_length, plot_learning_curves
 from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
@@ -58,7 +58,7 @@ def _run(method, scale: Scale, demonstrations, bar):
 def run_with_figure1_demonstrations(methods: dict, scale: Scale, name: str, progress: bool) -> dict:
     """Trials of every method with the 128-step demonstrations of Figure 1, under one progress bar."""
     demonstrations = cartpole_demonstrations(FIGURE1_LENGTH, scale)
-    with tqdm(total=len(methods) * scale.n_trials, desc=name, unit="trial", disable=not progress) as bar:
+    with TrialBar(len(methods) * scale.n_trials, name, progress) as bar:
         return {label: _run(method, scale, demonstrations, bar) for label, method in methods.items()}
 
 
@@ -94,7 +94,7 @@ def figure2(out: Path, scale: Scale = Scale(), lengths=FIGURE2_LENGTHS, progress
     learners = (SHAPING, LOOK_AHEAD, "RLfD (HAT)", "LfD")
     total = (1 + len(learners) * len(lengths)) * scale.n_trials
     per_length = {label: [] for label in learners}
-    with tqdm(total=total, desc="cartpole-fig2", unit="trial", disable=not progress) as bar:
+    with TrialBar(total, "cartpole-fig2", progress) as bar:
         rl_results = _run(methods["RL"], scale, None, bar)
         for length in lengths:
             demonstrations = cartpole_demonstrations(length, scale)

@@ -19,7 +19,6 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from tqdm.auto import tqdm
 
 from ..demos import Demonstration
 from ..demos.mario_demonstrators import (
@@ -31,6 +30,7 @@ from ..demos.mario_demonstrators import (
 )
 from ..domains.mario.params import MARIO, PAPER
 from ..experiments import run_trials
+from ..experiments.progress import TrialBar
 from ..methods import paper_methods, rl
 from ..plots import colour, plot_learning_curves
 from .claims import Claim, welch_greater
@@ -108,7 +108,7 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     """
     row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", PAPER, scale.seed), scale, 0)
     methods = paper_methods("mario")
-    with tqdm(total=len(methods) * scale.n_trials, desc="mario-fig3", unit="trial", disable=not progress) as bar:
+    with TrialBar(len(methods) * scale.n_trials, "mario-fig3", progress) as bar:
         results = {label: _run(method, scale, row["demonstrations"], bar) for label, method in methods.items()}
 
     figure, ax = plt.subplots(figsize=(6.4, 4.0))
@@ -201,8 +201,7 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
     types = [row["label"] for row in rows]
     methods = paper_methods("mario")
     results = {label: {} for label in LEARNERS}
-    with tqdm(total=(1 + len(LEARNERS) * len(rows)) * scale.n_trials, desc="mario-fig4", unit="trial",
-              disable=not progress) as bar:
+    with TrialBar((1 + len(LEARNERS) * len(rows)) * scale.n_trials, "mario-fig4", progress) as bar:
         rl_results = _run(methods["RL"], scale, None, bar)
         for row in rows:
             for label in LEARNERS:

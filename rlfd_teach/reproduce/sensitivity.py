@@ -28,12 +28,12 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from tqdm.auto import tqdm
 
 from ..demos import hand_coded_cartpole, record
 from ..demos.rl_demonstrator import train_cartpole_demonstrator
 from ..domains.cartpole import CARTPOLE, PAPER
 from ..experiments.backends import JoblibBackend, current_backend
+from ..experiments.progress import TrialBar
 from ..experiments.runner import plan_trials, run_plans
 from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
 from .cartpole import SHAPING, TRIAL_HEADER, cartpole_demonstrations
@@ -380,7 +380,7 @@ def shipped_arrays(results: dict, with_curves: list[Reading]) -> dict:
 def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     """``rlfd-teach reproduce cartpole-sensitivity``: both stages, the table, the heat map and every curve."""
     backend = current_backend() or JoblibBackend(scale.n_jobs)
-    with tqdm(total=0, desc="cartpole-sensitivity", unit="trial", disable=not progress) as bar:
+    with TrialBar(0, "cartpole-sensitivity", progress) as bar:
         sweep = Sweep(scale, backend, bar)
         results = sweep.run(single_readings())
         verdicts = {reading: judge(reading, r) for reading, r in results.items()}
