@@ -222,6 +222,12 @@ def test_the_docs_answer_states_the_shipped_numbers():
     def final(label, arm):
         return mean(label, arm, "final", at_longest)
 
+    readings = {reading["label"]: reading for reading in sweep["meta"]["readings"]}
+
+    def claim_6(label):
+        claim = readings[label]["claims"]["6"]
+        return f"{claim['effect']:+.1%}, p = {claim['p']:.2g}"
+
     pessimistic, alive = "initial_q = pessimistic", "reward = alive"
     look_ahead, short_cap = "acting = Q + Φ; initial_q = pessimistic", "cap = 200; initial_q = pessimistic"
     stated = [
@@ -232,10 +238,10 @@ def test_the_docs_answer_states_the_shipped_numbers():
         f"({final(look_ahead, study.HAT):.1f}) and LfD ({final(look_ahead, study.LFD):.1f}) cannot beat it",
         f"({mean(short_cap, study.LFD):.0f} steps per episode, more than half the 200-step cap)",
         f"(HAT {final(short_cap, study.HAT):.1f} and LfD {final(short_cap, study.LFD):.1f} against shaping's "
-        f"{final(short_cap, study.SHAPING):.1f},",
+        f"{final(short_cap, study.SHAPING):.1f}, {claim_6(short_cap)})",
         f"balances for {final('cap = 10000', study.SHAPING):,.0f} steps",
         f"HAT ({final(alive, study.HAT):.1f}) and LfD ({final(alive, study.LFD):.1f}) end above shaping "
-        f"({final(alive, study.SHAPING):.1f})",
+        f"({final(alive, study.SHAPING):.1f}), {claim_6(alive).replace(', ', ' for the smaller of the two, ')}",
         f"RL averages {mean(alive, 'RL'):.0f} steps per episode instead of {mean('default', 'RL'):.0f}",
         f"HAT ({mean(alive, study.HAT):.0f}) now beats shaping ({mean(alive, study.SHAPING):.0f})",
     ]
