@@ -281,3 +281,22 @@ def test_the_shipped_sweep_is_what_the_code_computes(label, arm, length):
     for kind, values in (("average", rerun.curves.mean(axis=1)), ("final", rerun.final)):
         expected = shipped[f"{label}/{arm}/{kind}"][point][:1]
         np.testing.assert_array_equal(values.astype(expected.dtype), expected, err_msg=f"{label} {arm} {kind}")
+
+
+def test_the_heat_map_says_held_or_not_without_colour():
+    """Each cell starts with ✓ (held) or ✗, and the two colours are not a red-green pair."""
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_rgb
+
+    readings = [{"label": "a", "claims": {str(n): {"held": n % 2 == 0, "effect": 0.1 * n, "p": 0.01}
+                                          for n in study.CLAIM_NUMBERS}},
+                {"label": "b", "claims": {str(n): {"held": n == 1, "effect": float("nan"), "p": None}
+                                          for n in study.CLAIM_NUMBERS}}]
+    figure = study.claims_heat_map(readings)
+    texts = [text.get_text() for text in figure.axes[0].texts]
+    plt.close(figure)
+    expected = [("✓" if claim["held"] else "✗") for reading in readings for claim in reading["claims"].values()]
+    assert [text[0] for text in texts] == expected
+    assert texts[len(study.CLAIM_NUMBERS)] == "✓ –"  # reading b, claim 1: held, no effect size
+    not_held, held = (to_rgb(colour) for colour in study.HELD_COLOURS.colors)
+    assert held[2] > held[0] and not_held[0] > not_held[2]  # blue against orange, never red against green

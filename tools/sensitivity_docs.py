@@ -1,19 +1,24 @@
-"""Write the sensitivity study's table into docs/reproduction.md from the shipped digest.
+"""Write the sensitivity study's table and heat map into docs/ from the shipped digest.
 
-Run after ``rlfd-teach reproduce cartpole-sensitivity --ship``; ``tests/test_sensitivity.py`` fails
-while the docs' table is not the shipped run's.  The prose around the table is written by hand.
+Run after ``rlfd-teach reproduce cartpole-sensitivity --ship``: it rewrites the table between the
+markers of docs/reproduction.md and docs/figures/cartpole-sensitivity.png.  ``tests/test_sensitivity.py``
+fails while the docs' table is not the shipped run's.  The prose around the table is written by hand
+(its numbers are checked by the same tests).
 """
 
 from __future__ import annotations
 
 import sys
+import tempfile
 from pathlib import Path
 
-from rlfd_teach.atomic import write_text
+from rlfd_teach.atomic import write_bytes, write_text
 from rlfd_teach.reproduce import shipped
-from rlfd_teach.reproduce.sensitivity import DOCS_BLOCK, docs_block
+from rlfd_teach.reproduce.outputs import write_figure
+from rlfd_teach.reproduce.sensitivity import DOCS_BLOCK, claims_heat_map, docs_block
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "reproduction.md"
+FIGURE = DOCS.parent / "figures" / "cartpole-sensitivity.png"
 
 
 def main() -> int:
@@ -22,9 +27,12 @@ def main() -> int:
     if start < 0 or end < start:
         print(f"{DOCS} has no sensitivity table between {DOCS_BLOCK[0]} and {DOCS_BLOCK[1]}", file=sys.stderr)
         return 1
-    block = docs_block(shipped.load("cartpole-sensitivity")["meta"])
-    write_text(DOCS, text[:start] + block + text[end + len(DOCS_BLOCK[1]):])
-    print(f"wrote the sensitivity table of {DOCS}")
+    meta = shipped.load("cartpole-sensitivity")["meta"]
+    write_text(DOCS, text[:start] + docs_block(meta) + text[end + len(DOCS_BLOCK[1]):])
+    with tempfile.TemporaryDirectory() as folder:  # the figure as every reproduction writes it, PNG only
+        png, _svg = write_figure(claims_heat_map(meta["readings"]), Path(folder) / "heat-map")
+        write_bytes(FIGURE, png.read_bytes())
+    print(f"wrote the sensitivity table of {DOCS} and {FIGURE}")
     return 0
 
 

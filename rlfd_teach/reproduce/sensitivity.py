@@ -28,6 +28,7 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.colors import ListedColormap
 
 from ..demos import hand_coded_cartpole, record
 from ..demos.rl_demonstrator import train_cartpole_demonstrator
@@ -281,25 +282,33 @@ def smallest_readings(verdicts: dict) -> list[Reading]:
     return [reading for reading in all_held if len(reading.changes()) == fewest]
 
 
-def claims_heat_map(readings: list[dict]):
-    """Readings × claims: green where the claim held, red where not, annotated with the effect size.
+#: The heat map's two colours: not held (pale orange), held (blue); apart under every common colour-vision deficiency.
+HELD_COLOURS = ListedColormap(["#f6d2b0", "#2f6ea8"])
 
-    ``readings`` is the summary's (and the shipped results') ``"readings"``: per reading its ``"label"`` and, by
-    claim number, whether it ``"held"``, its ``"effect"`` and ``"p"`` (:func:`claim_effect`).
+
+def claims_heat_map(readings: list[dict]):
+    """Readings × claims: ✓ on blue where the claim held, ✗ on pale orange where not, with the effect size.
+
+    Blue and orange stay apart under every common colour-vision deficiency, and the marks say it
+    without colour at all (in print, too).  ``readings`` is the summary's (and the shipped
+    results') ``"readings"``: per reading its ``"label"`` and, by claim number, whether it
+    ``"held"``, its ``"effect"`` and ``"p"`` (:func:`claim_effect`).
     """
     labels = [reading["label"] for reading in readings]
     held = np.array([[float(reading["claims"][str(n)]["held"]) for n in CLAIM_NUMBERS] for reading in readings])
     figure, ax = plt.subplots(figsize=(8.5, 0.42 * len(labels) + 1.6))
-    ax.imshow(held, cmap="RdYlGn", vmin=-0.25, vmax=1.25, aspect="auto")
+    ax.imshow(held, cmap=HELD_COLOURS, vmin=0.0, vmax=1.0, aspect="auto")
     for row, reading in enumerate(readings):
         for column, number in enumerate(CLAIM_NUMBERS):
             claim = reading["claims"][str(number)]
-            text = _effect_text(number, claim["effect"]) + ("" if claim["p"] is None else f"\np={claim['p']:.2g}")
-            ax.text(column, row, text, ha="center", va="center", fontsize=6.5)
+            text = (("✓ " if claim["held"] else "✗ ") + _effect_text(number, claim["effect"])
+                    + ("" if claim["p"] is None else f"\np={claim['p']:.2g}"))
+            ax.text(column, row, text, ha="center", va="center", fontsize=6.5,
+                    color="white" if claim["held"] else "black")
     ax.set_xticks(range(len(CLAIM_NUMBERS)), [f"claim {n}" for n in CLAIM_NUMBERS])
     ax.set_yticks(range(len(labels)), labels, fontsize=7.5)
     ax.xaxis.tick_top()
-    ax.set_title("Cart Pole claims under each reading (green: held; effect size, Welch p)", fontsize=9, pad=24)
+    ax.set_title("Cart Pole claims under each reading (✓ held, ✗ not; effect size, Welch p)", fontsize=9, pad=24)
     return figure
 
 
