@@ -13,13 +13,14 @@ import numpy as np
 
 from .experiments.results import Results, t_interval
 
-#: One colour per method, the same in every figure of the course.
+#: One colour per method, the same in every figure of the course: Okabe & Ito's (2008) palette, whose
+#: colours stay apart under the common colour-vision deficiencies (HAT and LfD were red and green).
 METHOD_COLOURS = {
     "RL": "#4c4c4c",
-    "RLfD (shaping)": "#1f77b4",
-    "RLfD (HAT)": "#d62728",
-    "LfD": "#2ca02c",
-    "RLfD (shaping, look-ahead)": "#9467bd",
+    "RLfD (shaping)": "#0072b2",
+    "RLfD (HAT)": "#d55e00",
+    "LfD": "#009e73",
+    "RLfD (shaping, look-ahead)": "#cc79a7",
 }
 
 

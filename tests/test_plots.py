@@ -5,6 +5,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 
 from rlfd_teach.experiments import Results  # noqa: E402
 from rlfd_teach.plots import plot_against_length, plot_learning_curves, smooth  # noqa: E402
@@ -44,3 +45,42 @@ def test_a_method_without_a_fixed_colour_gets_a_band_of_its_own_line_colour():
     for line, band in zip(ax.get_lines(), ax.collections):
         np.testing.assert_allclose(band.get_facecolor()[0][:3], matplotlib.colors.to_rgb(line.get_color()))
     matplotlib.pyplot.close("all")
+
+
+# Machado, Oliveira & Fernandes (2009), "A physiologically-based model for simulation of color vision
+# deficiency", IEEE TVCG 15(6): their matrices at severity 1.0, applied to linear RGB.
+COLOUR_VISION_DEFICIENCIES = {
+    "deuteranopia": [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
+    "protanopia": [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+    "tritanopia": [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
+}
+
+
+def _linear(rgb):
+    rgb = np.asarray(rgb, dtype=float)
+    return np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+
+
+def _cie_lab(linear_rgb):
+    """CIE L*a*b* (D65) of a linear sRGB colour."""
+    xyz = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]]) @ linear_rgb
+    f = xyz / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(f > 0.008856, np.cbrt(f), 7.787 * f + 16 / 116)
+    return np.array([116 * f[1] - 16, 500 * (f[0] - f[1]), 200 * (f[1] - f[2])])
+
+
+@pytest.mark.parametrize("deficiency", ["none", *COLOUR_VISION_DEFICIENCIES])
+def test_the_method_colours_stay_apart_under_colour_vision_deficiencies(deficiency):
+    """Every pair of method colours is at least ΔE*ab 12 apart, also as a dichromat sees them.
+
+    The palette before (matplotlib's tab10 red and green for HAT and LfD) fails: ΔE 7 under deuteranopia.
+    """
+    from matplotlib.colors import to_rgb
+
+    from rlfd_teach.plots import METHOD_COLOURS
+
+    seen = np.eye(3) if deficiency == "none" else np.array(COLOUR_VISION_DEFICIENCIES[deficiency])
+    labs = {label: _cie_lab(np.clip(seen @ _linear(to_rgb(colour)), 0.0, 1.0))
+            for label, colour in METHOD_COLOURS.items()}
+    closest = min((float(np.linalg.norm(labs[a] - labs[b])), a, b) for a in labs for b in labs if a < b)
+    assert closest[0] >= 12.0, closest

@@ -67,7 +67,7 @@ from sklearn.model_selection import cross_val_score
 from sklearn.tree import DecisionTreeClassifier
 from sklearn.tree import export_text as sklearn_export_text
 
-from rlfd_teach import episode_lengths, lfd, record, run_trials, t_interval, train_cartpole_demonstrator
+from rlfd_teach import colour, episode_lengths, lfd, record, run_trials, t_interval, train_cartpole_demonstrator
 from rlfd_teach.c45 import (GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, C45Classifier, added_errors, admissible_cuts,
                             gain, gain_ratio, golf_data, grow_tree, info, mdl_penalty, minimum_split_weight, split_info)
 from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
@@ -270,9 +270,9 @@ def pessimistic_rate(n_cases, n_errors, confidence_factor=0.25):
 sizes = np.arange(1, 101)
 fig, ax = plt.subplots(figsize=(6.5, 3.4))
 for share, style in ((0.0, "-"), (0.1, "--")):
-    for confidence_factor, colour in ((0.25, "tab:blue"), (0.05, "tab:orange")):
+    for confidence_factor, line_colour in ((0.25, "tab:blue"), (0.05, "tab:orange")):
         rates = [pessimistic_rate(n, share * n, confidence_factor) for n in sizes]  # E may be fractional
-        ax.plot(sizes, rates, style, color=colour, label=f"E/N = {share:.0%}, CF = {confidence_factor:.0%}")
+        ax.plot(sizes, rates, style, color=line_colour, label=f"E/N = {share:.0%}, CF = {confidence_factor:.0%}")
 ax.set(xscale="log", xlabel="N, cases at the leaf", ylabel=r"$U_{CF}(E, N)$",
        title="the predicted error rate of a leaf")
 ax.legend(frameon=False, fontsize=9)
@@ -453,8 +453,8 @@ assert final[4096][0] > final[256][0] > final[16][0]
 
 means, lows, highs = (np.array([final[int(n)][k] for n in LENGTHS]) for k in range(3))
 fig, ax = plt.subplots(figsize=(6.5, 3.6))
-ax.plot(LENGTHS, means, "o-", color="tab:green", label="LfD (C4.5 policy)")
-ax.fill_between(LENGTHS, lows, highs, color="tab:green", alpha=0.25, lw=0)
+ax.plot(LENGTHS, means, "o-", color=colour("LfD"), label="LfD (C4.5 policy)")
+ax.fill_between(LENGTHS, lows, highs, color=colour("LfD"), alpha=0.25, lw=0)
 ax.axhline(PAPER.max_steps, color="k", ls="--", lw=1, label=f"the cap ({PAPER.max_steps} steps)")
 ax.set(xscale="log", xlabel="demonstration length (steps)", ylabel="steps balanced",
        title=f"LfD on Cart Pole: mean of {N_TRIALS} trials, 95% CI")
