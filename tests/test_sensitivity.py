@@ -203,7 +203,6 @@ def test_the_docs_table_is_the_shipped_runs():
                           "`python tools/sensitivity_docs.py`"
 
 
-
 def test_the_docs_answer_states_the_shipped_numbers():
     """Every number of docs/reproduction.md's answer paragraphs, recomputed from the shipped digest."""
     from pathlib import Path

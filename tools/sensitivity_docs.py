@@ -9,10 +9,9 @@ fails while the docs' table is not the shipped run's.  The prose around the tabl
 from __future__ import annotations
 
 import sys
-import tempfile
 from pathlib import Path
 
-from rlfd_teach.atomic import write_bytes, write_text
+from rlfd_teach.atomic import write_text
 from rlfd_teach.reproduce import shipped
 from rlfd_teach.reproduce.outputs import write_figure
 from rlfd_teach.reproduce.sensitivity import DOCS_BLOCK, claims_heat_map, docs_block
@@ -29,9 +28,7 @@ def main() -> int:
         return 1
     meta = shipped.load("cartpole-sensitivity")["meta"]
     write_text(DOCS, text[:start] + docs_block(meta) + text[end + len(DOCS_BLOCK[1]):])
-    with tempfile.TemporaryDirectory() as folder:  # the figure as every reproduction writes it, PNG only
-        png, _svg = write_figure(claims_heat_map(meta["readings"]), Path(folder) / "heat-map")
-        write_bytes(FIGURE, png.read_bytes())
+    write_figure(claims_heat_map(meta["readings"]), FIGURE.with_suffix(""), suffixes=(".png",))
     print(f"wrote the sensitivity table of {DOCS} and {FIGURE}")
     return 0
 

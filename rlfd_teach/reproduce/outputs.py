@@ -55,11 +55,16 @@ def write_text(path: Path, text: str) -> None:
     write_bytes(path, text.encode())
 
 
-def write_figure(figure, stem: Path) -> list[Path]:
-    """Save ``figure`` as ``stem.png`` and ``stem.svg`` without dates or random ids."""
+#: What each figure format must not carry, so that a rerun writes the same bytes.
+FIGURE_METADATA = {".png": {"Software": None}, ".svg": {"Date": None, "Creator": None}}
+
+
+def write_figure(figure, stem: Path, suffixes=(".png", ".svg")) -> list[Path]:
+    """Save ``figure`` as ``stem.png`` and ``stem.svg`` (or the ``suffixes`` given) without dates or random ids."""
     paths = []
     with matplotlib.rc_context({"svg.hashsalt": "rlfd-teach", "svg.fonttype": "path"}):
-        for suffix, metadata in ((".png", {"Software": None}), (".svg", {"Date": None, "Creator": None})):
+        for suffix in suffixes:
+            metadata = FIGURE_METADATA[suffix]
             buffer = io.BytesIO()
             figure.savefig(buffer, format=suffix[1:], dpi=110, metadata=metadata, bbox_inches="tight")
             path = Path(f"{stem}{suffix}")

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..experiments.results import t_interval
+from ..plots import colour
 
 
 @dataclass(frozen=True)
@@ -40,9 +41,9 @@ def trial_rows(label: str, group, results) -> list:
 def rl_band(ax, values) -> None:
     """RL's mean (dotted line) and 95% CI (band) across ``ax``: the level a method must beat."""
     mean, low, high = t_interval(np.asarray(values, dtype=float))
-    ax.axhline(mean, color="#4c4c4c", ls=":", lw=1.4, label="RL")
+    ax.axhline(mean, color=colour("RL"), ls=":", lw=1.4, label="RL")
     if not np.isnan(low):
-        ax.axhspan(low, high, color="#4c4c4c", alpha=0.1, lw=0)
+        ax.axhspan(low, high, color=colour("RL"), alpha=0.1, lw=0)
     ax.legend(frameon=False)
 
 
