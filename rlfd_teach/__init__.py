@@ -2,8 +2,8 @@
 
 Brys, Harutyunyan, Suay, Chernova, Taylor and Nowé, "Reinforcement Learning from
 Demonstration through Shaping", IJCAI 2015.  The library is organised so that each
-module holds one idea of the paper; see ``DESIGN.md``, ``CONTRIBUTING.md`` and the
-course notebooks.
+module holds one idea of the paper; see ``docs/architecture.md``, ``CONTRIBUTING.md`` and
+the course notebooks.
 
 What a notebook needs is importable from here, e.g.::
 
@@ -34,16 +34,16 @@ _gymnasium.register(id="rlfd_teach/MiniMario-v0", entry_point="rlfd_teach.domain
 PUBLIC_API = {
     # the paper's methods as data (a prior and the ways it enters learning)
     **dict.fromkeys(("Method", "PriorUse", "PAPER_SIGMA", "prior_use", "rl", "rlfd_shaping", "rlfd_hat", "lfd",
-                     "paper_methods"), "rlfd_teach.methods"),
+                     "paper_methods", "SHAPING", "LOOK_AHEAD"), "rlfd_teach.methods"),
     # domains
-    **dict.fromkeys(("CARTPOLE",), "rlfd_teach.domains.cartpole"),
-    **dict.fromkeys(("MARIO",), "rlfd_teach.domains.mario.params"),
+    **dict.fromkeys(("CARTPOLE", "CartPoleSpec"), "rlfd_teach.domains.cartpole"),
+    **dict.fromkeys(("MARIO", "MarioSpec"), "rlfd_teach.domains.mario.domain"),
     **dict.fromkeys(("make_gridworld", "value_iteration", "greedy_actions"), "rlfd_teach.domains.gridworld"),
     **dict.fromkeys(("make_tile_coder", "active_tiles"), "rlfd_teach.tiles"),
     # demonstrations
-    **dict.fromkeys(("Demonstration", "record", "episode_lengths", "hand_coded_cartpole", "RandomPolicy"),
-                    "rlfd_teach.demos"),
-    **dict.fromkeys(("train_cartpole_demonstrator",), "rlfd_teach.demos.rl_demonstrator"),
+    **dict.fromkeys(("Demonstration", "record", "episode_lengths", "hand_coded_cartpole", "RandomPolicy",
+                     "PAPER_RANDOM_MOVE_PROB"), "rlfd_teach.demos"),
+    **dict.fromkeys(("train_cartpole_demonstrator",), "rlfd_teach.demonstrators.cartpole"),
     # priors and how they enter learning
     **dict.fromkeys(("DemoPotential", "HATPrior", "build_prior"), "rlfd_teach.priors"),
     "time_kdtree_query": "rlfd_teach.priors.bench",
@@ -52,8 +52,11 @@ PUBLIC_API = {
     # learners and experiments
     **dict.fromkeys(("run_q_learning", "run_q_lambda"), "rlfd_teach.learners.tabular"),
     "epsilon_greedy": "rlfd_teach.learners.policy",
-    **dict.fromkeys(("run_trials", "Results", "t_interval"), "rlfd_teach.experiments"),
-    "trial_seeds": "rlfd_teach.experiments.runner",
+    **dict.fromkeys(("PAPER_LEARNER", "TileCodedQLambda", "TabularQLambda"), "rlfd_teach.learners.config"),
+    **dict.fromkeys(("run_trials", "trial_seeds"), "rlfd_teach.experiments.runner"),
+    **dict.fromkeys(("Results", "t_interval"), "rlfd_teach.experiments.results"),
+    **dict.fromkeys(("Trial", "TrialScale", "make_trial", "PAPER_EPISODES"), "rlfd_teach.experiments.trial"),
+    **dict.fromkeys(("make_agent", "run_trial"), "rlfd_teach.experiments.agents"),
     "choose_split": "rlfd_teach.checks.tasks.c45",  # lecture 06's exercise is given the split search
     # figures and the paper's results
     **dict.fromkeys(("plot_learning_curves", "plot_against_length", "colour", "smooth"), "rlfd_teach.plots"),

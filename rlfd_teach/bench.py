@@ -9,42 +9,40 @@ and the compiled kernel, and reports agent-steps/s for each and their ratio.
 
 from __future__ import annotations
 
-import importlib
+import dataclasses
 import json
 import time
 
-from .validation import check_int
+import numpy as np
 
-#: Further benchmarks: name -> "module:function" returning a dict of measurements.
-SUITES = {
-    "kernel": "rlfd_teach.bench:bench_kernel",
-    "shaping": "rlfd_teach.bench:bench_shaping",
-    "kdtree": "rlfd_teach.bench:bench_kdtree",
-    "c45": "rlfd_teach.bench:bench_c45",
-    "fig1": "rlfd_teach.bench:bench_fig1",
-    "fig2": "rlfd_teach.bench:bench_fig2",
-    "sweep": "rlfd_teach.bench:bench_sweep",
-    "mario": "rlfd_teach.mario_bench:bench_mario",
-    "mario-learning": "rlfd_teach.reproduce.mario:bench_mario_learning",
-    "grading": "rlfd_teach.grading.bench:bench_grading",
-}
+from .c45 import C45Classifier
+from .demonstrators.cartpole import train_cartpole_demonstrator
+from .demos import PAPER_RANDOM_MOVE_PROB, record
+from .domains.cartpole import CARTPOLE
+from .experiments.agents import run_trial
+from .experiments.backends import trial_backend
+from .experiments.runner import run_trials
+from .experiments.trial import make_trial
+from .grading.bench import bench_grading
+from .learners.reference import run_reference_q_lambda
+from .mario_bench import bench_mario
+from .methods import PAPER_SIGMA, paper_methods, rl, rlfd_shaping
+from .priors.bench import time_kdtree_query
+from .reproduce.cartpole import FIGURE1_LENGTH, FIGURE2_LENGTHS, Scale, cartpole_demonstrations, figure_methods
+from .reproduce.mario import bench_mario_learning
+from .reproduce.sensitivity import DEFAULT, Sweep
+from .validation import check_int
 
 
 def _kernel_steps_per_s(n_episodes: int, seed: int = 0) -> float:
-    from .domains.cartpole import PAPER
-    from .experiments.cartpole import run_trial
-    from .methods import rl
-
-    run_trial(rl(), None, PAPER, 2, 0, seed)  # compile (or load the compiled kernel) first
+    run_trial(make_trial("cartpole", rl(), n_episodes=2, eval_episodes=0, seed=seed))  # compile (or load) first
     start = time.perf_counter()
-    curve = run_trial(rl(), None, PAPER, n_episodes, 0, seed)["curve"]
+    curve = run_trial(make_trial("cartpole", rl(), n_episodes=n_episodes, eval_episodes=0, seed=seed))["curve"]
     return float(curve.sum() / (time.perf_counter() - start))
 
 
 def bench_kernel(reference_episodes: int = 40, kernel_episodes: int = 2000) -> dict:
     """Pure-Python reference vs compiled kernel, plain Cart Pole Q(λ), one core."""
-    from .learners.reference import run_reference_q_lambda
-
     start = time.perf_counter()
     steps = run_reference_q_lambda(reference_episodes)
     reference = float(steps.sum() / (time.perf_counter() - start))
@@ -54,17 +52,11 @@ def bench_kernel(reference_episodes: int = 40, kernel_episodes: int = 2000) -> d
 
 def bench_shaping(n_episodes: int = 1000, length: int = 128) -> dict:
     """Plain Q(λ) vs RLfD (shaping) (Φᴰ of a 128-step demonstration, init + shape), same run, one core."""
-    from .demos import record
-    from .demos.rl_demonstrator import train_cartpole_demonstrator
-    from .domains.cartpole import CARTPOLE, PAPER
-    from .experiments.cartpole import run_trial
-    from .methods import PAPER_SIGMA, rlfd_shaping
-
-    demo = record(CARTPOLE, train_cartpole_demonstrator(), length, 0.05, seed=1)
+    demo = record(CARTPOLE, train_cartpole_demonstrator(), length, PAPER_RANDOM_MOVE_PROB, seed=1)
     method = rlfd_shaping(PAPER_SIGMA["cartpole"])
-    run_trial(method, demo, PAPER, 2, 0, 0)
+    run_trial(make_trial("cartpole", method, demo, n_episodes=2, eval_episodes=0))
     start = time.perf_counter()
-    curve = run_trial(method, demo, PAPER, n_episodes, 0, 0)["curve"]
+    curve = run_trial(make_trial("cartpole", method, demo, n_episodes=n_episodes, eval_episodes=0))["curve"]
     shaping = float(curve.sum() / (time.perf_counter() - start))
     plain = _kernel_steps_per_s(n_episodes)
     return {"plain_steps_per_s": plain, "shaping_steps_per_s": shaping, "shaping_over_plain": shaping / plain}
@@ -72,18 +64,12 @@ def bench_shaping(n_episodes: int = 1000, length: int = 128) -> dict:
 
 def bench_kdtree() -> dict:
     """Φᴰ's exact nearest-neighbour query (k-d tree, 4-D): 128 vs 4096 demonstrated samples."""
-    from .priors.bench import time_kdtree_query
-
     small, large = time_kdtree_query(128), time_kdtree_query(4096)
     return {"kdtree_query_ns_128": small * 1e9, "kdtree_query_ns_4096": large * 1e9, "kdtree_ratio": large / small}
 
 
 def bench_c45(n_samples: int = 4096) -> dict:
     """Fitting C4.5 on a Cart-Pole-like demonstration of ``n_samples`` steps with 5% random actions."""
-    import numpy as np
-
-    from .c45 import C45Classifier
-
     rng = np.random.default_rng(0)
     X = rng.uniform(-1, 1, (n_samples, 4)) * [2.4, 3.0, 0.21, 3.5]
     y = (X[:, 2] + 0.3 * X[:, 3] + 0.05 * X[:, 1] > 0).astype(int)
@@ -96,10 +82,6 @@ def bench_c45(n_samples: int = 4096) -> dict:
 
 def bench_fig1(n_trials: int = 100, n_episodes: int = 1000, n_jobs: int = 2) -> dict:
     """Figure 1 at paper scale, no cache: wall time of each arm and in all, on ``n_jobs`` cores."""
-    from .experiments import run_trials
-    from .methods import paper_methods
-    from .reproduce.cartpole import FIGURE1_LENGTH, Scale, cartpole_demonstrations
-
     demonstrations = cartpole_demonstrations(FIGURE1_LENGTH, Scale(n_trials=n_trials))
     measured = {}
     for label, method in paper_methods("cartpole").items():
@@ -124,9 +106,6 @@ def bench_fig2(n_trials: int = 4, n_episodes: int = 1000, lengths=None) -> dict:
     and fitting the trees happen before the timing.  The estimate is per point, so a learner's
     cost at each length is reported too (``fig2_cpu_s[label]``, summed over lengths).
     """
-    from .experiments import run_trials
-    from .reproduce.cartpole import FIGURE2_LENGTHS, Scale, cartpole_demonstrations, figure_methods
-
     n_trials = check_int("n_trials", n_trials, 1, 100)
     methods = figure_methods()
     scale = Scale()  # the paper's: its seeds and its demonstrations
@@ -158,12 +137,6 @@ def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask
     counts, as on a shared machine only the best is free of other jobs.  ``dask=False`` skips the
     cluster.  The overhead is Dask's wall time over joblib's, minus 1.
     """
-    import dataclasses
-
-    from .experiments.backends import trial_backend
-    from .reproduce.cartpole import Scale
-    from .reproduce.sensitivity import DEFAULT, Sweep
-
     scale = Scale(n_trials=n_trials, n_episodes=n_episodes, n_jobs=n_jobs)
 
     def best_time(backend, reading=DEFAULT) -> tuple[float, int]:
@@ -195,10 +168,24 @@ def bench_sweep(n_trials: int = 10, n_episodes: int = 200, n_jobs: int = 2, dask
     return measured
 
 
+#: The benchmarks: name -> a function returning a dict of measurements.
+SUITES = {
+    "kernel": bench_kernel,
+    "shaping": bench_shaping,
+    "kdtree": bench_kdtree,
+    "c45": bench_c45,
+    "fig1": bench_fig1,
+    "fig2": bench_fig2,
+    "sweep": bench_sweep,
+    "mario": bench_mario,
+    "mario-learning": bench_mario_learning,
+    "grading": bench_grading,
+}
+
+
 def run_suite(name: str, **options) -> dict:
     """Run the benchmark suite ``name`` with ``options``; returns its measurements."""
-    module, _, function = SUITES[name].partition(":")
-    return getattr(importlib.import_module(module), function)(**options)
+    return SUITES[name](**options)
 
 
 def register(subparsers) -> None:

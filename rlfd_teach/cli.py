@@ -1,24 +1,22 @@
 """The ``rlfd-teach`` command line: one sub-command per instructor or developer task.
 
 Each sub-command lives in the module that owns the idea (``bench`` in
-:mod:`rlfd_teach.bench`, ``grade`` in :mod:`rlfd_teach.grading`, ...).  A module
+:mod:`rlfd_teach.bench`, ``grade`` in :mod:`rlfd_teach.grading.cli`, ...).  A module
 takes part by exposing ``register(subparsers)``, which adds its parser and sets
-``func`` to a callable ``func(args) -> int`` (the exit code).
+``func`` to a callable ``func(args) -> int`` (the exit code), and by being listed in
+:data:`COMMAND_MODULES` below (imported here, so a reader sees every command's home).
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 
+from . import bench, release, reproduce
+from .grading import cli as grading_cli
+
 #: Modules that contribute sub-commands, in the order ``--help`` lists them.
-COMMAND_MODULES = (
-    "rlfd_teach.reproduce",
-    "rlfd_teach.release",
-    "rlfd_teach.grading.cli",
-    "rlfd_teach.bench",
-)
+COMMAND_MODULES = (reproduce, release, grading_cli, bench)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -28,8 +26,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Course tools for 'Reinforcement Learning from Demonstration through Shaping'.",
     )
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMAND_MODULES:
-        importlib.import_module(name).register(subparsers)
+    for module in COMMAND_MODULES:
+        module.register(subparsers)
     return parser
 
 

@@ -24,11 +24,38 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from .validation import check_choice, check_flag, check_positive, check_real
+from .validation import Interval, Options, check_choice, check_constraints, check_flag
 
 PRIOR_KINDS = (None, "demo_potential", "hat")
 NEXT_ACTION_RULES = ("taken", "greedy")
 INITIALISE_AS = ("offset", "fitted")
+
+#: What each prior's parameters must be, checked when a :class:`Method` is made (scikit-learn's
+#: ``_parameter_constraints`` is the model): a prior takes exactly these names, each within its bounds.
+PRIOR_PARAMETERS = {
+    None: {},
+    "demo_potential": {
+        "sigma": Interval(0.0, None, low_open=True,
+                          hint="sigma is the variance of Σ = σI; the paper uses 0.2 (Cart Pole) and 0.5 (Mario)"),
+    },
+    "hat": {
+        "B": Interval(None, None, hint="B is HAT's value of the tree's action; the paper uses 1"),
+        "C": Interval(None, None, hint="C is HAT's value of the other actions; the paper uses 0"),
+    },
+}
+
+#: What each field of a :class:`Method` must be, checked when it is made.
+METHOD_CONSTRAINTS = {
+    "name": Options(str),
+    "prior": Options(*PRIOR_KINDS),
+    "initialise": Options(bool),
+    "shape": Options(bool),
+    "learn": Options(bool),
+    "next_action": Options(*NEXT_ACTION_RULES, hint="which a' enters F = γ b(s', a') − b(s, a)"),
+    "look_ahead": Options(bool),
+    "initialise_as": Options(*INITIALISE_AS, hint="how a linear learner realises Q₀ = b: a fixed offset or "
+                                                   "fitted initial weights"),
+}
 
 #: σ of Φᴰ (Σ = σI, a variance on states normalised to [0, 1]) in the paper's experiments:
 #: "For the shaping component, σ = 0.2" (Cart Pole, section 5.1) and "σ = 0.5" (Mario, section 5.2).
@@ -45,7 +72,7 @@ class PriorUse(NamedTuple):
 
     initialise: bool  # Q₀(s, a) = b(s, a): a table starts at b, a linear Q is θᵀφ(s, a) + b(s, a)
     shape: bool  # add F = γ b(s', a') − b(s, a) to the reward
-    greedy_next: bool  # a' in F is the greedy action (else the action taken next)
+    next_action_greedy: bool  # a' in F is the greedy action a* (Method.next_action == "greedy"), else the one taken
     look_ahead: bool  # act (and pick the target's greedy action) on Q + b: Wiewiora's look-ahead advice
 
 
@@ -70,7 +97,7 @@ def prior_use(*, initialise: bool, shape: bool, next_action: str = "taken", look
     Examples
     --------
     >>> prior_use(initialise=True, shape=True)
-    PriorUse(initialise=True, shape=True, greedy_next=False, look_ahead=False)
+    PriorUse(initialise=True, shape=True, next_action_greedy=False, look_ahead=False)
     """
     for name, value in (("initialise", initialise), ("shape", shape), ("look_ahead", look_ahead)):
         check_flag(name, value)
@@ -78,12 +105,12 @@ def prior_use(*, initialise: bool, shape: bool, next_action: str = "taken", look
     if look_ahead and not shape:
         raise ValueError("look_ahead=True without shape=True; look-ahead advice corrects the action choice of a "
                          "shaped learner (set shape=True or look_ahead=False)")
-    return PriorUse(initialise=bool(initialise), shape=bool(shape), greedy_next=next_action == "greedy",
+    return PriorUse(initialise=bool(initialise), shape=bool(shape), next_action_greedy=next_action == "greedy",
                     look_ahead=bool(look_ahead))
 
 
 #: The prior does not enter learning (plain RL).
-NO_PRIOR_USE = PriorUse(initialise=False, shape=False, greedy_next=False, look_ahead=False)
+NO_PRIOR_USE = PriorUse(initialise=False, shape=False, next_action_greedy=False, look_ahead=False)
 
 
 @dataclass(frozen=True)
@@ -132,15 +159,22 @@ class Method:
     initialise_as: str = "offset"
 
     def __post_init__(self):
-        check_choice("prior", self.prior, PRIOR_KINDS)
-        check_choice("initialise_as", self.initialise_as, INITIALISE_AS,
-                     hint="how a linear learner realises Q₀ = b: a fixed offset or fitted initial weights")
         try:
+            check_constraints({name: getattr(self, name) for name in METHOD_CONSTRAINTS}, METHOD_CONSTRAINTS)
             prior_use(initialise=self.initialise, shape=self.shape, next_action=self.next_action,
                       look_ahead=self.look_ahead)
-        except ValueError as error:
-            raise ValueError(f"method {self.name!r}: {error}") from None
-        check_flag("learn", self.learn)
+            if not isinstance(self.prior_params, (tuple, list, dict)):
+                raise TypeError(f"prior_params must be (name, value) pairs or a dict (got "
+                                f"{type(self.prior_params).__name__})")
+            params = dict(self.prior_params)
+            allowed = PRIOR_PARAMETERS[self.prior]
+            missing, unknown = sorted(set(allowed) - set(params)), sorted(set(params) - set(allowed))
+            if missing or unknown:
+                raise ValueError(f"prior {self.prior!r} takes the parameters {sorted(allowed) or 'none'} "
+                                 f"(missing: {missing or 'none'}; unknown: {unknown or 'none'})")
+            params = check_constraints(params, allowed)
+        except (TypeError, ValueError) as error:
+            raise type(error)(f"method {self.name!r}: {error}") from None
         if (self.initialise or self.shape) and self.prior is None:
             raise ValueError(
                 f"method {self.name!r} initialises or shapes but has prior=None; "
@@ -149,7 +183,12 @@ class Method:
         if not self.learn and self.prior != "hat":
             raise ValueError(f"method {self.name!r} has learn=False, which only makes sense for the LfD policy "
                              "(prior='hat')")
-        object.__setattr__(self, "prior_params", tuple(sorted(dict(self.prior_params).items())))
+        object.__setattr__(self, "prior_params", tuple(sorted(params.items())))
+
+    def key(self) -> dict:
+        """What decides the method's numbers: every field but the display name (a trial's cache key uses it)."""
+        return {name: getattr(self, name) for name in METHOD_CONSTRAINTS if name != "name"} | {
+            "prior_params": [list(pair) for pair in self.prior_params]}
 
     @property
     def prior_use(self) -> PriorUse:
@@ -178,7 +217,7 @@ def rl() -> Method:
     return Method("RL")
 
 
-def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next_action: str = "taken",
+def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next_action: str | None = None,
                  look_ahead: bool = False, initialise_as: str = "offset") -> Method:
     """RLfD (shaping): Φᴰ with Σ = σI, used to initialise and/or shape.
 
@@ -187,25 +226,46 @@ def rlfd_shaping(sigma: float, initialise: bool = True, shape: bool = True, next
     sigma : float
         σ > 0, the variance of Σ = σI in g(s, sᵈ) = exp(−‖s − sᵈ‖² / 2σ) (paper, section 3);
         the paper's values are :data:`PAPER_SIGMA`.
-    initialise, shape, next_action, look_ahead, initialise_as
+    initialise, shape, look_ahead, initialise_as
         See :class:`Method`.
+    next_action : {"taken", "greedy"} or None
+        Which a' enters F; None means the action taken next, or a* with look-ahead advice
+        (Wiewiora et al. 2003 bootstrap on the greedy action of Q + Φ).
 
     Returns
     -------
     Method
+        Named by :func:`shaping_name`: ``"RLfD (shaping)"``, ``"RLfD (shaping, look-ahead)"``, ...
 
     Examples
     --------
     >>> rlfd_shaping(PAPER_SIGMA["cartpole"]).params
     {'sigma': 0.2}
+    >>> rlfd_shaping(0.2, look_ahead=True).name, rlfd_shaping(0.2, look_ahead=True).next_action
+    ('RLfD (shaping, look-ahead)', 'greedy')
     """
-    sigma = check_positive("sigma", sigma, hint="sigma is the variance of Σ = σI; the paper uses "
-                                                "0.2 (Cart Pole) and 0.5 (Mario)")
+    if next_action is None:
+        next_action = "greedy" if look_ahead is True else "taken"
     return Method(
-        "RLfD (shaping)", prior="demo_potential", prior_params=(("sigma", sigma),),
+        shaping_name(next_action, look_ahead), prior="demo_potential", prior_params=(("sigma", sigma),),
         initialise=initialise, shape=shape, next_action=next_action, look_ahead=look_ahead,
         initialise_as=initialise_as,
     )
+
+
+SHAPING = "RLfD (shaping)"
+LOOK_AHEAD = "RLfD (shaping, look-ahead)"
+
+
+def shaping_name(next_action: str, look_ahead: bool) -> str:
+    """The label of RLfD (shaping) in figures: the paper's name, qualified where we depart from it.
+
+    Look-ahead advice with a* (our standard variant) is :data:`LOOK_AHEAD`; a′ is named only where
+    it is not that variant's default.
+    """
+    qualifiers = (["look-ahead"] if look_ahead is True else []) + (
+        [f"a′ {next_action}"] if next_action != ("greedy" if look_ahead is True else "taken") else [])
+    return f"RLfD (shaping, {', '.join(qualifiers)})" if qualifiers else SHAPING
 
 
 def rlfd_hat(bonus: float = 1.0, rest: float = 0.0, initialise_as: str = "offset") -> Method:
@@ -224,8 +284,6 @@ def rlfd_hat(bonus: float = 1.0, rest: float = 0.0, initialise_as: str = "offset
     -------
     Method
     """
-    bonus = check_real("bonus", bonus, hint="bonus is HAT's B, the paper uses 1")
-    rest = check_real("rest", rest, hint="rest is HAT's C, the paper uses 0")
     return Method("RLfD (HAT)", prior="hat", prior_params=(("B", bonus), ("C", rest)), initialise=True,
                   initialise_as=initialise_as)
 
@@ -235,19 +293,43 @@ def lfd() -> Method:
     return Method("LfD", prior="hat", prior_params=(("B", 1.0), ("C", 0.0)), learn=False)
 
 
-def paper_methods(domain: str) -> dict[str, Method]:
-    """The four methods of section 5, by label, with the paper's parameters for ``domain``.
+def paper_methods(domain: str, *, sigma: float | None = None, next_action: str | None = None,
+                  look_ahead: bool = False, initialise_as: str = "offset",
+                  with_look_ahead: bool = False) -> dict[str, Method]:
+    """The methods of section 5, by label, with the paper's parameters for ``domain``: the one catalogue.
 
     Cart Pole: "For the shaping component, σ = 0.2", Φᴰ initialises *and* shapes (section 5.1).
     Mario: σ = 0.5, and shaping *initialises only* ("we only use it to initialize the Q-function", 5.2).
     HAT uses B = 1 and C = 0 in both.
 
+    Parameters
+    ----------
+    domain : {"cartpole", "mario"}
+    sigma, next_action, look_ahead, initialise_as
+        Departures from the paper for RLfD (shaping) (and ``initialise_as`` for HAT): the
+        readings of the sensitivity study.
+    with_look_ahead : bool
+        Add RLfD (shaping) with look-ahead advice (:data:`LOOK_AHEAD`) beside the paper's four.
+
+    Returns
+    -------
+    dict
+        ``{"RL", "RLfD (shaping)", "RLfD (HAT)", "LfD"}`` (and :data:`LOOK_AHEAD`) → :class:`Method`.
+
+    Examples
+    --------
     >>> sorted(paper_methods("mario"))
     ['LfD', 'RL', 'RLfD (HAT)', 'RLfD (shaping)']
     >>> paper_methods("mario")["RLfD (shaping)"].shape
     False
     """
     check_choice("domain", domain, PAPER_SIGMA, hint="the paper's domains are 'cartpole' and 'mario'")
-    shaping = (rlfd_shaping(PAPER_SIGMA["cartpole"]) if domain == "cartpole"
-               else rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False))
-    return {"RL": rl(), "RLfD (shaping)": shaping, "RLfD (HAT)": rlfd_hat(), "LfD": lfd()}
+    sigma = PAPER_SIGMA[domain] if sigma is None else sigma
+    shape = domain == "cartpole"
+    methods = {"RL": rl(),
+               SHAPING: rlfd_shaping(sigma, shape=shape, next_action=next_action, look_ahead=look_ahead,
+                                     initialise_as=initialise_as),
+               "RLfD (HAT)": rlfd_hat(initialise_as=initialise_as), "LfD": lfd()}
+    if with_look_ahead:
+        methods[LOOK_AHEAD] = rlfd_shaping(sigma, shape=shape, look_ahead=True, initialise_as=initialise_as)
+    return methods

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from dataclasses import dataclass
 from numbers import Integral, Real
 
 import numpy as np
@@ -142,3 +143,54 @@ def check_n_jobs(n_jobs) -> int:
     if n_jobs == 0:
         raise ValueError("n_jobs must be a positive number of processes or -1 for all cores (got 0)")
     return n_jobs
+
+
+# --------------------------------------------------------------------------------------------
+# Declarative constraints (scikit-learn's ``_parameter_constraints`` is the model): a table
+# name -> constraint is checked in one call, and each failure names the parameter and the fix.
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Interval:
+    """A finite real number between ``low`` and ``high`` (None: unbounded); ``*_open`` excludes the end."""
+
+    low: float | None
+    high: float | None
+    low_open: bool = False
+    high_open: bool = False
+    hint: str | None = None
+
+    def check(self, name: str, value) -> float:
+        """``value`` as a float, or a ``TypeError``/``ValueError`` naming ``name``."""
+        return check_interval(name, value, self.low, self.high, low_open=self.low_open, high_open=self.high_open,
+                              hint=self.hint)
+
+
+class Options:
+    """One of the given values, or (for a type such as ``bool`` or ``str``) any value of that type."""
+
+    def __init__(self, *allowed, hint: str | None = None):
+        self.allowed, self.hint = allowed, hint
+
+    def check(self, name: str, value):
+        """``value`` itself, or a ``TypeError``/``ValueError`` naming ``name``."""
+        types = tuple(option for option in self.allowed if isinstance(option, type))
+        if types:
+            if bool in types and not isinstance(value, (bool, np.bool_)):
+                raise TypeError(_with_hint(f"{name} must be True or False (got {value!r})", self.hint))
+            if not isinstance(value, types):
+                expected = " or ".join(t.__name__ for t in types)
+                raise TypeError(_with_hint(f"{name} must be a {expected} (got {value!r} of type "
+                                           f"{type(value).__name__})", self.hint))
+            return bool(value) if bool in types else value
+        return check_choice(name, value, self.allowed, self.hint)
+
+
+def check_constraints(values: dict, constraints: dict) -> dict:
+    """Check every ``values[name]`` against ``constraints[name]`` (an :class:`Interval` or :class:`Options`).
+
+    Returns the checked values (Interval → float, Options(bool) → bool).
+
+    >>> check_constraints({"sigma": 0.2}, {"sigma": Interval(0, None, low_open=True)})
+    {'sigma': 0.2}
+    """
+    return {name: constraints[name].check(name, value) for name, value in values.items()}

@@ -23,8 +23,8 @@ from rlfd_teach.learners.traces import make_traces
 from rlfd_teach.methods import PriorUse, lfd, rl, rlfd_hat, rlfd_shaping
 
 SHORT = levels.make_level(0, 1, length=40)
-PLAIN = PriorUse(initialise=False, shape=False, greedy_next=False, look_ahead=False)
-SHAPED = PriorUse(initialise=False, shape=True, greedy_next=False, look_ahead=False)
+PLAIN = PriorUse(initialise=False, shape=False, next_action_greedy=False, look_ahead=False)
+SHAPED = PriorUse(initialise=False, shape=True, next_action_greedy=False, look_ahead=False)
 
 
 def learn(level, q, prior, use, *, lam, n_episodes, seed, alpha=0.01, gamma=0.9, epsilon=0.05, learn=True):
@@ -165,7 +165,7 @@ def test_look_ahead_acts_on_q_plus_prior():
     """With look-ahead advice and ε = 0 the agent follows argmax (Q + b): a prior alone steers it."""
     prior = np.zeros((MARIO.n_states, engine.N_ACTIONS))
     prior[:, 4] = 1.0  # advise standing still everywhere
-    use = PriorUse(initialise=False, shape=True, greedy_next=True, look_ahead=True)
+    use = PriorUse(initialise=False, shape=True, next_action_greedy=True, look_ahead=True)
     points, ticks = learn(WAITING, np.zeros_like(prior), prior, use, lam=0.5, n_episodes=1, seed=0, epsilon=0.0,
                           learn=False)
     assert ticks[0] == 3 and points[0] == 3 * engine.TIME_POINTS

@@ -11,6 +11,9 @@ priors normalise them (``domain.normalise``).
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import json
 from dataclasses import dataclass
 
 import numpy as np
@@ -101,7 +104,8 @@ class Demonstration:
 
     def __post_init__(self):
         n_actions = check_int("n_actions", self.n_actions, 1)
-        states = check_array("states", self.states, ndim=2, hint="one row per demonstrated step, one column per state variable")
+        states = check_array("states", self.states, ndim=2,
+                             hint="one row per demonstrated step, one column per state variable")
         if len(states) == 0:
             raise ValueError("states is empty; a demonstration needs at least one state-action pair")
         if states.shape[1] == 0:
@@ -144,6 +148,7 @@ class Demonstration:
 
     @property
     def n_episodes(self) -> int:
+        """Number of episodes the recording spans."""
         return len(self.episode_starts)
 
     @property
@@ -156,6 +161,17 @@ class Demonstration:
             "seed": self.seed,
             "random_move_prob": self.random_move_prob,
         }
+
+    @functools.cached_property
+    def digest(self) -> str:
+        """SHA-256 (hex) of the metadata and the arrays: what a trial built on this demonstration depends on.
+
+        Equal demonstrations have equal digests; the arrays are read-only, so it never goes stale.
+        """
+        digest = hashlib.sha256(json.dumps(self.metadata, sort_keys=True).encode())
+        for array in (self.states, self.actions, self.episode_starts):
+            digest.update(np.ascontiguousarray(array).tobytes())
+        return digest.hexdigest()
 
     def episodes(self) -> list[slice]:
         """One slice of the step axis per episode, e.g. ``demo.states[demo.episodes()[0]]``."""

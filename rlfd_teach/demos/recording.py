@@ -23,8 +23,13 @@ from .demonstration import Demonstration
 
 Policy = Callable[[np.ndarray], int]
 
+#: The paper's share of random moves in a demonstration: "The demonstrations include 5% random moves"
+#: (footnote 3), in Cart Pole and in Mario alike.
+PAPER_RANDOM_MOVE_PROB = 0.05
 
-def record(env_or_domain, policy: Policy, n_steps: int, random_move_prob: float = 0.05, *, seed: int,
+
+def record(env_or_domain, policy: Policy, n_steps: int, random_move_prob: float = PAPER_RANDOM_MOVE_PROB, *,
+           seed: int,
            demonstrator: str | None = None) -> Demonstration:
     """Record a contiguous demonstration of exactly ``n_steps`` state-action pairs.
 

@@ -98,7 +98,8 @@ def _read_npz(path: Path, file_format: str) -> dict:
     except FileNotFoundError:
         raise
     except unreadable as error:
-        raise ArchiveError(f"{path}: not a readable .npz archive, the file may be truncated or of another kind ({error})") from None
+        raise ArchiveError(f"{path}: not a readable .npz archive, the file may be truncated or of another kind "
+                           f"({error})") from None
     if not isinstance(archive, np.lib.npyio.NpzFile):
         raise ArchiveError(f"{path}: a single .npy array, not an .npz archive of a {file_format}")
     try:

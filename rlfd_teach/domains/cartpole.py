@@ -2,7 +2,8 @@
 
 The paper: "The goal is to keep the pole balanced for as long as possible. ... The state
 space consists of the position of the cart, its velocity, the angle of the pole and its
-angular velocity (x, ẋ, θ, θ̇)."  Conventions fixed by DESIGN.md:
+angular velocity (x, ẋ, θ, θ̇)."  Conventions the paper leaves open, fixed here
+(docs/architecture.md, "Conventions the paper leaves implicit"):
 
 - dynamics: Gymnasium ``CartPole-v1`` (Euler integration, τ = 0.02 s), reproduced
   bit-for-bit by :func:`physics_step` so the compiled learner and the Gymnasium env
@@ -23,14 +24,14 @@ import gymnasium
 import numpy as np
 from numba import njit
 
-from ..validation import check_array, check_choice, check_int, check_learning_parameters, check_probability
+from ..validation import check_array, check_choice, check_int
 
 NAME = "cartpole"
 N_ACTIONS = 2  # 0: push left, 1: push right
 STATE_DIM = 4
 STATE_NAMES = ("x", "x_dot", "theta", "theta_dot")
 
-#: Lower and upper tiling bounds (DESIGN.md); states are clipped to them before normalising.
+#: Lower and upper tiling bounds; states are clipped to them before normalising.
 STATE_LOW = np.array([-2.4, -3.0, -0.21, -3.5])
 STATE_HIGH = np.array([2.4, 3.0, 0.21, 3.5])
 
@@ -51,59 +52,43 @@ START_HALF_WIDTH = 0.05  # reset draws each state variable uniformly from [-0.05
 #: "very sparse signal" is ours by default (Gymnasium's ``sutton_barto_reward=True``); "alive" is
 #: Gymnasium's default +1 per step (also on the last), "cost" is −1 per step.
 REWARDS = {"failure": (0.0, -1.0), "alive": (1.0, 1.0), "cost": (-1.0, -1.0)}
-#: Initial action values Q₀ = θ₀ᵀφ of the learner: 0 (optimistic under the sparse reward) or
-#: "pessimistic", the return of the worst capped episode (:func:`initial_value`).
-INITIAL_VALUES = ("zero", "pessimistic")
-
 
 @dataclass(frozen=True)
-class CartPoleParams:
-    """The paper's Cart Pole parameters (section 5.1): the learner, the tiling, the episodes, the demonstrations.
+class CartPoleSpec:
+    """What a Cart Pole episode is: the facts of the domain, nothing of the learner or the experiment.
 
-    "Q(λ)-learning with tile-coding function approximation. Parameters are
-    α = 0.25/16, γ = 1, ε = 0.05, λ = 0.25, with 16 10×10×10×10 tilings."  The
-    prior's parameters (σ = 0.2 of Φᴰ, HAT's B = 1 and C = 0) belong to the methods:
-    :data:`rlfd_teach.methods.PAPER_SIGMA` and :func:`rlfd_teach.methods.rlfd_hat`.
-    ``random_move_prob`` is the 5% of random moves in the demonstrations (footnote 3),
-    read by :func:`rlfd_teach.demos.record`, not by a learning trial.
+    The paper fixes the dynamics (Gymnasium's ``CartPole-v1``) and a "very sparse signal that only
+    gives non-zero feedback when the goal is reached or when the task can no longer be completed"
+    (section 5.1); the step cap is ours (500, as ``CartPole-v1``).  The learner's α, γ, ε, λ and
+    tiling are a :class:`~rlfd_teach.learners.config.TileCodedQLambda`; the episodes and seed of
+    a trial its :class:`~rlfd_teach.experiments.trial.TrialScale`.
+
+    Parameters
+    ----------
+    max_steps : int
+        The step cap: reaching it *truncates* the episode (the learner bootstraps).
+    reward : str
+        One of :data:`REWARDS`; ``"failure"`` is the paper's sparse reward.
+
+    Attributes
+    ----------
+    semantics : int
+        The version of what these fields mean (the dynamics, the reward forms).  It enters every
+        trial's cache key; raise it whenever the same fields come to describe another task.
     """
 
-    alpha: float = 0.25 / 16
-    gamma: float = 1.0
-    epsilon: float = 0.05
-    lam: float = 0.25
-    n_tilings: int = 16
-    tiles_per_dim: int = 10
     max_steps: int = 500
-    n_episodes: int = 1000
-    random_move_prob: float = 0.05
     reward: str = "failure"
-    initial_q: str = "zero"
+    semantics = 1  # a class attribute, not a field: the same for every spec of this version
+    domain = NAME
 
     def __post_init__(self):
-        check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
-        check_choice("reward", self.reward, REWARDS, hint="the paper's sparse reward is 'failure'")
-        check_choice("initial_q", self.initial_q, INITIAL_VALUES)
-        check_int("n_tilings", self.n_tilings, 1)
-        check_int("tiles_per_dim", self.tiles_per_dim, 1)
         check_int("max_steps", self.max_steps, 1)
-        check_int("n_episodes", self.n_episodes, 1)
-        check_probability("random_move_prob", self.random_move_prob)
+        check_choice("reward", self.reward, REWARDS, hint="the paper's sparse reward is 'failure'")
 
 
-PAPER = CartPoleParams()
-
-
-def initial_value(params: CartPoleParams) -> float:
-    """Q₀ of every state and action before learning: 0, or the return of the worst capped episode.
-
-    Pessimistic: −1 under "failure" (fall at once), +1 under "alive" (one step), and
-    −max_steps under "cost" (every step of the capped episode costs 1).
-    """
-    if params.initial_q == "zero":
-        return 0.0
-    step, failure = REWARDS[params.reward]
-    return min(failure, step * (params.max_steps - 1) + failure, step * params.max_steps)
+#: The paper's Cart Pole: CartPole-v1 dynamics, the sparse reward, a 500-step cap.
+SPEC = CartPoleSpec()
 
 
 @njit(cache=True, inline="always")
@@ -171,17 +156,17 @@ def make_env(max_steps: int = 500, render_mode: str | None = None) -> gymnasium.
 
 @dataclass(frozen=True)
 class CartPoleDomain:
-    """The Cart Pole domain as one object: env factory, normaliser and the paper's parameters."""
+    """The Cart Pole domain as one object: env factory, normaliser and the paper's episode (:data:`SPEC`)."""
 
     name: str = NAME
     n_actions: int = N_ACTIONS
     state_dim: int = STATE_DIM
     state_names: tuple = STATE_NAMES
-    params: CartPoleParams = PAPER
+    spec: CartPoleSpec = SPEC
 
     def make_env(self, max_steps: int | None = None, render_mode: str | None = None) -> gymnasium.Env:
         """Gymnasium's ``CartPole-v1`` with the sparse reward (see :func:`make_env`)."""
-        return make_env(self.params.max_steps if max_steps is None else max_steps, render_mode)
+        return make_env(self.spec.max_steps if max_steps is None else max_steps, render_mode)
 
     @staticmethod
     def normalise(states) -> np.ndarray:

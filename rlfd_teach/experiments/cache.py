@@ -1,9 +1,10 @@
 """An on-disk cache of trial results, keyed by everything that determines them.
 
-A trial's key is the SHA-256 of its full configuration (domain, method,
-parameters, episodes, seed, the demonstration's content), of the library's
-source and of the numeric environment (:func:`numeric_environment`), so a result
-is never reused after the code that produced it changed, nor on a machine whose
+A result's key is the SHA-256 of its full configuration (for a trial:
+:meth:`rlfd_teach.experiments.trial.Trial.describe`), of the source of the code on its
+computational path (:mod:`rlfd_teach.provenance`) and of the numeric environment
+(:func:`numeric_environment`), so a result is never reused after the code that produced
+it changed, nor on a machine whose
 compiler or maths library may round differently (a cache shared over a network
 file system by a cluster of mixed machines keeps each kind's results apart).
 Files are written by the package's one atomic writer (:mod:`rlfd_teach.atomic`), so an
@@ -21,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._numba_cache import cache_root, source_digest
+from .._numba_cache import cache_root
 from ..atomic import writing
 
 
@@ -49,9 +50,12 @@ def numeric_environment() -> dict[str, str]:
             "numba": numba.__version__, "llvmlite": llvmlite.__version__}
 
 
-def config_key(config: dict) -> str:
-    """SHA-256 of a JSON-serialisable configuration, the package source and the numeric environment."""
-    payload = (json.dumps(config, sort_keys=True, default=str) + source_digest()
+def config_key(config: dict, code: str) -> str:
+    """SHA-256 of a JSON-serialisable configuration, a digest of the code that computes it, and the numeric environment.
+
+    ``code`` is :func:`rlfd_teach.provenance.code_digest` of the modules on the result's path.
+    """
+    payload = (json.dumps(config, sort_keys=True, default=str) + code
                + json.dumps(numeric_environment(), sort_keys=True))
     return hashlib.sha256(payload.encode()).hexdigest()
 

@@ -16,7 +16,7 @@ method *initialises* with the prior, i.e. Q₀ = b, realised as a fixed offset w
 
 The shaping term is Wiewiora's F(s, a, s', a') = γ b(s', a') − b(s, a) (paper,
 section 2.2).  Q(λ) is off-policy, so the paper leaves open which a' enters F:
-the action actually taken next, or the greedy one (``PriorUse.greedy_next``).
+the action actually taken next, or the greedy one (``PriorUse.next_action_greedy``).
 With state-action potentials, Wiewiora et al. (2003) keep the optimal policy
 only if the agent acts on Q + b ("look-ahead advice", ``PriorUse.look_ahead``).
 How b enters -- the offset, the values acted on, the shaped target -- is

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from abc import ABC, abstractmethod
 
 import numpy as np
@@ -32,6 +33,10 @@ class Prior(ABC):
     @abstractmethod
     def spec(self) -> PriorSpec:
         """The prior as a :class:`PriorSpec`, for learners' kernels."""
+
+    def digest(self) -> str:
+        """SHA-256 (hex) of :meth:`spec`: equal for priors a kernel cannot tell apart (a trial's cache key uses it)."""
+        return spec_digest(self.spec())
 
     def __call__(self, state, action) -> float:
         """b(state, action) for one normalised state of shape (n_dims,).
@@ -83,10 +88,30 @@ class Prior(ABC):
     def check_states(self, states, name: str = "states", shape: tuple | None = None) -> np.ndarray:
         """``states`` as a C-contiguous float64 array of ``shape`` (default (n, n_dims)), finite, inside [0, 1]."""
         shape = (None, self.n_dims) if shape is None else shape
-        hint = f"pass a batch of shape (n, {self.n_dims})" if len(shape) == 2 else f"one state has {self.n_dims} variables"
+        hint = (f"pass a batch of shape (n, {self.n_dims})" if len(shape) == 2
+                else f"one state has {self.n_dims} variables")
         states = np.require(check_array(name, states, shape=shape, hint=hint), requirements=["C", "W"])
         if states.size and (states.min() < 0.0 or states.max() > 1.0):
             raise ValueError(
                 f"{name} must lie in [0, 1] (got values in [{states.min():g}, {states.max():g}]); {NORMALISE_HINT}"
             )
         return states
+
+
+def spec_digest(spec) -> str:
+    """SHA-256 (hex) of a :class:`PriorSpec`: its field names, scalars, and arrays (dtype, shape, bytes)."""
+    digest = hashlib.sha256()
+
+    def add(name: str, value) -> None:
+        digest.update(name.encode() + b"\0")
+        if hasattr(value, "_fields"):  # a NamedTuple: the k-d forest, the flat tree
+            for field in value._fields:
+                add(f"{name}.{field}", getattr(value, field))
+        elif isinstance(value, np.ndarray):
+            array = np.ascontiguousarray(value)
+            digest.update(f"{array.dtype.str}{array.shape}".encode() + array.tobytes())
+        else:
+            digest.update(repr(value).encode())
+
+    add("spec", spec)
+    return digest.hexdigest()

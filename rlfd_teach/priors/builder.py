@@ -12,8 +12,6 @@ from .base import Prior
 from .demo_potential import DemoPotential
 from .hat import HATPrior
 
-PARAMETERS = {"demo_potential": ("sigma",), "hat": ("B", "C")}
-
 
 def build_prior(method: Method, demonstration: Demonstration | None,
                 domain_normalise: Callable[[np.ndarray], np.ndarray]) -> Prior | None:
@@ -52,8 +50,9 @@ def build_prior(method: Method, demonstration: Demonstration | None,
     if method.prior is None:
         return None
     if not isinstance(demonstration, Demonstration):
-        raise TypeError(f"method {method.name!r} needs a Demonstration (got {demonstration!r}); record one with demos.record")
-    params = _parameters(method)
+        raise TypeError(f"method {method.name!r} needs a Demonstration (got {demonstration!r}); "
+                        "record one with demos.record")
+    params = method.params  # checked against methods.PRIOR_PARAMETERS when the method was made
     states = _normalised(demonstration, domain_normalise)
     if method.prior == "demo_potential":
         return DemoPotential(states, demonstration.actions, params["sigma"], demonstration.n_actions)
@@ -61,17 +60,6 @@ def build_prior(method: Method, demonstration: Demonstration | None,
 
     classifier = C45Classifier().fit(states, demonstration.actions)
     return HATPrior(classifier, B=params["B"], C=params["C"], n_actions=demonstration.n_actions)
-
-
-def _parameters(method: Method) -> dict:
-    expected = PARAMETERS[method.prior]
-    params = method.params
-    if sorted(params) != sorted(expected):
-        raise ValueError(
-            f"method {method.name!r} with prior {method.prior!r} needs the parameters {list(expected)} "
-            f"(got {sorted(params)}); build it with rlfd_teach.methods"
-        )
-    return params
 
 
 def _normalised(demonstration: Demonstration, domain_normalise) -> np.ndarray:

@@ -128,4 +128,5 @@ class DemoPotential(Prior):
         return self._spec
 
     def __repr__(self) -> str:
-        return f"DemoPotential(n_samples={len(self.states)}, n_dims={self.n_dims}, sigma={self.sigma}, n_actions={self.n_actions})"
+        return (f"DemoPotential(n_samples={len(self.states)}, n_dims={self.n_dims}, sigma={self.sigma}, "
+                f"n_actions={self.n_actions})")

@@ -69,7 +69,8 @@ class HATPrior(Prior):
     """
 
     def __init__(self, classifier, B: float = 1.0, C: float = 0.0, *, n_actions: int | None = None):
-        missing = [name for name in ("predict", "classes_", "n_features_in_", "flat_tree_") if not hasattr(classifier, name)]
+        missing = [name for name in ("predict", "classes_", "n_features_in_", "flat_tree_")
+                   if not hasattr(classifier, name)]
         if missing:
             raise TypeError(
                 f"classifier must be a fitted C45Classifier (got {type(classifier).__name__} without {missing}); "

@@ -229,5 +229,8 @@ def nearest_point(forest: KDForest, tree: int, query: np.ndarray, start_row: int
 
 @njit(cache=True, inline="always")
 def nearest_squared_distance(forest: KDForest, tree: int, query: np.ndarray) -> float:
-    """``min ‖query − p‖²`` over the points p of tree ``tree``; ``inf`` for an empty tree (see :func:`nearest_point`)."""
+    """``min ‖query − p‖²`` over the points p of tree ``tree``; ``inf`` for an empty tree.
+
+    See :func:`nearest_point`.
+    """
     return nearest_point(forest, tree, query, -1)[0]

@@ -74,9 +74,9 @@ def initial_q_table(prior: np.ndarray, use) -> np.ndarray:
     --------
     >>> from rlfd_teach.methods import PriorUse
     >>> b = np.array([[0.5, 1.0]])
-    >>> initial_q_table(b, PriorUse(initialise=True, shape=False, greedy_next=False, look_ahead=False))
+    >>> initial_q_table(b, PriorUse(initialise=True, shape=False, next_action_greedy=False, look_ahead=False))
     array([[0.5, 1. ]])
-    >>> initial_q_table(b, PriorUse(initialise=False, shape=True, greedy_next=False, look_ahead=False))
+    >>> initial_q_table(b, PriorUse(initialise=False, shape=True, next_action_greedy=False, look_ahead=False))
     array([[0., 0.]])
     """
     return prior.copy() if use.initialise else np.zeros_like(prior)
@@ -92,7 +92,7 @@ def value_with_prior(learned: float, prior_value: float, use) -> float:
     Examples
     --------
     >>> from rlfd_teach.methods import PriorUse
-    >>> value_with_prior(0.25, 0.5, PriorUse(initialise=True, shape=False, greedy_next=False, look_ahead=False))
+    >>> value_with_prior(0.25, 0.5, PriorUse(initialise=True, shape=False, next_action_greedy=False, look_ahead=False))
     0.75
     """
     return learned + prior_value if use.initialise else learned
@@ -108,7 +108,7 @@ def acting_values_into(q_values: np.ndarray, prior_values: np.ndarray, use, out:
     Examples
     --------
     >>> from rlfd_teach.methods import PriorUse
-    >>> use = PriorUse(initialise=False, shape=True, greedy_next=True, look_ahead=True)
+    >>> use = PriorUse(initialise=False, shape=True, next_action_greedy=True, look_ahead=True)
     >>> acting_values_into(np.array([-0.01, 0.0]), np.array([0.2, 0.1]), use, np.empty(2))
     array([0.19, 0.1 ])
     """
@@ -124,7 +124,7 @@ def shaped_target(reward: float, gamma: float, terminal: bool, next_q: np.ndarra
 
     Paper, sections 2.1 and 2.2: δ = r + F + γ max_b Q(s′, b) − Q(s, a), where
     F = γ b(s′, a′) − b(s, a) (:func:`shaping_reward`) only when ``use.shape``.  a′ in F
-    is ``best`` (a*, the greedy action of the acting values) when ``use.greedy_next``,
+    is ``best`` (a*, the greedy action of the acting values) when ``use.next_action_greedy``,
     else ``next_action``, the action taken next.
 
     Parameters
@@ -153,7 +153,7 @@ def shaped_target(reward: float, gamma: float, terminal: bool, next_q: np.ndarra
     Examples
     --------
     >>> from rlfd_teach.methods import PriorUse
-    >>> use = PriorUse(initialise=False, shape=True, greedy_next=False, look_ahead=False)
+    >>> use = PriorUse(initialise=False, shape=True, next_action_greedy=False, look_ahead=False)
     >>> shaped_target(0.0, 0.9, False, np.array([1.0, 2.0]), 0.5, np.array([1.0, 0.0]), 0, 1, use)
     2.2
     """
@@ -161,7 +161,7 @@ def shaped_target(reward: float, gamma: float, terminal: bool, next_q: np.ndarra
     if not terminal:
         target += gamma * next_q[best]
     if use.shape:
-        advised = best if use.greedy_next else next_action
+        advised = best if use.next_action_greedy else next_action
         next_potential = 0.0 if terminal else next_potentials[advised]
         target += shaping_reward(potential, next_potential, gamma, terminal)
     return target

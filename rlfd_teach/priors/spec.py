@@ -82,7 +82,8 @@ def make_spec(
         forest=empty_forest(n_actions, n_dims) if forest is None else forest,
         inv_two_sigma=float(inv_two_sigma),
         tree=empty_flat_tree() if tree is None else tree,
-        class_to_action=np.zeros(0, np.int64) if class_to_action is None else np.ascontiguousarray(class_to_action, np.int64),
+        class_to_action=(np.zeros(0, np.int64) if class_to_action is None
+                         else np.ascontiguousarray(class_to_action, np.int64)),
         B=float(B),
         C=float(C),
     )

@@ -8,33 +8,31 @@ Trials are cached (a rerun is instant) and seeded (a rerun gives the same bytes)
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
 
-from ..lazy import lazy_getattr
+from ..experiments.backends import trial_backend, using
+from ..validation import check_choice, check_int, check_n_jobs
+from . import shipped
+from .ablation import ablation, variants
+from .cartpole import FIGURE1_LENGTH, cartpole_demonstrations, figure1, figure2
+from .cartpole_claims import figure1_claims, figure2_claims
+from .claims import NEAR_OPTIMAL_FRACTION, claims_markdown, smallest_length, welch_greater
+from .mario import PAPER_POINTS, figure3, figure4
+from .sensitivity import claims_heat_map, sensitivity
+from .summaries import Scale
 
-#: What the lectures use of the reproductions, loaded on first use: name -> the module it lives in.
-LAZY = {
-    "Scale": "summaries",
-    **dict.fromkeys(("FIGURE1_LENGTH", "LOOK_AHEAD", "cartpole_demonstrations", "look_ahead_method"), "cartpole"),
-    **dict.fromkeys(("figure1_claims", "figure2_claims"), "cartpole_claims"),
-    "variants": "ablation",
-    "claims_heat_map": "sensitivity",
-    "PAPER_POINTS": "mario",
-    **dict.fromkeys(("NEAR_OPTIMAL_FRACTION", "claims_markdown", "smallest_length", "welch_greater"), "claims"),
-}
-__getattr__ = lazy_getattr(globals(), {name: f"{__name__}.{module}" for name, module in LAZY.items()},
-                           modules={"shipped": f"{__name__}.shipped"})
+__all__ = ["FIGURE1_LENGTH", "NEAR_OPTIMAL_FRACTION", "PAPER_POINTS", "REPRODUCTIONS", "Scale",
+           "cartpole_demonstrations", "claims_heat_map", "claims_markdown", "figure1_claims", "figure2_claims",
+           "reproduce", "shipped", "smallest_length", "variants", "welch_greater"]
 
-
-#: Reproductions: name -> "module:function(out, scale, progress)".
+#: Reproductions: name -> the function that runs it, ``function(out, scale, progress=...)``.
 REPRODUCTIONS = {
-    "cartpole-fig1": "rlfd_teach.reproduce.cartpole:figure1",
-    "cartpole-fig2": "rlfd_teach.reproduce.cartpole:figure2",
-    "cartpole-ablation": "rlfd_teach.reproduce.ablation:ablation",
-    "cartpole-sensitivity": "rlfd_teach.reproduce.sensitivity:sensitivity",
-    "mario-fig3": "rlfd_teach.reproduce.mario:figure3",
-    "mario-fig4": "rlfd_teach.reproduce.mario:figure4",
+    "cartpole-fig1": figure1,
+    "cartpole-fig2": figure2,
+    "cartpole-ablation": ablation,
+    "cartpole-sensitivity": sensitivity,
+    "mario-fig3": figure3,
+    "mario-fig4": figure4,
 }
 
 
@@ -46,16 +44,11 @@ def reproduce(name: str, out, *, n_trials: int = 100, n_episodes: int = 1000, n_
     ``n_jobs`` joblib processes here, ``"local"`` for a Dask LocalCluster of ``n_jobs`` workers, or the
     address of a Dask scheduler (``tcp://HOST:8786``).  The numbers do not depend on it.
     """
-    from ..experiments.backends import trial_backend, using
-    from ..validation import check_choice, check_int, check_n_jobs
-    from .cartpole import Scale
-
     check_choice("name", name, REPRODUCTIONS, hint="see `rlfd-teach reproduce --help`")
     scale = Scale(n_trials=check_int("n_trials", n_trials, 1), n_episodes=check_int("n_episodes", n_episodes, 1),
                   n_jobs=check_n_jobs(n_jobs), seed=check_int("seed", seed, 0))
-    module, _, function = REPRODUCTIONS[name].partition(":")
     with trial_backend(scheduler, scale.n_jobs) as backend, using(backend):
-        return getattr(importlib.import_module(module), function)(Path(out), scale, progress=progress)
+        return REPRODUCTIONS[name](Path(out), scale, progress=progress)
 
 
 def register(subparsers) -> None:
@@ -89,7 +82,5 @@ def main(args) -> int:
         print(f"claim {claim['number']}: {verdict} — {claim['statement']}")
     print(f"wrote {out}/ (figure, curves.npz, CSVs, summary.json, summary.md, package_data.npz)")
     if args.ship:
-        from .shipped import ship
-
-        print(f"shipped {ship(args.name, out)}")
+        print(f"shipped {shipped.ship(args.name, out)}")
     return 0

@@ -14,10 +14,10 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..domains.cartpole import PAPER
+from ..domains.cartpole import SPEC
 from ..methods import PAPER_SIGMA, rl, rlfd_shaping
 from ..plots import plot_learning_curves
-from .cartpole import FIGURE1_LENGTH, TRIAL_HEADER, look_ahead_method, run_with_figure1_demonstrations
+from .cartpole import FIGURE1_LENGTH, TRIAL_HEADER, run_with_figure1_demonstrations
 from .claims import Claim, welch_greater
 from .report import write_reproduction
 from .summaries import Scale, ci_summary, scale_note, trial_rows
@@ -35,7 +35,7 @@ def variants() -> dict:
         "shape + look-ahead": rlfd_shaping(SIGMA, initialise=False, next_action="greedy", look_ahead=True),
         "init + shape, a' taken (paper)": rlfd_shaping(SIGMA),
         "init + shape, a' greedy": rlfd_shaping(SIGMA, next_action="greedy"),
-        "init + shape + look-ahead": look_ahead_method(),
+        "init + shape + look-ahead": rlfd_shaping(SIGMA, look_ahead=True),
     }
 
 
@@ -66,7 +66,7 @@ def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
         Claim(3, "The plateau is fragility, not a bad greedy policy: the paper's final greedy policy balances, "
                  "but fails under the 5% exploratory moves it makes while learning.",
               "greedy final ≥ 95% of the step cap, and greedy final > final with ε = 0.05 (one-sided Welch, α = 0.05)",
-              paper.final.mean() >= 0.95 * PAPER.max_steps
+              paper.final.mean() >= 0.95 * SPEC.max_steps
               and welch_greater(paper.final, paper.final_explore)["significant"],
               {"paper greedy final vs final with ε": welch_greater(paper.final, paper.final_explore),
                "RL greedy final vs final with ε": welch_greater(rl_results.final, rl_results.final_explore)}),

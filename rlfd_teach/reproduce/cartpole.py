@@ -14,12 +14,12 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..demos import record
-from ..demos.rl_demonstrator import train_cartpole_demonstrator
-from ..domains.cartpole import CARTPOLE, PAPER
-from ..experiments import run_trials
+from ..demonstrators.cartpole import train_cartpole_demonstrator
+from ..demos import PAPER_RANDOM_MOVE_PROB, record
+from ..domains.cartpole import CARTPOLE
 from ..experiments.progress import TrialBar
-from ..methods import PAPER_SIGMA, paper_methods, rlfd_shaping
+from ..experiments.runner import run_trials
+from ..methods import LOOK_AHEAD, SHAPING, paper_methods
 from ..plots import plot_against_length, plot_learning_curves
 from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
 from .report import write_reproduction
@@ -29,25 +29,22 @@ FIGURE2_LENGTHS = tuple(2**k for k in range(13))  # 1, 2, 4, ..., 4096
 
 
 TRIAL_HEADER = ["method", "demonstration_length"]
-SHAPING = "RLfD (shaping)"
-LOOK_AHEAD = "RLfD (shaping, look-ahead)"
-
-
-def look_ahead_method():
-    """RLfD (shaping) acting on Q + Φᴰ (Wiewiora's look-ahead advice): not in the paper, see docs/reproduction.md."""
-    return rlfd_shaping(PAPER_SIGMA["cartpole"], next_action="greedy", look_ahead=True)
 
 
 def figure_methods() -> dict:
-    """The arms of Figures 1 and 2: the paper's four methods and RLfD (shaping) with look-ahead advice."""
-    return {**paper_methods("cartpole"), LOOK_AHEAD: look_ahead_method()}
+    """The arms of Figures 1 and 2: the paper's four methods and RLfD (shaping) with look-ahead advice.
+
+    Look-ahead advice (acting on Q + Φᴰ, a′ = a*, Wiewiora et al. 2003) is not in the paper; see
+    docs/reproduction.md.
+    """
+    return paper_methods("cartpole", with_look_ahead=True)
 
 
 def cartpole_demonstrations(length: int, scale: Scale) -> list:
     """``scale.demos_used`` distinct ``length``-step demonstrations by the near-optimal RL agent, 5% random moves."""
     demonstrator = train_cartpole_demonstrator(seed=scale.seed)
     seeds = np.random.SeedSequence([scale.seed, length]).generate_state(scale.demos_used)
-    return [record(CARTPOLE, demonstrator, length, PAPER.random_move_prob, seed=int(s)) for s in seeds]
+    return [record(CARTPOLE, demonstrator, length, PAPER_RANDOM_MOVE_PROB, seed=int(s)) for s in seeds]
 
 
 def _run(method, scale: Scale, demonstrations, bar):

@@ -7,13 +7,13 @@ criteria judge both readings.
 
 from __future__ import annotations
 
-from ..domains.cartpole import PAPER
+from ..domains.cartpole import SPEC
 from .claims import NEAR_OPTIMAL_FRACTION, Claim, smallest_length, welch_greater
 
 FIGURE1_LENGTH = 128
 
 
-def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps) -> list[Claim]:
+def figure1_claims(results: dict, shaping: str, cap: int = SPEC.max_steps) -> list[Claim]:
     """Claims 1 and 2, with ``results[shaping]`` standing for RLfD (shaping); ``cap``: the episodes' step cap."""
     speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
     faster = welch_greater(speed[shaping], speed["RL"])
@@ -35,7 +35,7 @@ def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps) -> l
     ]
 
 
-def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = PAPER.max_steps) -> list[Claim]:
+def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = SPEC.max_steps) -> list[Claim]:
     """Claims 3 to 6; ``per_length[shaping]`` (one Results per length) stands for RLfD (shaping).
 
     ``cap`` as above.

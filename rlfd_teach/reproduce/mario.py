@@ -8,7 +8,7 @@ Figure 4: "four types of demonstrators, ordered by the quality of their
 demonstrations" -- suboptimal RL, hand-coded, human, near-optimal RL -- and "(a) ...
 average performance over 1000 learning episodes ... (b) the final performance".
 No human plays in CI: the human row is a *simulated* human
-(:class:`~rlfd_teach.demos.mario_demonstrators.SimulatedHuman`), labelled as such; pass
+(:class:`~rlfd_teach.demonstrators.mario.SimulatedHuman`), labelled as such; pass
 ``human_demonstrations`` (recorded with :func:`rlfd_teach.widgets.mario_player`) to use a
 real one.  As in section 5, 10 demonstrations per type are each used in 10 trials.
 """
@@ -20,17 +20,19 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..demos import Demonstration
-from ..demos.mario_demonstrators import (
+from ..demonstrators.mario import (
     demonstrations,
     mean_points,
     paper_demonstrators,
     replay_points,
     train_rl_demonstrator,
 )
-from ..domains.mario.params import MARIO, PAPER
-from ..experiments import run_trials
+from ..demos import Demonstration
+from ..domains.mario.domain import MARIO, SPEC
+from ..experiments.agents import make_agent
 from ..experiments.progress import TrialBar
+from ..experiments.runner import run_trials
+from ..experiments.trial import make_trial
 from ..methods import paper_methods, rl
 from ..plots import colour, plot_learning_curves
 from .claims import Claim, welch_greater
@@ -53,7 +55,7 @@ def _run(method, scale: Scale, demos, bar):
 
 def _demonstrator_row(label: str, demonstrator, scale: Scale, index: int) -> dict:
     """A demonstrator's single-run demonstrations and its points over ``DEMONSTRATOR_RUNS`` runs."""
-    level = PAPER.level()
+    level = SPEC.level()
     demo_seed, points_seed = (int(s) for s in np.random.SeedSequence([scale.seed, index]).generate_state(2))
     runs = demonstrations(demonstrator, level, scale.demos_used, seed=demo_seed)
     points = mean_points(demonstrator, level, DEMONSTRATOR_RUNS, seed=points_seed)
@@ -67,7 +69,7 @@ def _human_row(human_demonstrations) -> dict:
     if not demos or not all(isinstance(d, Demonstration) for d in demos):
         raise TypeError("human_demonstrations must be a non-empty list of Demonstrations recorded with "
                         "rlfd_teach.widgets.mario_player (load them with Demonstration.load)")
-    points = [replay_points(d, PAPER.level()) for d in demos]
+    points = [replay_points(d, SPEC.level()) for d in demos]
     return {"label": "human", "demonstrations": demos, "points": np.concatenate(points),
             "demonstration_points": [float(p.mean()) for p in points], "outcomes": ["replayed"] * len(demos)}
 
@@ -87,7 +89,7 @@ def _arrays(results: dict) -> dict:
 
 
 def _preamble(scale: Scale, rows: list[dict]) -> str:
-    lines = [scale_note(scale), "", f"Level: MiniMario level seed {PAPER.level_seed}, difficulty {PAPER.difficulty}. "
+    lines = [scale_note(scale), "", f"Level: MiniMario level seed {SPEC.level_seed}, difficulty {SPEC.difficulty}. "
              "Demonstrators' points, mean and 95% CI over their runs (the paper's numbers are for the Mario AI "
              "benchmark, a different game):", "", "| demonstrator | runs | points | paper |", "|---|---|---|---|"]
     for row in rows:
@@ -106,7 +108,7 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
 
     The demonstrations are single runs of the suboptimal RL agent.
     """
-    row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", PAPER, scale.seed), scale, 0)
+    row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", SPEC, scale.seed), scale, 0)
     methods = paper_methods("mario")
     with TrialBar(len(methods) * scale.n_trials, "mario-fig3", progress) as bar:
         results = {label: _run(method, scale, row["demonstrations"], bar) for label, method in methods.items()}
@@ -154,8 +156,8 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
         mean, low, high = r.mean_curve()
         curve_rows += [[label, e + 1, float(mean[e]), float(low[e]), float(high[e])] for e in range(r.n_episodes)]
     trials = [trial for label, r in results.items() for trial in trial_rows(label, row["label"], r)]
-    summary = {"figure": "mario-fig3", "scale": scale.__dict__, "level_seed": PAPER.level_seed,
-               "difficulty": PAPER.difficulty, "demonstrator": _describe(row),
+    summary = {"figure": "mario-fig3", "scale": scale.__dict__, "level_seed": SPEC.level_seed,
+               "difficulty": SPEC.difficulty, "demonstrator": _describe(row),
                "methods": {label: {"average": ci_summary(speed[label]), "final": ci_summary(r.final),
                                    "final_explore": ci_summary(r.final_explore)} for label, r in results.items()}}
     write_reproduction(out, "figure3", figure, _arrays(results), TRIAL_HEADER, trials, curve_rows, summary,
@@ -192,7 +194,7 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
     ``human_demonstrations``: a list of real human Demonstrations (from the MiniMario player)
     that replaces the simulated human; each is checked and scored by replaying it on the level.
     """
-    demonstrators = paper_demonstrators(PAPER, scale.seed)
+    demonstrators = paper_demonstrators(SPEC, scale.seed)
     rows = []
     for index, (label, demonstrator) in enumerate(demonstrators.items()):
         real_human = label == "simulated human" and human_demonstrations is not None
@@ -261,8 +263,8 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
         arrays[f"demonstrator/{row['label']}/points"] = row["points"]
     trials = trial_rows("RL", "none", rl_results) + [
         trial for label, per_type in results.items() for t, r in per_type.items() for trial in trial_rows(label, t, r)]
-    summary = {"figure": "mario-fig4", "scale": scale.__dict__, "level_seed": PAPER.level_seed,
-               "difficulty": PAPER.difficulty, "demonstrator_order": types,
+    summary = {"figure": "mario-fig4", "scale": scale.__dict__, "level_seed": SPEC.level_seed,
+               "difficulty": SPEC.difficulty, "demonstrator_order": types,
                "demonstrators": {row["label"]: _describe(row) for row in rows},
                "RL": {"average": ci_summary(rl_average), "final": ci_summary(rl_final),
                       "final_explore": ci_summary(rl_results.final_explore)},
@@ -292,22 +294,20 @@ def bench_mario_learning(n_episodes: int = 3000, n_trials: int = 100, fig3_episo
 
     from joblib.externals.loky import get_reusable_executor
 
-    from ..experiments.mario import make_agent
-
     def cpu_seconds() -> float:
         return sum(resource.getrusage(who).ru_utime + resource.getrusage(who).ru_stime
                    for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
 
-    agent = make_agent(rl(), None, PAPER)
+    agent = make_agent(make_trial(MARIO, rl()))
     agent.episodes(2, 0)  # compile, or load the compiled kernel
     cpu, wall = time.process_time(), time.perf_counter()
-    _, ticks = agent.episodes(n_episodes, 1)
+    _, ticks = agent.play(n_episodes, 1)
     cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
     measured = {"learning_steps_per_cpu_s": float(ticks.sum() / cpu),
                 "learning_steps_per_wall_s": float(ticks.sum() / wall)}
 
     scale = Scale(n_trials=n_trials, n_episodes=fig3_episodes, n_jobs=n_jobs)
-    row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", PAPER, scale.seed), scale, 0)
+    row = _demonstrator_row("suboptimal RL", train_rl_demonstrator("suboptimal", SPEC, scale.seed), scale, 0)
     get_reusable_executor().shutdown(wait=True)
     cpu, wall = cpu_seconds(), time.perf_counter()
     for method in paper_methods("mario").values():

@@ -30,14 +30,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import ListedColormap
 
-from ..demos import hand_coded_cartpole, record
-from ..demos.rl_demonstrator import train_cartpole_demonstrator
-from ..domains.cartpole import CARTPOLE, PAPER
+from ..demonstrators.cartpole import train_cartpole_demonstrator
+from ..demos import PAPER_RANDOM_MOVE_PROB, hand_coded_cartpole, record
+from ..domains.cartpole import CARTPOLE, SPEC
 from ..experiments.backends import JoblibBackend, current_backend
 from ..experiments.progress import TrialBar
 from ..experiments.runner import plan_trials, run_plans
-from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
-from .cartpole import SHAPING, TRIAL_HEADER, cartpole_demonstrations
+from ..methods import PAPER_SIGMA, SHAPING, paper_methods
+from .cartpole import TRIAL_HEADER, cartpole_demonstrations
 from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
 from .report import write_reproduction
 from .summaries import Scale, scale_note
@@ -87,7 +87,7 @@ class Reading:
     acting: str = "Q"
     next_action: str = "taken"
     demonstrator: str = DEMONSTRATORS[0]
-    cap: int = PAPER.max_steps
+    cap: int = SPEC.max_steps
     reward: str = "failure"
     initial_q: str = "zero"
     initialise_as: str = "offset"
@@ -104,22 +104,17 @@ class Reading:
 
     def methods(self) -> dict:
         """RL, RLfD (shaping), RLfD (HAT) and LfD under this reading (the paper's parameters otherwise)."""
-        return {
-            "RL": rl(),
-            SHAPING: rlfd_shaping(self.sigma, next_action=self.next_action, look_ahead=self.acting == "Q + Φ",
-                                  initialise_as=self.initialise_as),
-            HAT: rlfd_hat(initialise_as=self.initialise_as),
-            LFD: lfd(),
-        }
+        return paper_methods("cartpole", sigma=self.sigma, next_action=self.next_action,
+                             look_ahead=self.acting == "Q + Φ", initialise_as=self.initialise_as)
 
     @property
-    def domain_params(self) -> dict:
-        """The Cart Pole parameters this reading overrides."""
+    def overrides(self) -> dict:
+        """The fields of the Cart Pole spec (cap, reward) and of the learner (Q₀) this reading sets."""
         return {"max_steps": self.cap, "reward": self.reward, "initial_q": self.initial_q}
 
     def n_episodes(self, scale: Scale) -> int:
         """Learning episodes per trial: ``scale.n_episodes``, fewer when a long cap would exceed the step budget."""
-        return max(1, min(scale.n_episodes, scale.n_episodes * PAPER.max_steps // self.cap))
+        return max(1, min(scale.n_episodes, scale.n_episodes * SPEC.max_steps // self.cap))
 
 
 DEFAULT = Reading()
@@ -130,7 +125,7 @@ QUESTIONS = {
     "acting": ("Q", "Q + Φ"),
     "next_action": ("taken", "greedy"),
     "demonstrator": DEMONSTRATORS,
-    "cap": (PAPER.max_steps, 200, 1000, 10_000),
+    "cap": (SPEC.max_steps, 200, 1000, 10_000),
     "reward": ("failure", "alive", "cost"),
     "initial_q": ("zero", "pessimistic"),
     "initialise_as": ("offset", "fitted"),
@@ -152,7 +147,7 @@ def sensitivity_demonstrations(demonstrator: str, length: int, scale: Scale) -> 
     if demonstrator == DEMONSTRATORS[0]:
         return cartpole_demonstrations(length, scale)
     policy, random_move_prob = {DEMONSTRATORS[1]: (train_cartpole_demonstrator(seed=scale.seed), 0.2),
-                                DEMONSTRATORS[2]: (hand_coded_cartpole, PAPER.random_move_prob)}[demonstrator]
+                                DEMONSTRATORS[2]: (hand_coded_cartpole, PAPER_RANDOM_MOVE_PROB)}[demonstrator]
     seeds = np.random.SeedSequence([scale.seed, length]).generate_state(scale.demos_used)
     return [record(CARTPOLE, policy, length, random_move_prob, seed=int(s)) for s in seeds]
 
@@ -176,7 +171,7 @@ class Sweep:
 
         def plan(method, demonstrations):
             return plan_trials(CARTPOLE, method, scale.n_trials, reading.n_episodes(scale), seed=scale.seed,
-                               demonstrations=demonstrations, cache=self.cache, **reading.domain_params)
+                               demonstrations=demonstrations, cache=self.cache, **reading.overrides)
 
         plans = [plan(methods["RL"], None)]
         for length in LENGTHS:

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 
 from matplotlib.figure import Figure
 
-from ..experiments import Results
+from ..experiments.results import Results
 from ..plots import plot_learning_curves
 
 #: Methods that do not learn: drawn as a horizontal level, not as a curve.

@@ -20,8 +20,9 @@ import ipywidgets as widgets
 
 from ..demos import Demonstration
 from ..domains.cartpole import CARTPOLE
-from ..experiments import Results, run_trials
-from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
+from ..experiments.results import Results
+from ..experiments.runner import run_trials
+from ..methods import PAPER_SIGMA, paper_methods
 from ..validation import check_choice, check_int
 from . import controls
 from .curves import learning_curves_figure
@@ -29,13 +30,8 @@ from .demonstrations import DEFAULT_DEMONSTRATOR, DEMONSTRATORS, demonstration
 
 #: The paper's four methods (section 5), by the labels of its figures, and the course's main finding: shaping
 #: with look-ahead advice (acting on Q + Φᴰ, Wiewiora et al. 2003); σ only matters for shaping.
-METHODS = {
-    "RL": lambda sigma: rl(),
-    "RLfD (shaping)": lambda sigma: rlfd_shaping(sigma),
-    "RLfD (HAT)": lambda sigma: rlfd_hat(),
-    "LfD": lambda sigma: lfd(),
-    "RLfD (shaping, look-ahead)": lambda sigma: rlfd_shaping(sigma, look_ahead=True),
-}
+#: The labels, from the one catalogue of methods (:func:`rlfd_teach.methods.paper_methods`).
+METHODS = tuple(paper_methods("cartpole", with_look_ahead=True))
 #: The methods ticked when the dashboard opens: the paper's Figure 1.
 PAPER_METHODS = ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")
 MAX_DISTINCT_DEMONSTRATIONS = 10
@@ -119,7 +115,8 @@ def run_learning_curves(methods, demonstrator=DEFAULT_DEMONSTRATOR, length: int 
     for label in methods:
         if on_progress is not None:
             on_progress(f"running {label}: {n_trials} trials × {n_episodes} episodes ...")
-        results[label] = run_trials(CARTPOLE, METHODS[label](sigma), n_trials, n_episodes, seed=seed,
+        method = paper_methods("cartpole", sigma=sigma, with_look_ahead=True)[label]
+        results[label] = run_trials(CARTPOLE, method, n_trials, n_episodes, seed=seed,
                                     demonstrations=demos, progress=False)
     return results
 

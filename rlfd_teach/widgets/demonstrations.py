@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ..demos import Demonstration, RandomPolicy, hand_coded_cartpole, record
-from ..demos.rl_demonstrator import train_cartpole_demonstrator
-from ..domains.cartpole import CARTPOLE, N_ACTIONS, PAPER
+from ..demonstrators.cartpole import train_cartpole_demonstrator
+from ..demos import PAPER_RANDOM_MOVE_PROB, Demonstration, RandomPolicy, hand_coded_cartpole, record
+from ..domains.cartpole import CARTPOLE, N_ACTIONS
 from ..validation import check_choice, check_int
 
 #: Demonstrator names shown in the dashboards, and how to make each policy from a seed.
@@ -54,4 +54,4 @@ def demonstration(demonstrator: str = DEFAULT_DEMONSTRATOR, length: int = 128, s
     length = check_int("length", length, 1)
     seed = check_int("seed", seed, 0)
     policy = DEMONSTRATORS[demonstrator](seed)
-    return record(CARTPOLE, policy, length, PAPER.random_move_prob, seed=seed)
+    return record(CARTPOLE, policy, length, PAPER_RANDOM_MOVE_PROB, seed=seed)

@@ -21,8 +21,9 @@ from functools import lru_cache
 import ipywidgets as widgets
 
 from ..domains.cartpole import CARTPOLE
-from ..experiments import Results, run_trials
-from ..methods import Method, rl, rlfd_shaping
+from ..experiments.results import Results
+from ..experiments.runner import run_trials
+from ..methods import LOOK_AHEAD, Method, rl, rlfd_shaping
 from ..validation import check_choice, check_int
 from . import controls
 from .curves import learning_curves_figure
@@ -40,7 +41,7 @@ def _quick_results(method: Method, demonstrator: str, length: int, seed: int, n_
     return run_trials(CARTPOLE, method, n_trials, n_episodes, seed=seed, demonstrations=demos, progress=False)
 
 
-LOOK_AHEAD_LABEL = "RLfD (shaping, look-ahead)"
+LOOK_AHEAD_LABEL = LOOK_AHEAD
 
 
 def quick_learning_curves(sigma: float, length: int, demonstrator: str = DEFAULT_DEMONSTRATOR, seed: int = 0,

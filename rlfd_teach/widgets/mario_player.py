@@ -13,7 +13,7 @@ and every button is a pure function of it:
 - :func:`player_new_episode` -- give up on the current episode;
 - :func:`player_demonstration` / :func:`save_player_recording` -- the recording as a
   :class:`~rlfd_teach.demos.Demonstration` (``demonstrator="human"``, no random moves), saved
-  with ``Demonstration.save``.  :func:`rlfd_teach.demos.mario_demonstrators.replay_points`
+  with ``Demonstration.save``.  :func:`rlfd_teach.demonstrators.mario.replay_points`
   scores it, and ``rlfd_teach.reproduce.mario.figure4(..., human_demonstrations=[...])``
   puts it in the place of the simulated human.
 
@@ -31,9 +31,9 @@ from matplotlib.figure import Figure
 
 from ..demos import Demonstration
 from ..domains.mario import abstraction, engine, render
+from ..domains.mario.domain import MARIO, SPEC, MarioSpec
 from ..domains.mario.env import ACTION_MEANINGS
 from ..domains.mario.levels import Level
-from ..domains.mario.params import MARIO, PAPER, MarioParams
 from ..validation import check_int
 from . import controls
 
@@ -93,8 +93,8 @@ class PlayerState:
         return int(self.game.game[engine.SCORE])
 
 
-def player_start(params: MarioParams = PAPER) -> PlayerState:
-    """A new, empty recording, Mario at the start of the level of ``params`` (the paper's by default).
+def player_start(spec: MarioSpec = SPEC) -> PlayerState:
+    """A new, empty recording, Mario at the start of the level of ``spec`` (the paper's by default).
 
     Examples
     --------
@@ -102,9 +102,9 @@ def player_start(params: MarioParams = PAPER) -> PlayerState:
     >>> state.n_steps, state.points
     (0, 0)
     """
-    if not isinstance(params, MarioParams):
-        raise TypeError(f"params must be MarioParams (got {type(params).__name__}), e.g. MarioParams(level_seed=3)")
-    level = params.level()
+    if not isinstance(spec, MarioSpec):
+        raise TypeError(f"spec must be a MarioSpec (got {type(spec).__name__}), e.g. MarioSpec(level_seed=3)")
+    level = spec.level()
     return PlayerState(level=level, game=engine.new_game(level))
 
 
@@ -227,9 +227,9 @@ class MarioPlayer(controls.Dashboard):
     state : PlayerState
     """
 
-    def __init__(self, params: MarioParams = PAPER, path=DEFAULT_PATH):
-        self.params = params
-        self.state = player_start(params)
+    def __init__(self, spec: MarioSpec = SPEC, path=DEFAULT_PATH):
+        self.spec = spec
+        self.state = player_start(spec)
         self.action_buttons = [controls.button(action_label(a), f"rlfd-mario-action-{a}", ACTION_MEANINGS[a],
                                                layout=widgets.Layout(width="110px"))
                                for a in range(engine.N_ACTIONS)]
@@ -286,7 +286,7 @@ class MarioPlayer(controls.Dashboard):
         self.show()
 
     def start_over(self) -> None:
-        self.state = player_start(self.params)
+        self.state = player_start(self.spec)
         self.last_move.value = "last move received: none"
         self.save_status.value = ""
         self.show()
@@ -306,12 +306,12 @@ class MarioPlayer(controls.Dashboard):
         return saved
 
 
-def mario_player(params: MarioParams = PAPER, path=DEFAULT_PATH) -> MarioPlayer:
+def mario_player(spec: MarioSpec = SPEC, path=DEFAULT_PATH) -> MarioPlayer:
     """The MiniMario player: play tick by tick, see the screen, save yourself as a human demonstration.
 
     Parameters
     ----------
-    params : MarioParams
+    spec : MarioSpec
         Which level (default: the paper's, level seed 0 at difficulty 1).
     path : str or Path
         Where "save demonstration" writes (editable in the widget).
@@ -328,4 +328,4 @@ def mario_player(params: MarioParams = PAPER, path=DEFAULT_PATH) -> MarioPlayer:
     >>> player.step_count.value, len(player.demonstration())
     ('steps recorded: 3', 3)
     """
-    return MarioPlayer(params, path)
+    return MarioPlayer(spec, path)

@@ -26,7 +26,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from ..demos import Demonstration
-from ..domains.cartpole import CARTPOLE, N_ACTIONS, PAPER, START_HALF_WIDTH, STATE_DIM, X_THRESHOLD, physics_step
+from ..domains.cartpole import CARTPOLE, N_ACTIONS, SPEC, START_HALF_WIDTH, STATE_DIM, X_THRESHOLD, physics_step
 from ..methods import PAPER_SIGMA
 from ..priors import DemoPotential
 from ..validation import check_int
@@ -85,7 +85,7 @@ class RecorderState:
     episode: int = 0
     episode_step: int = 0
     seed: int = 0
-    max_steps: int = PAPER.max_steps
+    max_steps: int = SPEC.max_steps
     ended: tuple | None = None
 
     @property
@@ -94,7 +94,7 @@ class RecorderState:
         return len(self.actions)
 
 
-def recorder_start(seed: int = 0, max_steps: int = PAPER.max_steps) -> RecorderState:
+def recorder_start(seed: int = 0, max_steps: int = SPEC.max_steps) -> RecorderState:
     """A new, empty recording; the cart at episode 0's start state.
 
     Examples
@@ -260,7 +260,7 @@ class DemonstrationRecorder(controls.Dashboard):
         The recording so far.
     """
 
-    def __init__(self, seed: int = 0, max_steps: int = PAPER.max_steps, path=DEFAULT_PATH):
+    def __init__(self, seed: int = 0, max_steps: int = SPEC.max_steps, path=DEFAULT_PATH):
         self.state = recorder_start(seed, max_steps)
         self.left = controls.button("◀ push left", "rlfd-left-button", "push the cart left (key a)")
         self.right = controls.button("push right ▶", "rlfd-right-button", "push the cart right (key d)")
@@ -356,7 +356,7 @@ class DemonstrationRecorder(controls.Dashboard):
                              f"Φᴰ of your {self.state.n_steps}-step demonstration, σ = {sigma!r}")
 
 
-def demonstration_recorder(seed: int = 0, max_steps: int = PAPER.max_steps, path=DEFAULT_PATH) -> DemonstrationRecorder:
+def demonstration_recorder(seed: int = 0, max_steps: int = SPEC.max_steps, path=DEFAULT_PATH) -> DemonstrationRecorder:
     """The Cart Pole demonstration recorder, ready to display.
 
     Parameters

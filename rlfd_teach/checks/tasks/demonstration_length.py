@@ -15,7 +15,7 @@ import warnings
 import numpy as np
 from scipy import stats
 
-from ...experiments import Results, t_interval
+from ...experiments.results import Results, t_interval
 from ...reproduce.claims import smallest_length, welch_greater
 from ..task import Check, Mistake, Task
 from .hat import normal_interval, population_std_interval, z_196_interval

@@ -14,7 +14,7 @@ import numpy as np
 from scipy import stats
 
 from ...demos import Demonstration
-from ...experiments import t_interval
+from ...experiments.results import t_interval
 from ...methods import rlfd_hat
 from ...priors import DemoPotential, build_prior
 from ..task import Check, Mistake, Symptom, Task, different_shape

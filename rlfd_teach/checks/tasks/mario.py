@@ -8,7 +8,7 @@
 
 The references are the library's: :func:`~rlfd_teach.domains.mario.observation_index`,
 :func:`~rlfd_teach.domains.mario.observation_vector`, and the prior RLfD (shaping) builds
-(:func:`~rlfd_teach.priors.build_prior` with MiniMario's :func:`~rlfd_teach.domains.mario.params.normalise`).
+(:func:`~rlfd_teach.priors.build_prior` with MiniMario's :func:`~rlfd_teach.domains.mario.domain.normalise`).
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from ...demos import Demonstration
 from ...domains.mario import observation_index, observation_vector
 from ...domains.mario.abstraction import N_POSITIONS, NO_ENEMY
 from ...domains.mario.engine import N_ACTIONS
-from ...domains.mario.params import normalise
+from ...domains.mario.domain import normalise
 from ...methods import rlfd_shaping
 from ...priors import build_prior
 from ..task import Check, Mistake, Symptom, Task, different_shape

@@ -30,8 +30,8 @@ screen; the RL agents look only at the abstract state.
 Examples
 --------
 >>> from rlfd_teach.demos.mario_demonstrators import HandCodedMario, play_run
->>> from rlfd_teach.domains.mario.params import PAPER
->>> run = play_run(HandCodedMario(), PAPER.level(), seed=0)
+>>> from rlfd_teach.domains.mario import SPEC
+>>> run = play_run(HandCodedMario(), SPEC.level(), seed=0)
 >>> run.demonstration.demonstrator, set(run.demonstration.actions.tolist()) <= {8, 10, 11}
 ('hand_coded_mario', True)
 """
@@ -44,13 +44,19 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..demos.demonstration import Demonstration
+from ..demos.recording import PAPER_RANDOM_MOVE_PROB
 from ..domains.mario import abstraction, engine
+from ..domains.mario.domain import MARIO, SPEC, MarioSpec
 from ..domains.mario.levels import Level
-from ..domains.mario.params import MARIO, PAPER, MarioParams
 from ..domains.mario.render import SCREEN_WIDTH, camera_x
 from ..experiments import cache as result_cache
+from ..experiments.mario import make_agent
+from ..experiments.trial import make_trial
+from ..learners.config import PAPER_LEARNER, TabularQLambda
+from ..methods import rl
+from ..provenance import code_digest
 from ..validation import check_choice, check_int, check_interval, check_probability
-from .demonstration import Demonstration
 
 RIGHT, RIGHT_JUMP, RIGHT_JUMP_RUN = 8, 10, 11  # engine.encode_action(+1, jump, speed)
 NONE = 4
@@ -109,7 +115,7 @@ class GreedyTabularMario(MarioDemonstrator):
 
     q: np.ndarray
     name: str = "rl_mario"
-    random_move_prob: float = PAPER.random_move_prob
+    random_move_prob: float = PAPER_RANDOM_MOVE_PROB
     training: dict = dataclasses.field(default_factory=dict)
 
     def act(self, level, game) -> int:
@@ -272,7 +278,7 @@ def play_run(demonstrator: MarioDemonstrator, level: Level, seed: int,
         raise TypeError(f"demonstrator must be a MarioDemonstrator (got {type(demonstrator).__name__}), "
                         "e.g. HandCodedMario() or SimulatedHuman()")
     if not isinstance(level, Level):
-        raise TypeError(f"level must be a Level, e.g. MarioParams().level() (got {type(level).__name__})")
+        raise TypeError(f"level must be a Level, e.g. MarioSpec().level() (got {type(level).__name__})")
     seed = check_int("seed", seed, 0)
     random_move_prob = check_probability(
         "random_move_prob", demonstrator.random_move_prob if random_move_prob is None else random_move_prob)
@@ -346,8 +352,13 @@ RL_DEMONSTRATORS = {  # kind: (learning episodes, score a checkpoint every ... e
 CHECKPOINT_RUNS = 20
 
 
-def train_rl_demonstrator(kind: str, params: MarioParams = PAPER, seed: int = 0) -> GreedyTabularMario:
-    """The paper's Q(λ) learner (plain RL) trained on the level of ``params``; deterministic and cached.
+def train_rl_demonstrator(kind: str, env: MarioSpec = SPEC, seed: int = 0, *,
+                          learner: TabularQLambda = PAPER_LEARNER["mario"],
+                          random_move_prob: float = PAPER_RANDOM_MOVE_PROB) -> GreedyTabularMario:
+    """The paper's Q(λ) learner (plain RL) trained on the level of ``env``; deterministic and cached.
+
+    Its checkpoints are scored, and its demonstrations recorded, with ``random_move_prob``
+    random moves (the paper's 5%, footnote 3: the same ε the agents explore with).
 
     - ``"suboptimal"``: the learner after 100 episodes, a tenth of a learning run;
     - ``"near_optimal"``: 20,000 episodes; every 500 episodes the greedy policy is scored by
@@ -360,40 +371,40 @@ def train_rl_demonstrator(kind: str, params: MarioParams = PAPER, seed: int = 0)
     GreedyTabularMario
         ``training`` records the kind, seed, the episodes of the checkpoint kept and its score.
     """
-    from ..experiments.mario import make_agent
-    from ..methods import rl
-
     check_choice("kind", kind, RL_DEMONSTRATORS, hint="the paper's RL demonstrators are suboptimal and near-optimal")
     seed = check_int("seed", seed, 0)
-    if not isinstance(params, MarioParams):
-        raise TypeError(f"params must be MarioParams (got {type(params).__name__})")
+    if not isinstance(env, MarioSpec):
+        raise TypeError(f"env must be a MarioSpec (got {type(env).__name__}), e.g. rlfd_teach.domains.mario.SPEC")
+    random_move_prob = check_probability("random_move_prob", random_move_prob)
     n_episodes, every, name = RL_DEMONSTRATORS[kind]
-    config = {"what": "mario-rl-demonstrator", "kind": kind, "seed": seed, "params": dataclasses.asdict(params),
-              "n_episodes": n_episodes, "every": every, "checkpoint_runs": CHECKPOINT_RUNS}
-    key = result_cache.config_key(config)
+    config = {"what": "mario-rl-demonstrator", "kind": kind, "seed": seed, "env": dataclasses.asdict(env),
+              "env semantics": env.semantics, "learner": dataclasses.asdict(learner),
+              "random_move_prob": random_move_prob, "n_episodes": n_episodes, "every": every,
+              "checkpoint_runs": CHECKPOINT_RUNS}
+    key = result_cache.config_key(config, code_digest(__name__))
     expected = {"q": (MARIO.n_states, MARIO.n_actions), "episodes": (), "score": ()}
     best = result_cache.load(key, expected)
     if best is None:
-        agent = make_agent(rl(), None, params)
+        agent = make_agent(make_trial("mario", rl(), env=env, learner=learner, n_episodes=n_episodes))
         chunk_seeds, score_seed = np.random.SeedSequence([seed, n_episodes]).spawn(2)
         for chunk, chunk_seed in enumerate(chunk_seeds.spawn(n_episodes // every)):
             agent.episodes(every, int(chunk_seed.generate_state(1)[0]))
             runs = agent.episodes(CHECKPOINT_RUNS, int(score_seed.generate_state(1)[0]), learn=False,
-                                  epsilon=params.random_move_prob)[0]
+                                  epsilon=random_move_prob)
             if best is None or runs.mean() > best["score"]:
                 best = {"q": agent.q.copy(), "episodes": np.int64((chunk + 1) * every),
                         "score": np.float64(runs.mean())}
         result_cache.store(key, best)
     training = {"kind": kind, "seed": seed, "episodes": int(best["episodes"]), "trained_episodes": n_episodes,
                 "checkpoint_score": float(best["score"])}
-    return GreedyTabularMario(q=best["q"], name=name, random_move_prob=params.random_move_prob, training=training)
+    return GreedyTabularMario(q=best["q"], name=name, random_move_prob=random_move_prob, training=training)
 
 
 #: The four demonstrator types of Figure 4, in the paper's order (worst to best).
 DEMONSTRATOR_TYPES = ("suboptimal RL", "hand-coded", "simulated human", "near-optimal RL")
 
 
-def paper_demonstrators(params: MarioParams = PAPER, seed: int = 0) -> dict[str, MarioDemonstrator]:
+def paper_demonstrators(env: MarioSpec = SPEC, seed: int = 0) -> dict[str, MarioDemonstrator]:
     """The four demonstrators of section 5.2, by label (``DEMONSTRATOR_TYPES``)."""
-    return {"suboptimal RL": train_rl_demonstrator("suboptimal", params, seed), "hand-coded": HandCodedMario(),
-            "simulated human": SimulatedHuman(), "near-optimal RL": train_rl_demonstrator("near_optimal", params, seed)}
+    return {"suboptimal RL": train_rl_demonstrator("suboptimal", env, seed), "hand-coded": HandCodedMario(),
+            "simulated human": SimulatedHuman(), "near-optimal RL": train_rl_demonstrator("near_optimal", env, seed)}

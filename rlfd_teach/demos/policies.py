@@ -5,7 +5,7 @@
 
 The paper's Cart Pole demonstrator, "an RL agent that learned a near-optimal policy
 with the same setup as the RL baseline agent" (section 5.1, footnote 3), lives in
-:mod:`rlfd_teach.demos.rl_demonstrator`.
+:mod:`rlfd_teach.demonstrators.cartpole`.
 """
 
 from __future__ import annotations

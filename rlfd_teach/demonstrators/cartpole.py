@@ -16,8 +16,13 @@ import dataclasses
 
 import numpy as np
 
-from ..domains.cartpole import PAPER, CartPoleParams, normalise
+from ..domains.cartpole import SPEC, CartPoleSpec, normalise
 from ..experiments import cache as result_cache
+from ..experiments.cartpole import make_agent
+from ..experiments.trial import make_trial
+from ..learners.config import PAPER_LEARNER, TileCodedQLambda
+from ..methods import rl
+from ..provenance import code_digest
 from ..tiles import TileCoder, active_tiles, make_tile_coder
 
 
@@ -36,31 +41,30 @@ class GreedyLinearPolicy:
         return int(np.argmax(self.weights[:, tiles].sum(axis=1)))
 
 
-def train_cartpole_demonstrator(seed: int = 0, params: CartPoleParams = PAPER, n_episodes: int = 1000,
+def train_cartpole_demonstrator(seed: int = 0, env: CartPoleSpec = SPEC,
+                                learner: TileCodedQLambda = PAPER_LEARNER["cartpole"], n_episodes: int = 1000,
                                 eval_episodes: int = 100, target_fraction: float = 0.99,
                                 max_attempts: int = 20) -> GreedyLinearPolicy:
     """Train Q(λ) agents (seeds ``seed``, ``seed + 1``, ...) until one is near-optimal; cached.
 
-    Returns the first agent whose greedy policy averages at least
+    "The same setup as the RL baseline agent" (footnote 3): the paper's learner on the paper's
+    episodes.  Returns the first agent whose greedy policy averages at least
     ``target_fraction · max_steps`` steps over ``eval_episodes`` evaluation episodes.
     """
-    from ..experiments.cartpole import make_agent
-    from ..methods import rl
-
-    config = {"what": "cartpole-rl-demonstrator", "seed": seed, "params": dataclasses.asdict(params),
-              "n_episodes": n_episodes, "eval_episodes": eval_episodes, "target_fraction": target_fraction,
-              "max_attempts": max_attempts}
-    key = result_cache.config_key(config)
-    coder = make_tile_coder(4, params.n_tilings, params.tiles_per_dim)
+    config = {"what": "cartpole-rl-demonstrator", "seed": seed, "env": dataclasses.asdict(env),
+              "env semantics": env.semantics, "learner": dataclasses.asdict(learner), "n_episodes": n_episodes,
+              "eval_episodes": eval_episodes, "target_fraction": target_fraction, "max_attempts": max_attempts}
+    key = result_cache.config_key(config, code_digest(__name__))
+    coder = make_tile_coder(4, learner.n_tilings, learner.tiles_per_dim)
     expected = {"weights": (2, coder.n_features), "attempt": (), "eval_mean": ()}
     stored = result_cache.load(key, expected)
     if stored is None:
         for attempt in range(max_attempts):
-            agent = make_agent(rl(), None, params)
+            agent = make_agent(make_trial("cartpole", rl(), env=env, learner=learner, n_episodes=n_episodes))
             train_seed, eval_seed = np.random.SeedSequence([seed, attempt]).generate_state(2)
             agent.episodes(n_episodes, train_seed)
             eval_mean = agent.episodes(eval_episodes, eval_seed, learn=False, epsilon=0.0).mean()
-            if eval_mean >= target_fraction * params.max_steps:
+            if eval_mean >= target_fraction * env.max_steps:
                 break
         else:
             raise RuntimeError(f"no near-optimal Cart Pole agent in {max_attempts} attempts "

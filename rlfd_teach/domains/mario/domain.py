@@ -15,9 +15,9 @@ becomes a Q-table with ``prior.table(MARIO.state_vectors())``.
 
 Examples
 --------
->>> from rlfd_teach.domains.mario.params import MARIO
->>> MARIO.params.alpha, MARIO.params.lam
-(0.01, 0.5)
+>>> from rlfd_teach.domains.mario.domain import MARIO
+>>> MARIO.spec.level_seed, MARIO.spec.difficulty
+(0, 1)
 >>> MARIO.state_vectors().shape
 (7072, 6)
 """
@@ -30,57 +30,50 @@ from dataclasses import dataclass
 import gymnasium
 import numpy as np
 
-from ...validation import check_array, check_choice, check_int, check_learning_parameters, check_probability
+from ...validation import check_array, check_choice
 from . import abstraction, engine, levels
 
 NAME = "mario"
 
 
 @dataclass(frozen=True)
-class MarioParams:
-    """The paper's MiniMario parameters (section 5.2) and the level the agent learns.
+class MarioSpec:
+    """What a MiniMario episode is: the level the agent plays, nothing of the learner or the experiment.
 
-    The prior's parameters (σ = 0.5 of Φᴰ, HAT's B = 1 and C = 0) belong to the
-    methods: :data:`rlfd_teach.methods.PAPER_SIGMA` and :func:`rlfd_teach.methods.rlfd_hat`.
+    The paper's learner (tabular Q(λ), α = 0.01, γ = 0.9, ε = 0.05, λ = 0.5) is a
+    :class:`~rlfd_teach.learners.config.TabularQLambda`; the episodes and seed of a trial its
+    :class:`~rlfd_teach.experiments.trial.TrialScale`.
 
     Parameters
     ----------
-    alpha, gamma, epsilon, lam : float
-        Tabular Q(λ): α = 0.01, γ = 0.9, ε = 0.05, λ = 0.5.
-    n_episodes : int
-        Learning episodes per trial: 1000.
     level_seed, difficulty, length : int
         The level: ``make_level(level_seed, difficulty, length)``.
     time_limit : int or None
         Ticks per episode (default 5 per tile); a time-out *truncates* the episode.
     start_mode : {"small", "big", "fire"}
         Mario's mode at the start.
-    random_move_prob : float
-        Probability of a random move in the RL demonstrators' demonstrations, the
-        5% of the paper's footnote 3 (the same ε the agents explore with).
+
+    Attributes
+    ----------
+    semantics : int
+        The version of what these fields mean (the engine's rules, the reward table).  It enters
+        every trial's cache key; raise it whenever the same fields come to describe another game.
     """
 
-    alpha: float = 0.01
-    gamma: float = 0.9
-    epsilon: float = 0.05
-    lam: float = 0.5
-    n_episodes: int = 1000
     level_seed: int = 0
     difficulty: int = 1
     length: int = 80
     time_limit: int | None = None
     start_mode: str = "big"
-    random_move_prob: float = 0.05
+    semantics = 1  # a class attribute, not a field: the same for every spec of this version
+    domain = NAME
 
     def __post_init__(self):
-        check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
-        check_int("n_episodes", self.n_episodes, 1)
-        check_probability("random_move_prob", self.random_move_prob)
         check_choice("start_mode", self.start_mode, engine.MODE_NAMES)
         self.level()  # make_level checks the level's settings
 
     def level(self) -> levels.Level:
-        """The level these parameters describe (built once per process)."""
+        """The level this spec describes (built once per process)."""
         return _level(self.level_seed, self.difficulty, self.length, self.time_limit, self.start_mode)
 
 
@@ -89,7 +82,8 @@ def _level(level_seed, difficulty, length, time_limit, start_mode) -> levels.Lev
     return levels.make_level(level_seed, difficulty, length, time_limit, start_mode)
 
 
-PAPER = MarioParams()
+#: The paper's MiniMario episode: level seed 0 at difficulty 1.
+SPEC = MarioSpec()
 
 
 def abstract_features_of_index(index: np.ndarray) -> np.ndarray:
@@ -147,27 +141,27 @@ def _state_vectors() -> np.ndarray:
     return vectors
 
 
-def make_env(params: MarioParams = PAPER, render_mode: str | None = None, observation: str = "abstract"):
-    """``gymnasium.make("rlfd_teach/MiniMario-v0")`` on the level of ``params``."""
-    return gymnasium.make("rlfd_teach/MiniMario-v0", render_mode=render_mode, difficulty=params.difficulty,
-                          level_seed=params.level_seed, length=params.length, time_limit=params.time_limit,
-                          start_mode=params.start_mode, observation=observation)
+def make_env(spec: MarioSpec = SPEC, render_mode: str | None = None, observation: str = "abstract"):
+    """``gymnasium.make("rlfd_teach/MiniMario-v0")`` on the level of ``spec``."""
+    return gymnasium.make("rlfd_teach/MiniMario-v0", render_mode=render_mode, difficulty=spec.difficulty,
+                          level_seed=spec.level_seed, length=spec.length, time_limit=spec.time_limit,
+                          start_mode=spec.start_mode, observation=observation)
 
 
 @dataclass(frozen=True)
 class MarioDomain:
-    """The MiniMario domain as one object: env factory, normaliser, state space and the paper's parameters."""
+    """The MiniMario domain as one object: env factory, normaliser, state space and the paper's level."""
 
     name: str = NAME
     n_actions: int = engine.N_ACTIONS
     state_dim: int = abstraction.N_FEATURES
     state_names: tuple = abstraction.FEATURE_NAMES
     n_states: int = abstraction.N_ABSTRACT_STATES
-    params: MarioParams = PAPER
+    spec: MarioSpec = SPEC
 
     def make_env(self, render_mode: str | None = None, observation: str = "abstract") -> gymnasium.Env:
         """The Gymnasium MiniMario env on the paper's level (``observation``: ``abstract`` or ``game``)."""
-        return make_env(self.params, render_mode, observation)
+        return make_env(self.spec, render_mode, observation)
 
     @staticmethod
     def normalise(states) -> np.ndarray:
