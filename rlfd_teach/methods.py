@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from .validation import Interval, Options, check_choice, check_constraints, check_flag
+from .validation import Interval, Options, check_choice, check_constraints, check_flag, check_real
 
 PRIOR_KINDS = (None, "demo_potential", "hat")
 NEXT_ACTION_RULES = ("taken", "greedy")
@@ -284,6 +284,8 @@ def rlfd_hat(bonus: float = 1.0, rest: float = 0.0, initialise_as: str = "offset
     -------
     Method
     """
+    bonus = check_real("bonus", bonus, hint="bonus is HAT's B, the paper uses 1")
+    rest = check_real("rest", rest, hint="rest is HAT's C, the paper uses 0")
     return Method("RLfD (HAT)", prior="hat", prior_params=(("B", bonus), ("C", rest)), initialise=True,
                   initialise_as=initialise_as)
 

@@ -4,17 +4,19 @@ import gymnasium
 import numpy as np
 import pytest
 
-from rlfd_teach.domains import get_domain
 from rlfd_teach.domains.cartpole import (
     CARTPOLE,
-    PAPER,
+    SPEC,
     STATE_HIGH,
     STATE_LOW,
-    CartPoleParams,
+    CartPoleSpec,
     make_env,
     normalise,
     physics_step,
 )
+from rlfd_teach.experiments.trial import make_trial
+from rlfd_teach.learners.config import PAPER_LEARNER, TileCodedQLambda
+from rlfd_teach.methods import rl
 
 
 def test_compiled_physics_reproduces_gymnasium_bit_for_bit():
@@ -62,9 +64,10 @@ def test_normalise_clips_then_rescales_to_unit_cube():
 
 
 def test_paper_parameters():
-    assert PAPER.alpha == 0.25 / 16 and PAPER.gamma == 1.0 and PAPER.epsilon == 0.05 and PAPER.lam == 0.25
-    assert (PAPER.n_tilings, PAPER.tiles_per_dim, PAPER.max_steps) == (16, 10, 500)
-    assert get_domain("cartpole") is CARTPOLE
+    learner = PAPER_LEARNER["cartpole"]
+    assert learner.alpha == 0.25 / 16 and learner.gamma == 1.0 and learner.epsilon == 0.05 and learner.lam == 0.25
+    assert (learner.n_tilings, learner.tiles_per_dim, SPEC.max_steps, SPEC.reward) == (16, 10, 500, "failure")
+    assert CARTPOLE.spec is SPEC
 
 
 @pytest.mark.parametrize(
@@ -81,9 +84,16 @@ def test_paper_parameters():
 )
 def test_bad_parameters_name_the_argument(kwargs, pattern):
     with pytest.raises(ValueError, match=pattern):
-        CartPoleParams(**kwargs)
+        TileCodedQLambda(**kwargs)
+
+
+@pytest.mark.parametrize("kwargs, pattern", [({"max_steps": 0}, r"max_steps must be"),
+                                             ({"reward": "dense"}, r"reward must be one of 'failure'")])
+def test_bad_spec_names_the_argument(kwargs, pattern):
+    with pytest.raises(ValueError, match=pattern):
+        CartPoleSpec(**kwargs)
 
 
 def test_unknown_domain_lists_the_known_ones():
-    with pytest.raises(ValueError, match=r"domain must be one of 'cartpole'.* \(got 'cartpol'\)"):
-        get_domain("cartpol")
+    with pytest.raises(ValueError, match=r"domain must be one of \['cartpole', 'mario'\].*\(got 'cartpol'\)"):
+        make_trial("cartpol", rl())

@@ -14,16 +14,16 @@ from rlfd_teach.methods import rl
 SCRIPT = textwrap.dedent("""
     import json, sys
     from rlfd_teach.demos import hand_coded_cartpole, record
-    from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
-    from rlfd_teach.experiments.cartpole import run_trial
+    from rlfd_teach.domains.cartpole import CARTPOLE
+    from rlfd_teach.experiments import make_trial, run_trial
     from rlfd_teach.methods import lfd, rl, rlfd_hat, rlfd_shaping
-    import dataclasses
-    params = dataclasses.replace(PAPER, max_steps=60)
     demo = record(CARTPOLE, hand_coded_cartpole, 40, 0.05, seed=4)
     out = {}
     for method in [rl(), rlfd_shaping(0.2), rlfd_shaping(0.2, next_action="greedy"), rlfd_shaping(0.2, look_ahead=True),
                    rlfd_hat(), lfd()]:
-        outcome = run_trial(method, demo, params, 6, 2, 12345)
+        source = None if method.prior is None else demo
+        outcome = run_trial(make_trial("cartpole", method, source, n_episodes=6, eval_episodes=2, seed=12345,
+                                       max_steps=60))
         out[repr(method)] = [outcome["curve"].tolist(), outcome["final"], outcome["final_explore"]]
     print(json.dumps(out))
 """)

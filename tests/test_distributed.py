@@ -113,7 +113,7 @@ def test_a_sweep_on_a_real_cluster_equals_joblib_survives_a_killed_worker_and_re
     def no_trial(*args):
         raise AssertionError("a finished trial was computed again")
 
-    monkeypatch.setattr(runner, "trial_runner", lambda name: no_trial)
+    monkeypatch.setattr(runner, "run_trial", no_trial)
     assert main([*SWEEP, "--out", str(tmp_path / "rerun")]) == 0
     for name in RESULT_FILES:
         assert (tmp_path / "rerun" / name).read_bytes() == (tmp_path / "joblib" / name).read_bytes(), name

@@ -8,9 +8,12 @@ from scipy import stats
 
 from rlfd_teach.demos import hand_coded_cartpole, record
 from rlfd_teach.domains.cartpole import CARTPOLE
-from rlfd_teach.domains.mario.params import MARIO
+from rlfd_teach.domains.mario.domain import MARIO
 from rlfd_teach.experiments import run_trials, runner, t_interval
+from rlfd_teach.learners.config import PAPER_LEARNER
 from rlfd_teach.methods import PAPER_SIGMA, Method, rl, rlfd_hat, rlfd_shaping
+
+DEMO_A = record(CARTPOLE, hand_coded_cartpole, 10, 0.05, seed=0)
 
 
 @pytest.fixture
@@ -51,7 +54,7 @@ def test_cached_trials_are_reused_and_corrupt_files_recomputed(isolated_cache, m
         raise AssertionError("a cached trial was recomputed")
 
     with monkeypatch.context() as patched:
-        patched.setattr(runner, "trial_runner", lambda name: must_not_run)
+        patched.setattr(runner, "run_trial", must_not_run)
         again = run_trials("cartpole", rl(), n_trials=2, n_episodes=15, seed=3, progress=False)
     np.testing.assert_array_equal(first.curves, again.curves)
 
@@ -66,7 +69,7 @@ def test_a_different_configuration_is_not_served_from_the_cache(isolated_cache):
     short = run_trials("cartpole", rl(), n_trials=1, n_episodes=10, seed=5, progress=False)
     other_alpha = run_trials("cartpole", rl(), n_trials=1, n_episodes=10, seed=5, progress=False, alpha=0.5)
     assert len(list(isolated_cache.glob("*.npz"))) == 2
-    assert short.config["params"].alpha != other_alpha.config["params"].alpha
+    assert short.config["learner"].alpha != other_alpha.config["learner"].alpha
 
 
 def test_a_result_is_not_served_in_another_numeric_environment(isolated_cache, monkeypatch):
@@ -85,8 +88,8 @@ def test_a_result_is_not_served_in_another_numeric_environment(isolated_cache, m
 def test_trial_i_uses_demonstration_i_mod_n(isolated_cache):
     demos = [record(CARTPOLE, hand_coded_cartpole, 20, 0.05, seed=s) for s in range(2)]
     results = run_trials("cartpole", rlfd_shaping(0.2), n_trials=4, n_episodes=3, demonstrations=demos, progress=False)
-    digests = results.config["demonstrations"]
-    assert digests[0] == runner.demonstration_digest(demos[0]) and digests[1] == runner.demonstration_digest(demos[1])
+    digests = results.config["prior_sources"]
+    assert digests == [demos[0].digest, demos[1].digest]
     assert digests[0] != digests[1]
 
 
@@ -97,11 +100,15 @@ def test_trial_i_uses_demonstration_i_mod_n(isolated_cache):
         ({"method": rlfd_shaping(0.2)}, ValueError, "pass demonstrations="),
         ({"n_trials": 0}, ValueError, r"n_trials must be an integer in \[1, inf\] \(got 0\)"),
         ({"n_jobs": 0}, ValueError, "n_jobs must be a positive number"),
-        ({"bogus": 1}, ValueError, "unknown parameter.*bogus.*allowed:.*alpha"),
-        ({"sigma": 0.5}, ValueError, r"sigma=0.5\) would be ignored: no cartpole trial reads it; .*"
-                                     r"rlfd_shaping\(sigma="),
+        ({"bogus": 1}, ValueError, "unknown parameter.*bogus.*the spec has max_steps, reward; the learner has alpha"),
+        ({"sigma": 0.5}, ValueError, r"unknown parameter\(s\) sigma of a cartpole trial: .*rlfd_shaping\(sigma="),
         ({"B": 2.0}, ValueError, r"rlfd_hat\(bonus="),
-        ({"random_move_prob": 0.1}, ValueError, r"no cartpole trial reads it; .*record\(\.\.\., random_move_prob="),
+        ({"random_move_prob": 0.1}, ValueError,
+         r"random_move_prob of a cartpole trial: .*record\(\.\.\., random_move_prob="),
+        ({"demonstrations": [], "method": rlfd_shaping(0.2)}, ValueError, "demonstrations is empty"),
+        ({"prior": np.zeros((7072, 12)), "method": rlfd_shaping(0.2)}, TypeError,
+         "a cartpole prior source is a Demonstration, a Prior object"),
+        ({"prior": [DEMO_A, 1.0], "method": rlfd_shaping(0.2)}, TypeError, "prior source is a Demonstration"),
         ({"n_jobs": -2}, ValueError, r"n_jobs must be an integer in \[-1, inf\] \(got -2\)"),
         ({"n_jobs": 1.5}, TypeError, "n_jobs must be an integer"),
         ({"epsilon": 2.0}, ValueError, r"epsilon must be in \[0, 1\] \(got 2\)"),
@@ -130,8 +137,8 @@ def test_the_methods_own_the_priors_parameters():
         rlfd_shaping(-0.2)
     with pytest.raises(TypeError, match="bonus must be a real number"):
         rlfd_hat(bonus="1")
-    for params in (CARTPOLE.params, MARIO.params):
-        assert not {"sigma", "hat_bonus", "hat_rest", "B", "C"} & {f.name for f in dataclasses.fields(params)}
+    for part in (CARTPOLE.spec, MARIO.spec, *PAPER_LEARNER.values()):
+        assert not {"sigma", "hat_bonus", "hat_rest", "B", "C"} & {f.name for f in dataclasses.fields(part)}
     with pytest.raises(ValueError, match="look_ahead=True without shape=True"):
         rlfd_shaping(0.2, shape=False, look_ahead=True)
 

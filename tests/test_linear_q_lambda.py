@@ -9,13 +9,15 @@ numbers.
 import numpy as np
 import pytest
 
-from rlfd_teach.domains.cartpole import PAPER, normalise, physics_step
+from rlfd_teach.domains.cartpole import normalise, physics_step
+from rlfd_teach.learners.config import PAPER_LEARNER
 from rlfd_teach.learners.linear import cartpole_q_lambda
 from rlfd_teach.learners.traces import make_traces, trace_length
 from rlfd_teach.methods import PriorUse
 from rlfd_teach.priors import no_prior_spec
 from rlfd_teach.tiles import active_tiles, make_tile_coder
 
+PAPER = PAPER_LEARNER["cartpole"]
 CODER = make_tile_coder(4)
 N_FEATURES = CODER.n_features
 

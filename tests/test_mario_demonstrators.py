@@ -3,9 +3,8 @@
 import numpy as np
 import pytest
 
-from rlfd_teach.demos import Demonstration
-from rlfd_teach.demos import mario_demonstrators as md
-from rlfd_teach.demos.mario_demonstrators import (
+from rlfd_teach.demonstrators import mario as md
+from rlfd_teach.demonstrators.mario import (
     GreedyTabularMario,
     HandCodedMario,
     SimulatedHuman,
@@ -16,11 +15,12 @@ from rlfd_teach.demos.mario_demonstrators import (
     replay_points,
     train_rl_demonstrator,
 )
+from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB, Demonstration
 from rlfd_teach.domains.mario import abstraction, engine, levels
+from rlfd_teach.domains.mario.domain import SPEC, MarioSpec
 from rlfd_teach.domains.mario.env import ACTION_MEANINGS
-from rlfd_teach.domains.mario.params import PAPER, MarioParams
 
-LEVEL = PAPER.level()
+LEVEL = SPEC.level()
 
 
 def runs_of_equal_actions(actions) -> list[int]:
@@ -113,7 +113,7 @@ def test_rl_demonstrators_are_trained_deterministically_and_cached(tmp_path, mon
     again = train_rl_demonstrator("near_optimal", seed=3)
     np.testing.assert_array_equal(first.q, again.q)
     assert first.training == again.training and first.training["episodes"] in (100, 200, 300)
-    assert first.random_move_prob == PAPER.random_move_prob and first.name == "near_optimal_rl_mario"
+    assert first.random_move_prob == PAPER_RANDOM_MOVE_PROB and first.name == "near_optimal_rl_mario"
     other = train_rl_demonstrator("near_optimal", seed=4)
     assert not np.array_equal(first.q, other.q)
     suboptimal = train_rl_demonstrator("suboptimal", seed=3)
@@ -130,7 +130,7 @@ def test_demonstrations_and_mean_points_are_seeded():
 def test_replaying_on_another_level_is_refused():
     demo = play_run(HandCodedMario(), LEVEL, seed=0).demonstration
     with pytest.raises(ValueError, match="recorded on another level"):
-        replay_points(demo, MarioParams(level_seed=6).level())
+        replay_points(demo, MarioSpec(level_seed=6).level())
     cartpole = Demonstration(states=np.zeros((2, 4)), actions=[0, 1], n_actions=2)
     with pytest.raises(ValueError, match="6 state variables and 12 actions"):
         replay_points(cartpole, LEVEL)
@@ -140,7 +140,7 @@ def test_bad_input():
     with pytest.raises(TypeError, match="MarioDemonstrator"):
         play_run(lambda level, game: 8, LEVEL, seed=0)
     with pytest.raises(TypeError, match="level must be a Level"):
-        play_run(HandCodedMario(), PAPER, seed=0)
+        play_run(HandCodedMario(), SPEC, seed=0)
     with pytest.raises(ValueError, match="seed must be"):
         play_run(HandCodedMario(), LEVEL, seed=-1)
     with pytest.raises(ValueError, match="random_move_prob must be"):

@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 from numba import njit
 
-from rlfd_teach.demos.mario_demonstrators import HandCodedMario, play_run
+from rlfd_teach.demonstrators.mario import HandCodedMario, play_run
 from rlfd_teach.domains.mario import abstraction, engine, levels
 from rlfd_teach.domains.mario.abstraction import abstract_index
-from rlfd_teach.domains.mario.params import MARIO, PAPER, MarioParams, abstract_features_of_index, normalise
-from rlfd_teach.experiments import run_trials
-from rlfd_teach.experiments.mario import make_agent, prior_table, run_trial
+from rlfd_teach.domains.mario.domain import MARIO, SPEC, abstract_features_of_index, normalise
+from rlfd_teach.experiments import make_agent, make_trial, run_trial, run_trials
+from rlfd_teach.experiments.mario import prior_table
 from rlfd_teach.learners.mario import mario_q_lambda
 from rlfd_teach.learners.policy import epsilon_greedy
 from rlfd_teach.learners.tabular import TabularParams, q_learning_update
@@ -36,7 +36,7 @@ def learn(level, q, prior, use, *, lam, n_episodes, seed, alpha=0.01, gamma=0.9,
 
 @pytest.fixture(scope="module")
 def demonstration():
-    return play_run(HandCodedMario(), PAPER.level(), seed=3).demonstration
+    return play_run(HandCodedMario(), SPEC.level(), seed=3).demonstration
 
 
 # --------------------------------------------------------------------------- the state space and the priors
@@ -68,10 +68,10 @@ def test_prior_tables_equal_the_prior_evaluated_state_by_state(method, demonstra
 
 
 def test_initialising_starts_from_the_prior_and_lfd_acts_on_it(demonstration):
-    shaping = make_agent(rlfd_shaping(0.5, shape=False), demonstration, PAPER)
+    shaping = make_agent(make_trial(MARIO, rlfd_shaping(0.5, shape=False), demonstration))
     np.testing.assert_array_equal(shaping.q, prior_table(rlfd_shaping(0.5, shape=False), demonstration))
-    assert not make_agent(rl(), None, PAPER).q.any()
-    tree = make_agent(lfd(), demonstration, PAPER)
+    assert not make_agent(make_trial(MARIO, rl())).q.any()
+    tree = make_agent(make_trial(MARIO, lfd(), demonstration))
     np.testing.assert_array_equal(tree.q, prior_table(lfd(), demonstration))
     before = tree.q.copy()
     tree.episodes(2, 0, epsilon=0.0)
@@ -180,7 +180,7 @@ SCRIPT = textwrap.dedent("""
     import hashlib, json
     import numpy as np
     from rlfd_teach.domains.mario import engine, levels
-    from rlfd_teach.domains.mario.params import MARIO
+    from rlfd_teach.domains.mario.domain import MARIO
     from rlfd_teach.learners.mario import mario_q_lambda
     from rlfd_teach.learners.traces import make_traces
     from rlfd_teach.methods import PriorUse
@@ -219,7 +219,7 @@ def test_q_lambda_improves_on_the_paper_level():
     more than the first 100, and by at least 100 points on average over the seeds (5% of a won level)."""
     gains = []
     for seed in range(5):
-        points, _ = make_agent(rl(), None, PAPER).episodes(300, seed)
+        points = make_agent(make_trial(MARIO, rl())).episodes(300, seed)
         gains.append(points[200:].mean() - points[:100].mean())
     assert min(gains) > 0 and np.mean(gains) >= 100, gains
 
@@ -229,7 +229,8 @@ def test_trials_through_run_trials_are_seeded_and_match_run_trial(demonstration)
                          demonstrations=[demonstration], cache=False, progress=False, seed=5)
     from rlfd_teach.experiments.runner import trial_seeds
 
-    first = run_trial(rlfd_shaping(0.5, shape=False), demonstration, PAPER, 4, 2, trial_seeds(5, 2)[0])
+    first = run_trial(make_trial(MARIO, rlfd_shaping(0.5, shape=False), demonstration, n_episodes=4, eval_episodes=2,
+                                 seed=trial_seeds(5, 2)[0]))
     np.testing.assert_array_equal(results.curves[0], first["curve"])
     assert results.final[0] == first["final"] and results.curves.shape == (2, 4)
     assert not np.array_equal(results.curves[0], results.curves[1])
@@ -245,7 +246,7 @@ def test_trials_through_run_trials_are_seeded_and_match_run_trial(demonstration)
 ])
 def test_bad_parameters_are_named(change, match):
     with pytest.raises(ValueError, match=match):
-        MarioParams(**change)
+        make_trial(MARIO, rl(), **change)
 
 
 def test_bad_states_and_missing_demonstrations_are_clear_errors():
@@ -255,7 +256,7 @@ def test_bad_states_and_missing_demonstrations_are_clear_errors():
         normalise([1, 1, 1, 0, 11, 3])
     with pytest.raises(ValueError, match="not an abstract MiniMario state"):
         normalise([0.5, 1, 1, 0, 0, 0])
-    with pytest.raises(TypeError, match="needs a Demonstration"):
-        run_trial(rlfd_hat(), None, PAPER, 2, 0, 0)
+    with pytest.raises(ValueError, match="needs a prior source"):
+        make_trial(MARIO, rlfd_hat())
     with pytest.raises(ValueError, match="unknown parameter"):
         run_trials("mario", rl(), n_trials=1, n_episodes=1, progress=False, cache=False, max_steps=10)

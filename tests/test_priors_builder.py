@@ -61,9 +61,8 @@ def test_bad_arguments_are_refused_clearly(demonstration):
         build_prior("shaping", demonstration, normalise)
     with pytest.raises(TypeError, match="needs a Demonstration"):
         build_prior(rlfd_shaping(0.2), None, normalise)
-    wrong = Method("typo", prior="demo_potential", prior_params=(("sd", 0.2),), initialise=True)
-    with pytest.raises(ValueError, match=r"needs the parameters \['sigma'\]"):
-        build_prior(wrong, demonstration, normalise)
+    with pytest.raises(ValueError, match=r"takes the parameters \['sigma'\] \(missing: \['sigma'\]; unknown: \['sd'\]"):
+        Method("typo", prior="demo_potential", prior_params=(("sd", 0.2),), initialise=True)  # refused when made
     with pytest.raises(ValueError, match="domain_normalise"):
         build_prior(rlfd_shaping(0.2), demonstration, lambda states: states[:, :2])
     with pytest.raises(ValueError, match="normalise"):

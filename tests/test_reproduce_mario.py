@@ -4,7 +4,7 @@ a real human's demonstration in the place of the simulated one."""
 import pytest
 from reproduction_checks import run_twice_and_check
 
-from rlfd_teach.demos import mario_demonstrators as md
+from rlfd_teach.demonstrators import mario as md
 from rlfd_teach.reproduce.cartpole import Scale
 from rlfd_teach.reproduce.mario import figure4
 from rlfd_teach.widgets.mario_player import player_demonstration, player_start, player_step

@@ -112,40 +112,42 @@ def test_fitted_initial_weights_reproduce_the_prior_through_the_tile_coder():
 
 
 def test_fitted_initialisation_approximates_phi_near_the_demonstration(tmp_path, monkeypatch):
-    from rlfd_teach.domains.cartpole import PAPER, normalise
-    from rlfd_teach.experiments.cartpole import make_agent
+    from rlfd_teach.domains.cartpole import normalise
+    from rlfd_teach.experiments import make_agent, make_trial
     from rlfd_teach.priors import build_prior
     from rlfd_teach.tiles import active_tiles
 
     monkeypatch.setenv("RLFD_TEACH_CACHE", str(tmp_path))
     demo = cartpole_demonstrations(128, Scale(n_trials=1))[0]
     method = rlfd_shaping(0.2, initialise_as="fitted")
-    agent = make_agent(method, demo, PAPER)
+    agent = make_agent(make_trial(CARTPOLE, method, demo))
     assert agent.weights.flags.writeable  # the agent learns on its own copy, not on the memoised fit
     phi = build_prior(method, demo, normalise)
     states = normalise(demo.states[:40])
     fitted = np.array([agent.weights[:, active_tiles(agent.coder, s)].sum(axis=1) for s in states])
     assert np.abs(fitted - phi.values(states)).max() < 0.05
-    assert not make_agent(rlfd_shaping(0.2), demo, PAPER).weights.any()  # the offset reading: θ₀ = 0
+    assert not make_agent(make_trial(CARTPOLE, rlfd_shaping(0.2), demo)).weights.any()  # the offset reading: θ₀ = 0
 
 
 def test_reward_forms_and_pessimistic_initial_values():
-    from rlfd_teach.domains.cartpole import PAPER, REWARDS, initial_value
-    from rlfd_teach.experiments.cartpole import run_trial
+    from rlfd_teach.domains.cartpole import REWARDS, SPEC, CartPoleSpec
+    from rlfd_teach.experiments import make_trial, run_trial
+    from rlfd_teach.learners.config import PAPER_LEARNER
     from rlfd_teach.methods import rl
 
-    def curve(**params):
-        return run_trial(rl(), None, dataclasses.replace(PAPER, **params), 15, 0, 3)["curve"]
+    def curve(**overrides):
+        return run_trial(make_trial(CARTPOLE, rl(), n_episodes=15, eval_episodes=0, seed=3, **overrides))["curve"]
 
     assert REWARDS["failure"] == (0.0, -1.0)  # the kernel's default: the paper's sparse reward
     default = curve()
     np.testing.assert_array_equal(default, curve(reward="failure", initial_q="zero"))
     assert not np.array_equal(default, curve(reward="alive"))
     assert not np.array_equal(default, curve(initial_q="pessimistic"))
-    pessimistic = {r: initial_value(dataclasses.replace(PAPER, reward=r, initial_q="pessimistic")) for r in REWARDS}
+    learner = dataclasses.replace(PAPER_LEARNER["cartpole"], initial_q="pessimistic")
+    pessimistic = {r: learner.initial_value(CartPoleSpec(reward=r)) for r in REWARDS}
     assert pessimistic == {"failure": -1.0, "alive": 1.0, "cost": -500.0}
     with pytest.raises(ValueError, match="reward must be one of"):
-        dataclasses.replace(PAPER, reward="dense")
+        dataclasses.replace(SPEC, reward="dense")
 
 
 def test_a_long_cap_keeps_to_the_step_budget():
@@ -275,7 +277,7 @@ def test_the_shipped_sweep_is_what_the_code_computes(label, arm, length):
     demonstrations = None if length is None else study.sensitivity_demonstrations(reading.demonstrator, length, scale)
     rerun = run_trials(CARTPOLE, reading.methods()[arm], n_trials=1, n_episodes=reading.n_episodes(scale),
                        seed=scale.seed, demonstrations=demonstrations, cache=False, progress=False,
-                       **reading.domain_params)
+                       **reading.overrides)
     point = () if length is None else (study.LENGTHS.index(length),)
     for kind, values in (("average", rerun.curves.mean(axis=1)), ("final", rerun.final)):
         expected = shipped[f"{label}/{arm}/{kind}"][point][:1]

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 import rlfd_teach.widgets as widgets
-from rlfd_teach.demos import Demonstration
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
+from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB, Demonstration
+from rlfd_teach.domains.cartpole import CARTPOLE
 from rlfd_teach.experiments import run_trials
 from rlfd_teach.methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
 from rlfd_teach.widgets import controls, curves, dashboard, demonstrations, explorer, landscape
@@ -189,7 +189,7 @@ def test_the_explorer_carries_the_css_classes_and_displays_itself(monkeypatch):
 
 def test_demonstrations_are_recorded_with_the_papers_random_moves_and_kept():
     demo = demonstrations.demonstration(HAND_CODED, 100, seed=4)
-    assert len(demo) == 100 and demo.random_move_prob == PAPER.random_move_prob and demo.seed == 4
+    assert len(demo) == 100 and demo.random_move_prob == PAPER_RANDOM_MOVE_PROB and demo.seed == 4
     assert demonstrations.demonstration(HAND_CODED, 100, seed=4) is demo
     assert demonstrations.demonstration(HAND_CODED, 100, seed=5) != demo
     with pytest.raises(ValueError, match="demonstrator must be one of"):

@@ -7,11 +7,11 @@ import gymnasium
 import numpy as np
 import pytest
 
+from rlfd_teach.demonstrators.mario import replay_points
 from rlfd_teach.demos import Demonstration
-from rlfd_teach.demos.mario_demonstrators import replay_points
 from rlfd_teach.domains.mario import engine, render
+from rlfd_teach.domains.mario.domain import SPEC, MarioSpec
 from rlfd_teach.domains.mario.env import ACTION_MEANINGS
-from rlfd_teach.domains.mario.params import PAPER, MarioParams
 from rlfd_teach.widgets.mario_player import (
     action_label,
     mario_player,
@@ -26,16 +26,16 @@ from rlfd_teach.widgets.mario_player import (
 RIGHT, RIGHT_JUMP, NONE, LEFT = 8, 10, 4, 0
 
 
-def play(actions, params=PAPER):
-    state = player_start(params)
+def play(actions, spec=SPEC):
+    state = player_start(spec)
     for action in actions:
         state = player_step(state, action)
     return state
 
 
-def gymnasium_episodes(actions, params=PAPER):
+def gymnasium_episodes(actions, spec=SPEC):
     """The same actions through ``gym.make("rlfd_teach/MiniMario-v0")``: observations, episode starts, scores."""
-    env = gymnasium.make("rlfd_teach/MiniMario-v0", level_seed=params.level_seed, difficulty=params.difficulty)
+    env = gymnasium.make("rlfd_teach/MiniMario-v0", level_seed=spec.level_seed, difficulty=spec.difficulty)
     observation, info = env.reset(seed=0)
     observations, starts, scores = [], [0], []
     for index, action in enumerate(actions):
@@ -53,7 +53,7 @@ def gymnasium_episodes(actions, params=PAPER):
 def test_ticks_follow_the_gymnasium_env_across_episodes():
     rng = np.random.default_rng(3)
     # stand still until the time-out (a whole episode), then random play
-    actions = [NONE] * PAPER.level().time_limit + rng.integers(0, 12, 300).tolist()
+    actions = [NONE] * SPEC.level().time_limit + rng.integers(0, 12, 300).tolist()
     state = play(actions)
     observations, starts, scores, score_now = gymnasium_episodes(actions)
     demo = player_demonstration(state)
@@ -61,18 +61,18 @@ def test_ticks_follow_the_gymnasium_env_across_episodes():
     assert demo.episode_starts.tolist() == starts and len(starts) >= 2
     assert demo.actions.tolist() == actions and len(demo) == state.n_steps == len(actions)
     assert state.points == score_now
-    assert replay_points(demo, PAPER.level()).tolist() == [float(s) for s in scores] + (
+    assert replay_points(demo, SPEC.level()).tolist() == [float(s) for s in scores] + (
         [float(score_now)] if state.episode_step else [])
 
 
 def test_the_end_of_an_episode_is_reported_and_the_level_starts_again():
-    state = play([NONE] * PAPER.level().time_limit)
+    state = play([NONE] * SPEC.level().time_limit)
     final_game, outcome, points = state.ended
-    assert outcome == "timeout" and points == PAPER.level().time_limit * engine.TIME_POINTS
+    assert outcome == "timeout" and points == SPEC.level().time_limit * engine.TIME_POINTS
     assert state.episode == 1 and state.episode_step == 0 and state.points == 0
     np.testing.assert_array_equal(player_frame(state), render.draw_frame(state.level, final_game))
     moved = player_step(state, RIGHT)
-    assert moved.ended is None and moved.episode_starts == (0, PAPER.level().time_limit)
+    assert moved.ended is None and moved.episode_starts == (0, SPEC.level().time_limit)
     assert player_new_episode(moved).ended[1] == "you started a new episode"
     fresh = player_start()
     assert player_new_episode(fresh) is fresh  # nothing to end
@@ -129,7 +129,7 @@ def walk(widget):
 
 
 def test_a_press_stops_at_the_end_of_the_episode():
-    player = mario_player(MarioParams(time_limit=6))
+    player = mario_player(MarioSpec(time_limit=6))
     player.press(NONE, ticks=8)
     assert player.state.n_steps == 6 and player.state.ended[1] == "timeout"
     assert "ended: timeout" in player.status.value
@@ -144,7 +144,7 @@ def test_bad_input():
         player_step(player_start(), 12)
     with pytest.raises(TypeError, match="PlayerState"):
         player_step("state", 8)
-    with pytest.raises(TypeError, match="MarioParams"):
+    with pytest.raises(TypeError, match="MarioSpec"):
         player_start({"level_seed": 1})
     with pytest.raises(ValueError, match="ticks must be"):
         mario_player().press(8, ticks=0)

@@ -29,7 +29,7 @@ screen; the RL agents look only at the abstract state.
 
 Examples
 --------
->>> from rlfd_teach.demos.mario_demonstrators import HandCodedMario, play_run
+>>> from rlfd_teach.demonstrators.mario import HandCodedMario, play_run
 >>> from rlfd_teach.domains.mario import SPEC
 >>> run = play_run(HandCodedMario(), SPEC.level(), seed=0)
 >>> run.demonstration.demonstrator, set(run.demonstration.actions.tolist()) <= {8, 10, 11}

@@ -49,9 +49,8 @@ def run_agent(agent: Agent, trial) -> dict:
             return np.nan
         return float(agent.episodes(scale.eval_episodes, kernel_seed, learn=False, epsilon=epsilon).mean())
 
-    outcome = {"curve": curve, "final": evaluate(0.0, eval_seed),
-               "final_explore": evaluate(trial.learner.epsilon, explore_seed)}
-    return {name: np.asarray(value, dtype=np.float64) for name, value in outcome.items()}
+    return {"curve": curve, "final": evaluate(0.0, eval_seed),
+            "final_explore": evaluate(trial.learner.epsilon, explore_seed)}
 
 
 class Memo:

@@ -44,7 +44,7 @@ def _run_one(trial: Trial, use_cache: bool) -> dict:
     stored = _cached(trial, key, use_cache)
     if stored is not None:
         return stored
-    outcome = run_trial(trial)
+    outcome = {name: np.asarray(value, dtype=np.float64) for name, value in run_trial(trial).items()}
     if use_cache:
         result_cache.store(key, outcome)
     return outcome
@@ -164,7 +164,8 @@ def run_trials(
         Root seed; trial i uses ``SeedSequence(seed).spawn(n_trials)[i]``.
     demonstrations:
         A :class:`rlfd_teach.demos.Demonstration` or a list of them, from which the method builds
-        its prior.  Trial i uses ``demonstrations[i % len(demonstrations)]``.
+        its prior.  Trial i uses ``demonstrations[i % len(demonstrations)]``; a method without a
+        prior (RL) ignores them, so one list can serve every arm of a figure.
     prior:
         Instead of demonstrations: a prior object (:class:`~rlfd_teach.priors.DemoPotential`,
         :class:`~rlfd_teach.priors.HATPrior`, your own :class:`~rlfd_teach.priors.Prior`), or for
@@ -230,9 +231,7 @@ def _prior_sources(method: Method, demonstrations, prior) -> list:
         raise ValueError("pass demonstrations (the method builds its prior from each) or prior (the priors "
                          "themselves), not both")
     if not method.uses_demonstration:
-        if demonstrations is not None or prior is not None:
-            raise ValueError(f"method {method.name!r} has no prior: pass neither demonstrations nor prior")
-        return [None]
+        return [None]  # RL ignores them, so one list of demonstrations can serve every arm of a figure
     if demonstrations is None and prior is None:
         raise ValueError(f"method {method.name!r} builds its prior from demonstrations: pass demonstrations=[...] "
                          "(see rlfd_teach.demos.record), or the priors themselves with prior=[...]")

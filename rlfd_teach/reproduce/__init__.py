@@ -12,13 +12,13 @@ from pathlib import Path
 
 from ..experiments.backends import trial_backend, using
 from ..validation import check_choice, check_int, check_n_jobs
-from . import shipped
-from .ablation import ablation, variants
-from .cartpole import FIGURE1_LENGTH, cartpole_demonstrations, figure1, figure2
+from . import ablation, cartpole, mario, sensitivity, shipped
+from .ablation import variants
+from .cartpole import FIGURE1_LENGTH, cartpole_demonstrations
 from .cartpole_claims import figure1_claims, figure2_claims
 from .claims import NEAR_OPTIMAL_FRACTION, claims_markdown, smallest_length, welch_greater
-from .mario import PAPER_POINTS, figure3, figure4
-from .sensitivity import claims_heat_map, sensitivity
+from .mario import PAPER_POINTS
+from .sensitivity import claims_heat_map
 from .summaries import Scale
 
 __all__ = ["FIGURE1_LENGTH", "NEAR_OPTIMAL_FRACTION", "PAPER_POINTS", "REPRODUCTIONS", "Scale",
@@ -27,12 +27,12 @@ __all__ = ["FIGURE1_LENGTH", "NEAR_OPTIMAL_FRACTION", "PAPER_POINTS", "REPRODUCT
 
 #: Reproductions: name -> the function that runs it, ``function(out, scale, progress=...)``.
 REPRODUCTIONS = {
-    "cartpole-fig1": figure1,
-    "cartpole-fig2": figure2,
-    "cartpole-ablation": ablation,
-    "cartpole-sensitivity": sensitivity,
-    "mario-fig3": figure3,
-    "mario-fig4": figure4,
+    "cartpole-fig1": cartpole.figure1,
+    "cartpole-fig2": cartpole.figure2,
+    "cartpole-ablation": ablation.ablation,
+    "cartpole-sensitivity": sensitivity.sensitivity,
+    "mario-fig3": mario.figure3,
+    "mario-fig4": mario.figure4,
 }
 
 
