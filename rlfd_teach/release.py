@@ -33,7 +33,10 @@ from . import nbgrader_cells as nbgrader
 from .atomic import write_text
 
 SOLUTIONS, EXERCISES = Path("solutions"), Path("exercises")
-_VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")
+#: cell metadata an exercise does not carry: timing and view state, and ``prose`` (the template that
+#: tools/notebooks/sync.py rendered a markdown cell from: the exercise shows the rendered text, and the template
+#: of an answer cell would give the answer away)
+_VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled", "prose")
 
 
 def release_notebook(notebook: nbformat.NotebookNode, name: str = "notebook") -> nbformat.NotebookNode:

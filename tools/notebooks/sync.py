@@ -22,12 +22,23 @@ Usage::
 
 A NAME is the start of a notebook's name (``03``, ``04_demo``) or of its path (``solutions/04``);
 no NAME means every notebook.
+
+Numbers in the prose are rendered, never typed: a markdown cell of the source may hold placeholders,
+``{{ hat_first }}`` or ``{{ hat_first:.0f }}`` (an f-string field: an expression, then optionally ``!r`` and a
+format spec).  When the notebook executes, each placeholder is evaluated in the kernel at its cell's position
+(after every code cell above it ran), and the stored notebook holds the rendered text; the cell's metadata
+``prose`` keeps the template and the value of each placeholder, so ``--check`` tells a rendered cell from its
+source and ``--update`` can re-render edited prose from the stored values.  A placeholder that fails names the
+source, the cell and the expression.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
+import copy
 import hashlib
+import re
 import sys
 import time
 from dataclasses import dataclass
@@ -37,6 +48,7 @@ import jupytext
 import nbformat
 from jupytext.combine import combine_inputs_with_outputs
 from nbclient import NotebookClient
+from nbclient.util import ensure_async
 
 from rlfd_teach.atomic import write_text
 
@@ -50,6 +62,10 @@ MAX_BYTES = 2_000_000
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 #: cell metadata that Jupytext keeps out of the source (it lives in the .ipynb only)
 VOLATILE_CELL_METADATA = ("autoscroll", "collapsed", "scrolled", "trusted", "execution", "ExecuteTime")
+#: cell metadata of a rendered markdown cell: {"template": its source's text, "values": {field: rendered text}}
+PROSE_KEY = "prose"
+#: a placeholder in markdown: ``{{ field }}`` on one line, the field being an f-string's replacement field
+PLACEHOLDER = re.compile(r"\{\{(.+?)\}\}")
 
 
 @dataclass(frozen=True)
@@ -93,10 +109,136 @@ def banner(pair: Pair) -> str:
 
 
 def cells(notebook: nbformat.NotebookNode) -> list[tuple[str, str, dict]]:
-    """What source and notebook must agree on: each cell's type, text and (non-volatile) metadata."""
-    return [(cell.cell_type, cell.source,
-             {key: value for key, value in cell.metadata.items() if key not in VOLATILE_CELL_METADATA})
+    """What source and notebook must agree on: each cell's type, text (a rendered cell's template) and
+    (non-volatile) metadata."""
+    return [(cell.cell_type, template(cell),
+             {key: value for key, value in cell.metadata.items() if key not in (*VOLATILE_CELL_METADATA, PROSE_KEY)})
             for cell in notebook.cells]
+
+
+class PlaceholderError(ValueError):
+    """A placeholder that is malformed, has no value, or fails when the kernel evaluates it."""
+
+
+def fields(text: str) -> list[str]:
+    """The placeholders' fields in ``text``, in order, each once (``{{ x:.2f }}`` -> ``"x:.2f"``)."""
+    return list(dict.fromkeys(match.group(1).strip() for match in PLACEHOLDER.finditer(text)))
+
+
+def check_template(text: str, where: str) -> list[str]:
+    """The fields of ``text``; a stray ``{{`` or ``}}``, or an empty field, is a :class:`PlaceholderError`."""
+    for line in text.splitlines():
+        rest = PLACEHOLDER.sub("", line)
+        if "{{" in rest or "}}" in rest:
+            raise PlaceholderError(f"{where}: a placeholder is not closed on its line (write {{{{ field }}}} on one "
+                                   f"line): {line.strip()!r}")
+    found = fields(text)
+    if "" in found:
+        raise PlaceholderError(f"{where}: an empty placeholder {{{{ }}}}; write an expression inside it")
+    return found
+
+
+def fill(text: str, values: dict[str, str], where: str) -> str:
+    """``text`` with every placeholder replaced by its value; a field without a value is an error."""
+    missing = [field for field in fields(text) if field not in values]
+    if missing:
+        raise PlaceholderError(f"{where}: no value for the placeholder {{{{ {missing[0]} }}}}; run without "
+                               "--update so that the notebook executes and renders it")
+    return PLACEHOLDER.sub(lambda match: values[match.group(1).strip()], text)
+
+
+def template(cell: nbformat.NotebookNode) -> str:
+    """The text the source holds for ``cell``: its template when it was rendered, else its text."""
+    return cell.metadata.get(PROSE_KEY, {}).get("template", cell.source)
+
+
+def unrendered(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """A copy of ``notebook`` whose rendered cells hold their templates again (and no ``prose`` metadata)."""
+    notebook = copy.deepcopy(notebook)
+    for cell in notebook.cells:
+        cell.source = template(cell)
+        cell.metadata.pop(PROSE_KEY, None)
+    return notebook
+
+
+def _f_string(field: str, where: str) -> str:
+    """The expression that formats ``field`` as an f-string does (``x:.2f`` -> ``f'''{ x:.2f}'''``)."""
+    quotes = "'" * 3
+    if quotes in field or "\\" in field:
+        raise PlaceholderError(f"{where}: the placeholder {{{{ {field} }}}} may not hold {quotes} or a backslash")
+    return f"f{quotes}{{ {field}}}{quotes}"  # the space: a field may start with a brace (a dict)
+
+
+class RenderingClient(NotebookClient):
+    """An nbclient that also renders the placeholders of a markdown cell when the execution reaches it.
+
+    The fields go to the kernel as the ``user_expressions`` of a silent, empty execute request: each is
+    evaluated in the namespace the code cells above left, and adds no execution count and no output.
+    """
+
+    where: str = "notebook"
+
+    async def async_execute_cell(self, cell, cell_index, execution_count=None, store_history=True):
+        if cell.cell_type == "markdown" and PROSE_KEY in cell.metadata:
+            await self._render(cell, f"{self.where}, cell {cell_index + 1}")
+            return cell
+        return await super().async_execute_cell(cell, cell_index, execution_count, store_history)
+
+    async def _render(self, cell, where: str) -> None:
+        prose = cell.metadata[PROSE_KEY]
+        names = check_template(prose["template"], where)
+        expressions = {f"field{number}": _f_string(field, where) for number, field in enumerate(names)}
+        msg_id = await ensure_async(self.kc.execute("", silent=True, store_history=False,
+                                                    user_expressions=expressions))
+        reply = await self.async_wait_for_reply(msg_id)
+        results = reply["content"].get("user_expressions", {})
+        values = {}
+        for number, field in enumerate(names):
+            result = results.get(f"field{number}", {"ename": "no reply", "evalue": reply["content"].get("status")})
+            if result.get("status") != "ok":
+                raise PlaceholderError(f"{where}: the placeholder {{{{ {field} }}}} failed in the kernel: "
+                                       f"{result.get('ename')}: {result.get('evalue')}")
+            values[field] = ast.literal_eval(result["data"]["text/plain"])
+        prose["values"] = values
+        cell.source = fill(prose["template"], values, where)
+
+
+def _prepare_prose(notebook: nbformat.NotebookNode, pair: Pair, stored_values: dict | None) -> None:
+    """Give every markdown cell that holds placeholders its ``prose`` metadata; with ``stored_values`` (cell id
+    -> values of the last execution: the ``--update`` path) render it from them."""
+    for number, cell in enumerate(notebook.cells, start=1):
+        where = f"{pair.source}, cell {number}"
+        names = check_template(cell.source, where) if cell.cell_type == "markdown" else []
+        if not names:
+            continue
+        cell.metadata[PROSE_KEY] = {"template": cell.source, "values": {}}
+        if stored_values is not None:
+            known = stored_values.get(cell.id, {})
+            cell.source = fill(cell.source, known, where)
+            cell.metadata[PROSE_KEY]["values"] = {field: known[field] for field in names}
+
+
+def _rendering_problems(notebook: nbformat.NotebookNode, pair: Pair) -> list[str]:
+    """Rendered cells whose text is not their template filled with their stored values, and markdown cells
+    that still hold placeholders."""
+    found = []
+    for number, cell in enumerate(notebook.cells, start=1):
+        where = f"{pair.notebook}, cell {number}"
+        prose = cell.metadata.get(PROSE_KEY)
+        if prose is None:
+            if cell.cell_type == "markdown" and fields(cell.source):
+                found.append(f"{where} holds placeholders that were not rendered: run "
+                             f"`python tools/notebooks/sync.py {pair.name}`")
+            continue
+        try:
+            rendered = fill(prose["template"], prose["values"], where)
+        except PlaceholderError as error:
+            found.append(str(error))
+            continue
+        if rendered != cell.source or set(prose["values"]) != set(fields(prose["template"])):
+            found.append(f"{where}: its text is not its template rendered with its stored values (edited in the "
+                         f"notebook?): run `python tools/notebooks/sync.py {pair.name}`")
+    return found
 
 
 def problems(pair: Pair) -> list[str]:
@@ -122,7 +264,7 @@ def problems(pair: Pair) -> list[str]:
         where = f"first at cell {differing[0]}" if differing else f"{len(expected)} cells vs {len(stored)}"
         found.append(f"{pair.notebook} differs from {pair.source} ({where}): edit the source and run "
                      f"`python tools/notebooks/sync.py {pair.name}`")
-    return found
+    return found + _rendering_problems(notebook, pair)
 
 
 def sync(pair: Pair, *, execute: bool = True, timeout: int = 600) -> nbformat.NotebookNode:
@@ -133,6 +275,9 @@ def sync(pair: Pair, *, execute: bool = True, timeout: int = 600) -> nbformat.No
     if not source.cells or source.cells[0].source != banner(pair):
         raise ValueError(f"{pair.source} must start with the banner cell (markdown): {banner(pair)}")
     stored = nbformat.read(notebook_path, as_version=4) if notebook_path.exists() else nbformat.v4.new_notebook()
+    stored_values = {cell.get("id"): cell.metadata[PROSE_KEY]["values"]
+                     for cell in stored.cells if PROSE_KEY in cell.metadata}
+    stored = unrendered(stored)  # cells match their source by text, and a rendered cell's text is its template
     if not execute:
         changed = _changed_code(source, stored)
         if changed:
@@ -142,9 +287,12 @@ def sync(pair: Pair, *, execute: bool = True, timeout: int = 600) -> nbformat.No
     notebook.metadata["kernelspec"] = dict(KERNELSPEC)
     notebook.metadata.setdefault("jupytext", {})["formats"] = pair.formats
     _stable_ids(notebook, known={cell.get("id") for cell in stored.cells})
+    _prepare_prose(notebook, pair, None if execute else stored_values)
     if execute:
-        NotebookClient(notebook, kernel_name="python3", timeout=timeout, record_timing=False,
-                       resources={"metadata": {"path": str(notebook_path.parent)}}).execute()
+        client = RenderingClient(notebook, kernel_name="python3", timeout=timeout, record_timing=False,
+                                 resources={"metadata": {"path": str(notebook_path.parent)}})
+        client.where = str(pair.source)
+        client.execute()
         coalesce_streams(notebook)
         _check_outputs(notebook, pair)
     _drop_volatile_metadata(notebook)
