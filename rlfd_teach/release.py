@@ -165,6 +165,7 @@ def execute_in_place(path: Path, timeout: int = 600) -> None:
 
 
 def register(subparsers) -> None:
+    """Add the ``release`` command (``--check``, ``--execute``) to the ``rlfd-teach`` command line."""
     parser = subparsers.add_parser(
         "release", help="write exercises/ from solutions/ (answers and hidden tests removed)",
         description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -178,6 +179,17 @@ def register(subparsers) -> None:
 
 
 def main(args) -> int:
+    """``rlfd-teach release``: write ``exercises/`` from ``solutions/``, or with ``--check`` list what is stale.
+
+    With ``--execute`` every solution is first re-run in place; one that raises stops
+    the command before anything is released.
+
+    Returns
+    -------
+    int
+        The exit status: 0 when done (or up to date), 1 when ``--check`` finds stale
+        files or a solution raised.
+    """
     if args.check:
         problems = stale(args.solutions, args.exercises)
         for problem in problems:

@@ -13,7 +13,9 @@ from rlfd_teach.c45 import C45Classifier
 
 # Skipped by scikit-learn itself, not by us: the pandas checks (pandas is not a dependency) and the
 # array-API check (needs SCIPY_ARRAY_API=1 and an array-API library).
-@parametrize_with_checks([C45Classifier(), C45Classifier(prune=False), C45Classifier(subtree_raising=False, min_instances=5)])
+@parametrize_with_checks(
+    [C45Classifier(), C45Classifier(prune=False), C45Classifier(subtree_raising=False, min_instances=5)]
+)
 def test_scikit_learn_estimator_checks(estimator, check):
     check(estimator)
 
@@ -29,7 +31,8 @@ def test_parameters_are_stored_verbatim_and_validated_in_fit():
     "params, error, message",
     [
         ({"confidence_factor": 0.0}, ValueError, r"confidence_factor must be in \(0, 0.5\]"),
-        ({"confidence_factor": 0.75}, ValueError, r"confidence_factor must be in \(0, 0.5\] \(got 0.75\); C4.5's default"),
+        ({"confidence_factor": 0.75}, ValueError,
+         r"confidence_factor must be in \(0, 0.5\] \(got 0.75\); C4.5's default"),
         ({"confidence_factor": "high"}, TypeError, "confidence_factor must be a real number"),
         ({"min_instances": 0}, ValueError, r"min_instances must be an integer in \[1, inf\] \(got 0\)"),
         ({"min_instances": 2.5}, TypeError, "min_instances must be an integer"),

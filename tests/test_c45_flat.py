@@ -26,7 +26,9 @@ def cart_pole_like(n=4096, seed=0):
 def mixed_nominal(n=500, seed=1):
     """Two nominal columns (codes 0..3 and 0..2) and two continuous ones, four string classes."""
     rng = np.random.default_rng(seed)
-    X = np.column_stack([rng.integers(0, 4, n), rng.uniform(size=n), rng.integers(0, 3, n), rng.uniform(size=n)]).astype(float)
+    X = np.column_stack(
+        [rng.integers(0, 4, n), rng.uniform(size=n), rng.integers(0, 3, n), rng.uniform(size=n)]
+    ).astype(float)
     label = (X[:, 0] + (X[:, 1] > 0.5) + X[:, 2] * (X[:, 3] > 0.3)).astype(int) % 4
     return X, np.array(["left", "right", "jump", "run"])[label]
 
@@ -81,7 +83,8 @@ def test_flat_tree_layout_is_the_documented_interface():
     dtypes = [np.int64, np.float64, np.bool_, np.int64, np.int64, np.int64, np.float64, np.int64]
     assert [array.dtype for array in flat] == [np.dtype(d) for d in dtypes]
     n_nodes = len(flat.feature)
-    assert all(len(a) == n_nodes for a in (flat.threshold, flat.nominal, flat.child_start, flat.n_children, flat.leaf_class))
+    node_arrays = (flat.threshold, flat.nominal, flat.child_start, flat.n_children, flat.leaf_class)
+    assert all(len(a) == n_nodes for a in node_arrays)
     assert len(flat.children) == len(flat.category) == flat.n_children.sum() == n_nodes - 1
     leaves = flat.feature == -1
     assert np.all(flat.n_children[leaves] == 0) and np.all(flat.n_children[~leaves] >= 2)

@@ -64,14 +64,18 @@ def test_predictions_next_to_every_threshold_are_j48s(fitted):
     assert len(points) >= 4  # every reference tree has at least one threshold
     predicted = tree.predict(points)
     disagree = np.flatnonzero(predicted != np.array(j48["predictions"]))
-    assert disagree.size == 0, f"{disagree.size} of {len(points)} points differ from J48, first {points[disagree[0]].tolist()}"
+    assert disagree.size == 0, (
+        f"{disagree.size} of {len(points)} points differ from J48, first {points[disagree[0]].tolist()}"
+    )
 
 
 def test_breast_cancer_split_is_the_largest_training_value_not_above_the_midpoint():
     """The issue's case: midpoint (14.95 + 14.99)/2 is 14.969999999999999 < 14.97, so J48 uses 14.96."""
     X, y = training_data("breast_cancer")
     tree = C45Classifier().fit(X, y)
-    thresholds = [node.split.threshold for node in tree.tree_.nodes() if node.split is not None and node.split.feature == 0]
+    thresholds = [
+        node.split.threshold for node in tree.tree_.nodes() if node.split is not None and node.split.feature == 0
+    ]
     assert 14.96 in thresholds and 14.97 not in thresholds
 
 

@@ -256,7 +256,8 @@ def test_nominal_codes_need_not_be_contiguous():
     X, y = nominal_data()
     shifted = C45Classifier(nominal_features=[0, 1]).fit(X * 10 - 5, y)
     assert shifted.categories_[0].tolist() == [-5.0, 5.0, 15.0]
-    np.testing.assert_array_equal(shifted.predict(X * 10 - 5), C45Classifier(nominal_features=[0, 1]).fit(X, y).predict(X))
+    unshifted = C45Classifier(nominal_features=[0, 1]).fit(X, y)
+    np.testing.assert_array_equal(shifted.predict(X * 10 - 5), unshifted.predict(X))
 
 
 def test_a_nominal_attribute_with_many_values_does_not_raise_the_average_gain():

@@ -133,7 +133,9 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
     <BLANKLINE>
     """
 
-    def __init__(self, confidence_factor=0.25, min_instances=2, subtree_raising=True, prune=True, nominal_features=None):
+    def __init__(
+        self, confidence_factor=0.25, min_instances=2, subtree_raising=True, prune=True, nominal_features=None
+    ):
         self.confidence_factor = confidence_factor
         self.min_instances = min_instances
         self.subtree_raising = subtree_raising
@@ -273,7 +275,8 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
             )
         if not np.any(weights > 0):
             raise ValueError(
-                "sample_weight must contain at least one non-zero weight (got all zeros); there is nothing to learn from"
+                "sample_weight must contain at least one non-zero weight (got all zeros); "
+                "there is nothing to learn from"
             )
         return weights.copy()
 
@@ -286,7 +289,8 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         if given.dtype == bool:
             if given.shape != (n_features,):
                 raise ValueError(
-                    f"nominal_features as a mask must have one entry per feature, shape ({n_features},) (got {given.shape})"
+                    f"nominal_features as a mask must have one entry per feature, shape ({n_features},) "
+                    f"(got {given.shape})"
                 )
             mask = given.copy()
         elif given.ndim == 1 and np.issubdtype(given.dtype, np.integer):

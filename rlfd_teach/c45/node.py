@@ -46,6 +46,7 @@ class Node:
 
     @property
     def is_leaf(self) -> bool:
+        """Whether the node has no test (and so no children)."""
         return self.split is None
 
     @property
@@ -79,13 +80,14 @@ class Node:
         self.split, self.branch_weights, self.children = None, None, []
 
     def nodes(self) -> Iterator[Node]:
-        """This node and all below it, in pre-order (node before its children, children in branch order)."""
+        """Iterate over the node and all below it, in pre-order (node before children, children in branch order)."""
         yield self
         for child in self.children:
             yield from child.nodes()
 
     @property
     def n_leaves(self) -> int:
+        """Number of leaves of the subtree (J48's "Number of Leaves")."""
         return sum(1 for node in self.nodes() if node.is_leaf)
 
     @property

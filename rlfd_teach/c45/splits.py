@@ -62,10 +62,12 @@ class Split:
 
     @property
     def nominal(self) -> bool:
+        """Whether the test is "A = ?" on a nominal attribute (else "A ≤ t")."""
         return self.categories is not None
 
     @property
     def n_branches(self) -> int:
+        """Number of outcomes: one per category of a nominal test, 2 for "A ≤ t"."""
         return 2 if self.categories is None else len(self.categories)
 
     def branch_of(self, values: np.ndarray) -> np.ndarray:
@@ -108,7 +110,9 @@ class SearchSpace:
     in_average: np.ndarray
 
 
-def make_search_space(X: np.ndarray, weights: np.ndarray, nominal: np.ndarray, n_classes: int, min_instances: int) -> SearchSpace:
+def make_search_space(
+    X: np.ndarray, weights: np.ndarray, nominal: np.ndarray, n_classes: int, min_instances: int
+) -> SearchSpace:
     """Collect the categories and training values of each feature, and who counts in the average gain.
 
     Parameters
@@ -118,7 +122,9 @@ def make_search_space(X: np.ndarray, weights: np.ndarray, nominal: np.ndarray, n
     weights : ndarray of shape (n_samples,)
         Case weights; |T| is their sum.
     nominal : ndarray of bool, shape (n_features,)
+        Which columns are nominal attributes.
     n_classes, min_instances : int
+        As in :class:`SearchSpace`.
 
     Returns
     -------
@@ -132,8 +138,24 @@ def make_search_space(X: np.ndarray, weights: np.ndarray, nominal: np.ndarray, n
     return SearchSpace(n_classes, min_instances, categories, training_values, in_average)
 
 
-def branch_class_weights(branch: np.ndarray, y: np.ndarray, weights: np.ndarray, n_branches: int, n_classes: int) -> np.ndarray:
-    """Weight of each class in each branch, for the cases whose branch is known."""
+def branch_class_weights(
+    branch: np.ndarray, y: np.ndarray, weights: np.ndarray, n_branches: int, n_classes: int
+) -> np.ndarray:
+    """Weight of each class in each branch, for the cases whose branch is known.
+
+    Parameters
+    ----------
+    branch : ndarray of int64
+        Each case's branch (:meth:`Split.branch_of`); ``MISSING`` and ``UNSEEN`` are left out.
+    y, weights : ndarray
+        Each case's class index and weight.
+    n_branches, n_classes : int
+
+    Returns
+    -------
+    ndarray of shape (n_branches, n_classes)
+        |T_i| split by class: the argument of :func:`~rlfd_teach.c45.criteria.gain`.
+    """
     known = branch >= 0
     flat = np.bincount(branch[known] * n_classes + y[known], weights[known], minlength=n_branches * n_classes)
     return flat.reshape(n_branches, n_classes)
@@ -203,6 +225,7 @@ def admissible_cuts(values: np.ndarray, one_hot: np.ndarray, min_split: float):
     one_hot : ndarray of shape (n, n_classes)
         Row i: the weight of case i in the column of its class.
     min_split : float
+        The least weight each side must hold (:func:`minimum_split_weight`).
 
     Returns
     -------
@@ -218,7 +241,9 @@ def admissible_cuts(values: np.ndarray, one_hot: np.ndarray, min_split: float):
     return np.flatnonzero(distinct & enough), below, above
 
 
-def continuous_split(feature: int, x: np.ndarray, y: np.ndarray, weights: np.ndarray, space: SearchSpace) -> Split | None:
+def continuous_split(
+    feature: int, x: np.ndarray, y: np.ndarray, weights: np.ndarray, space: SearchSpace
+) -> Split | None:
     """The binary test "A ≤ t" of largest gain on a continuous attribute (section 2.3).
 
     Parameters
@@ -280,13 +305,13 @@ def reported_threshold(split: Split, space: SearchSpace) -> Split:
 
 
 def best_split(X: np.ndarray, y: np.ndarray, rows: np.ndarray, weights: np.ndarray, space: SearchSpace) -> Split | None:
-    """C4.5's choice of test at a node, or None for a leaf (J48's ``C45ModelSelection``).
+    r"""C4.5's choice of test at a node, or None for a leaf (J48's ``C45ModelSelection``).
 
     The node becomes a leaf when it holds less than 2·``min_instances`` weight, when
     all its cases are of one class, or when no attribute gives an admissible test.
     Otherwise, with gain′ the average gain of the admissible tests, C4.5 picks
 
-    .. math:: \\arg\\max_{X:\\ \\mathrm{gain}(X) \\ge \\mathrm{gain}' - 10^{-3}} \\mathrm{gain\\ ratio}(X)
+    .. math:: \arg\max_{X:\ \mathrm{gain}(X) \ge \mathrm{gain}' - 10^{-3}} \mathrm{gain\ ratio}(X)
 
     (the first such attribute on ties); a best gain ratio of 0 also makes a leaf.
 

@@ -19,7 +19,8 @@ constructor                                what it shows
 Each returns an object with ``.widget`` (the ipywidgets container) that displays
 itself; :func:`static_picture` turns what it shows into a still PNG for the stored
 notebook (show it in the cell before the live widget).  The widgets only wire controls
-to plain functions, which you can call (and we test) without a browser: :func:`potential_slice`, :func:`explorer_figure`,
+to plain functions, which you can call (and we test) without a browser:
+:func:`potential_slice`, :func:`explorer_figure`,
 :func:`quick_learning_curves`, :func:`recorder_start`, :func:`recorder_step`,
 :func:`recorder_demonstration`, :func:`save_recording`, :func:`run_learning_curves`,
 :func:`learning_curves_figure`.  Every control has a stable CSS class (``rlfd-sigma-slider``,

@@ -81,8 +81,9 @@ def trial_demonstrations(demonstrator, length: int, n_trials: int, seed: int = 0
 
 
 def run_learning_curves(methods, demonstrator=DEFAULT_DEMONSTRATOR, length: int = controls.DEFAULT_LENGTH,
-                        sigma: float = PAPER_SIGMA["cartpole"], n_trials: int = DEFAULT_TRIALS, n_episodes: int = DEFAULT_EPISODES,
-                        seed: int = 0, recorded: Mapping[str, Demonstration] | None = None,
+                        sigma: float = PAPER_SIGMA["cartpole"], n_trials: int = DEFAULT_TRIALS,
+                        n_episodes: int = DEFAULT_EPISODES, seed: int = 0,
+                        recorded: Mapping[str, Demonstration] | None = None,
                         on_progress: Callable[[str], None] | None = None) -> dict[str, Results]:
     """Run ``n_trials`` trials of each method of ``methods`` on Cart Pole.
 
@@ -191,6 +192,7 @@ class LearningCurveDashboard(controls.Dashboard):
         self.run_button.on_click(lambda _: self.run())
 
     def figures(self) -> list:
+        """The learning-curve figure of the last run (None before the first)."""
         return [self.figure]
 
     def on_demonstrator(self, change=None) -> None:
@@ -198,6 +200,7 @@ class LearningCurveDashboard(controls.Dashboard):
         self.length.disabled = self.demonstrator.value in self.recorded
 
     def selected_methods(self) -> list[str]:
+        """The labels of the ticked method boxes, in the order they are shown."""
         return [label for label, box in self.method_boxes.items() if box.value]
 
     def run(self) -> dict[str, Results]:
@@ -221,6 +224,7 @@ class LearningCurveDashboard(controls.Dashboard):
         return self.results
 
     def set_status(self, text: str) -> None:
+        """Show ``text`` in the status line (the progress of a run, then its duration)."""
         self.status.value = text
 
 

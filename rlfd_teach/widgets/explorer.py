@@ -139,6 +139,7 @@ class SigmaExplorer(controls.Dashboard):
         self.on_change()
 
     def figures(self) -> list:
+        """The Φᴰ landscape, then the learning curves (None when the explorer draws none)."""
         return [self.landscape_figure, self.curves_figure]
 
     def on_change(self, change=None) -> None:

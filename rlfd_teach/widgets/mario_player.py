@@ -50,6 +50,7 @@ def action_label(action: int) -> str:
 
 
 def copy_game(game: engine.GameState) -> engine.GameState:
+    """A copy of ``game`` whose arrays share no memory with it, so stepping it leaves ``game`` as it was."""
     return engine.GameState(*(array.copy() for array in game))
 
 
@@ -198,6 +199,7 @@ def player_figure(state: PlayerState) -> Figure:
 
 
 def status_text(state: PlayerState) -> str:
+    """The status line: the episode, tick and points so far, or how the episode just ended."""
     if state.ended is not None:
         _, outcome, points = state.ended
         return f"episode {state.episode} ended: {outcome}, {points} points; the next press starts the level again"
@@ -262,6 +264,7 @@ class MarioPlayer(controls.Dashboard):
         self.show()
 
     def figures(self) -> list:
+        """The game screen as it is now."""
         return [self.figure]
 
     def show(self) -> None:
@@ -282,10 +285,12 @@ class MarioPlayer(controls.Dashboard):
         self.show()
 
     def new_episode(self) -> None:
+        """The "new episode" button: end this episode now (its ticks stay recorded); the next press restarts."""
         self.state = player_new_episode(self.state)
         self.show()
 
     def start_over(self) -> None:
+        """The "start over" button: discard the whole recording and start the level afresh."""
         self.state = player_start(self.params)
         self.last_move.value = "last move received: none"
         self.save_status.value = ""

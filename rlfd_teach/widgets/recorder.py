@@ -217,6 +217,7 @@ def typed_moves(before: str, after: str) -> tuple[int, ...]:
 
 
 def episode_text(state: RecorderState) -> str:
+    """The episode read-out: which episode, how many steps it has, and how the last one ended."""
     steps = "1 step" if state.episode_step == 1 else f"{state.episode_step} steps"
     text = f"episode {state.episode + 1}: {steps} in it"
     if state.ended is not None:
@@ -300,6 +301,7 @@ class DemonstrationRecorder(controls.Dashboard):
         self.show()
 
     def figures(self) -> list:
+        """The cart as it is now, then Φᴰ of the recording (None until it is asked for)."""
         return [self.figure, self.potential_figure]
 
     def show(self) -> None:
@@ -310,19 +312,23 @@ class DemonstrationRecorder(controls.Dashboard):
         controls.show_figure(self.cart, self.figure, f"cart pole, {controls.step_count_text(self.state)}")
 
     def move(self, action: int) -> None:
+        """A push button or key: record one step pushing left (0) or right (1), echo the move, redraw."""
         self.state = recorder_step(self.state, action)
         self.last_move.value = f"last move received: {MOVE_NAMES[action]} ({action})"
         self.show()
 
     def on_keys(self, change) -> None:
+        """The key box changed: make one move per ``a`` or ``d`` typed (:func:`typed_moves`)."""
         for action in typed_moves(change["old"], change["new"]):
             self.move(action)
 
     def new_episode(self) -> None:
+        """The "new episode" button: end this episode now (its steps stay recorded); the next move starts a new one."""
         self.state = recorder_new_episode(self.state)
         self.show()
 
     def start_over(self) -> None:
+        """The "start over" button: discard the whole recording and start again from the first start state."""
         self.state = recorder_start(self.state.seed, self.state.max_steps)
         self.last_move.value = "last move received: none"
         self.save_status.value = ""

@@ -21,14 +21,13 @@ from unittest import mock
 
 import numpy as np
 
-from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.c45 import splits
+from rlfd_teach.c45 import C45Classifier, splits
 from rlfd_teach.c45.criteria import SMALL
+from rlfd_teach.demos.mario_demonstrators import paper_demonstrators, train_rl_demonstrator
 from rlfd_teach.domains.cartpole import normalise as cartpole_normalise
 from rlfd_teach.domains.mario.params import MARIO
 from rlfd_teach.domains.mario.params import PAPER as MARIO_PAPER
 from rlfd_teach.domains.mario.params import normalise as mario_normalise
-from rlfd_teach.demos.mario_demonstrators import paper_demonstrators, train_rl_demonstrator
 from rlfd_teach.experiments.runner import demonstration_digest
 from rlfd_teach.reproduce.cartpole import FIGURE2_LENGTHS, Scale, cartpole_demonstrations
 from rlfd_teach.reproduce.mario import _demonstrator_row
