@@ -126,10 +126,12 @@ def test_bad_actions_get_a_clear_error(action, error):
 
 
 def test_numpy_integer_actions_are_accepted():
-    env = gym.make(ENV_ID).unwrapped
-    env.reset(seed=0)
-    env.step(np.int64(8))
-    env.step(np.array(8))
+    taken = []
+    for actions in ([8, 8], [np.int64(8), np.array(8)]):
+        env = gym.make(ENV_ID).unwrapped
+        env.reset(seed=0)
+        taken.append([env.step(action) for action in actions])
+    assert same(taken[1], taken[0]), "a NumPy integer action must act as the same Python int"
 
 
 @pytest.mark.parametrize("kwargs, error, match", [
