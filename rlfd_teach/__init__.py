@@ -2,8 +2,9 @@
 
 Brys, Harutyunyan, Suay, Chernova, Taylor and Nowé, "Reinforcement Learning from
 Demonstration through Shaping", IJCAI 2015.  The library is organised so that each
-module holds one idea of the paper; see ``DESIGN.md``, ``CONTRIBUTING.md`` and the
-course notebooks.
+module holds one idea of the paper; ``docs/architecture.md`` maps them (its "Layers"
+and "The trial's path"), ``CONTRIBUTING.md`` says how the code is kept in that shape,
+and the course notebooks teach the paper with them.
 
 What a notebook needs is importable from here, e.g.::
 

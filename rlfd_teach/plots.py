@@ -48,6 +48,23 @@ def plot_learning_curves(results: Mapping[str, Results], ax=None, *, window: int
     Curves are smoothed per trial over ``window`` episodes before the interval
     is taken.  ``levels`` are methods drawn as horizontal lines with a CI band
     (LfD, whose performance does not change with episodes).
+
+    Parameters
+    ----------
+    results : mapping of str to Results
+        The trials of each method, by the label its curve is drawn (and coloured) with.
+    ax : matplotlib Axes, optional
+        Where to draw; a new 6.4 × 4 inch figure by default.
+    window : int, default 10
+        Episodes of the trailing moving average (:func:`smooth`); 1 draws the raw curves.
+    levels : mapping of str to Results, optional
+        Methods drawn as their mean over episodes and trials, a dashed line.
+    ylabel, title : str
+        Axis label and title (default title: the number of trials and "95% CI").
+
+    Returns
+    -------
+    matplotlib Axes
     """
     ax = ax or plt.subplots(figsize=(6.4, 4.0))[1]
     for label, result in results.items():
@@ -74,7 +91,25 @@ def plot_against_length(lengths: Sequence[int], results: Mapping[str, Sequence[R
     """Average (over learning) or final performance of each method against demonstration length, log x.
 
     ``results[label][k]`` holds the trials run with a demonstration of ``lengths[k]`` steps;
-    ``metric`` is ``"average"`` (Figure 2a) or ``"final"`` (Figure 2b).
+    ``metric`` is ``"average"`` (Figure 2a) or ``"final"`` (Figure 2b).  Each point is
+    the mean over trials with its 95% confidence interval as an error bar.
+
+    Parameters
+    ----------
+    lengths : sequence of int
+        Demonstration lengths, the x axis (log scale, base 2).
+    results : mapping of str to sequence of Results
+        Per method, one Results per length (a shorter sequence draws the first lengths).
+    ax : matplotlib Axes, optional
+        Where to draw; a new 6.4 × 4 inch figure by default.
+    metric : {"average", "final"}
+        :meth:`Results.average_performance` or :meth:`Results.final_performance`.
+    ylabel, title : str
+        Axis label and title.
+
+    Returns
+    -------
+    matplotlib Axes
     """
     ax = ax or plt.subplots(figsize=(6.4, 4.0))[1]
     for label, per_length in results.items():

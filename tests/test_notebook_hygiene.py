@@ -1,4 +1,4 @@
-"""Every notebook of the course is a clean, tested artefact (DESIGN, principle 6).
+"""Every notebook of the course is a clean, tested artefact (docs/architecture.md, "Notebooks").
 
 Covers whatever notebooks exist in ``notebooks/``, ``solutions/`` and ``exercises/``.
 """

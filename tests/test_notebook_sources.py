@@ -1,4 +1,4 @@
-"""Each notebook has one source to edit (DESIGN, principle 6): a Jupytext script that it agrees with.
+"""Each notebook has one source to edit (docs/architecture.md, "Notebooks"): a Jupytext script that it agrees with.
 
 ``tools/notebooks/sync.py`` writes ``notebooks/NAME.ipynb`` from ``tools/notebooks/lectures/NAME.py`` and
 ``solutions/NAME.ipynb`` from ``tools/notebooks/solutions/NAME.py``; these tests fail when a notebook was
