@@ -20,6 +20,7 @@ from rlfd_teach.grading.submissions import (
     CORRUPT,
     EMPTY,
     NOT_A_NOTEBOOK,
+    REJECTED,
     SubmissionProblem,
     collect,
 )
@@ -65,27 +66,27 @@ def test_unknown_assignments_list_the_known_ones(tmp_path):
         load_assignment(write_solution(tmp_path / "y.ipynb", [new_markdown_cell("hi")]))
 
 
-def test_submissions_come_from_files_folders_and_zips_with_their_students(tmp_path):
+def test_submissions_come_from_files_folders_and_zips_named_by_the_upload(tmp_path):
     (tmp_path / "class" / "carol").mkdir(parents=True)
     (tmp_path / "class" / "alice_04_demo_potential.ipynb").write_bytes(NOTEBOOK)
     (tmp_path / "class" / "04_demo_potential-bob.ipynb").write_bytes(NOTEBOOK)
-    (tmp_path / "class" / "carol" / "04_demo_potential.ipynb").write_bytes(NOTEBOOK)  # nbgrader's layout
+    (tmp_path / "class" / "carol" / "04_demo_potential.ipynb").write_bytes(NOTEBOOK)
     (tmp_path / "class" / ".DS_Store").write_bytes(b"junk")
     (tmp_path / "class" / "erin.docx").write_bytes(b"PK")
     with zipfile.ZipFile(tmp_path / "dave.zip", "w") as archive:
         archive.writestr("04_demo_potential.ipynb", NOTEBOOK)
         archive.writestr("__MACOSX/._04_demo_potential.ipynb", b"junk")
     with zipfile.ZipFile(tmp_path / "batch.zip", "w") as archive:
-        archive.writestr("frank.ipynb", NOTEBOOK)
+        archive.writestr("frank.ipynb", NOTEBOOK)  # a name inside an upload names no one
     by_metadata = new_notebook(cells=[new_code_cell("x = 1")], metadata={"rlfd_teach": {"student_id": "gina"}})
     (tmp_path / "top").mkdir()
-    nbformat.write(by_metadata, tmp_path / "top" / "04_demo_potential.ipynb")
+    nbformat.write(by_metadata, tmp_path / "top" / "04_demo_potential.ipynb")  # metadata names no one either
 
     found = collect([tmp_path / "class", tmp_path / "dave.zip", tmp_path / "batch.zip", tmp_path / "top"])
     entries, ignored = assign(found, ASSIGNMENT)
-    assert not ignored and not any(entry.status for entry in entries)
+    assert not ignored and not any(entry.status or entry.flags for entry in entries)
     students = {entry.student: entry.submission for entry in entries}
-    assert sorted(students) == ["alice", "bob", "carol", "dave", "erin", "frank", "gina"]
+    assert sorted(students) == ["alice", "batch", "bob", "carol", "dave", "erin", "top"]
     assert students["dave"].notebook().cells[0].source == "x = 1"
     with pytest.raises(SubmissionProblem) as problem:
         students["erin"].notebook()
@@ -94,31 +95,49 @@ def test_submissions_come_from_files_folders_and_zips_with_their_students(tmp_pa
         collect([tmp_path / "missing"])
 
 
-def test_a_repeated_student_id_is_kept_apart_and_explained(tmp_path):
-    for folder in ("a", "b"):
-        (tmp_path / folder).mkdir()
-        (tmp_path / folder / "alice.ipynb").write_bytes(NOTEBOOK)
-    (tmp_path / "alice-2.ipynb").write_bytes(NOTEBOOK)  # a real student whose id a renaming scheme would take
-    entries, _ = assign(collect([tmp_path]), ASSIGNMENT)
+def test_no_name_inside_an_upload_takes_another_students_row(tmp_path):
+    """Issue 25: alice.zip holding bob_04_demo_potential.ipynb, and the same inside nbgrader's layout."""
+    (tmp_path / "bob_04_demo_potential.ipynb").write_bytes(NOTEBOOK)
+    with zipfile.ZipFile(tmp_path / "alice.zip", "w") as archive:
+        archive.writestr("bob_04_demo_potential.ipynb", NOTEBOOK)
+    for student in ("carl", "dora"):
+        (tmp_path / "submitted" / student / ASSIGNMENT).mkdir(parents=True)
+        (tmp_path / "submitted" / student / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").write_bytes(NOTEBOOK)
+    (tmp_path / "submitted" / "carl" / ASSIGNMENT / "extra").mkdir()
+    (tmp_path / "submitted" / "carl" / ASSIGNMENT / "extra" / f"dora_{ASSIGNMENT}.ipynb").write_bytes(NOTEBOOK)
+    entries, ignored = assign(collect([tmp_path]), ASSIGNMENT)
     by_name = {entry.student: entry for entry in entries}
-    assert sorted(by_name) == ["alice", "alice#2", "alice-2"]
-    assert by_name["alice#2"].status == DUPLICATE and "a/alice.ipynb" in by_name["alice#2"].notes[0]
+    assert sorted(by_name) == ["alice", "bob", "carl", "dora"] and not ignored
+    assert by_name["alice"].submission.origin.endswith("alice.zip:bob_04_demo_potential.ipynb")
+    assert by_name["bob"].submission.parts == ("bob_04_demo_potential.ipynb",) and not by_name["bob"].status
+    assert by_name["carl"].submission.parts == (ASSIGNMENT, f"{ASSIGNMENT}.ipynb")  # the assignment's own notebook
+    assert "holds 2 notebooks" in by_name["carl"].flags[0] and "dora_" in by_name["carl"].flags[0]
+    assert not by_name["dora"].flags and by_name["dora"].submission.upload.endswith("dora")
+
+
+def test_conflicting_claims_are_all_refused_and_explained(tmp_path):
+    (tmp_path / "alice").mkdir()
+    (tmp_path / "alice" / "alice.ipynb").write_bytes(NOTEBOOK)
+    with zipfile.ZipFile(tmp_path / "alice.zip", "w") as archive:
+        archive.writestr("x.ipynb", NOTEBOOK)
+    (tmp_path / "alice-2.ipynb").write_bytes(NOTEBOOK)  # a real student whose id a renaming scheme would take
+    entries, _ = assign(collect([tmp_path]), ASSIGNMENT, {"alice": str(tmp_path / "alice" / "alice.ipynb")})
+    by_name = {entry.student: entry for entry in entries}
+    assert sorted(by_name) == ["alice#1", "alice#2", "alice-2"]  # neither claimant keeps "alice"
+    assert by_name["alice#1"].status == by_name["alice#2"].status == DUPLICATE
+    assert by_name["alice#1"].voids == "alice" and "2 uploads claim the id 'alice'" in by_name["alice#2"].notes[0]
     assert by_name["alice-2"].status == "" and by_name["alice-2"].submission.parts == ("alice-2.ipynb",)
-    assert "also claims this id" in by_name["alice"].notes[0]
+    recorded = {entry.student: entry.submission.origin for entry in entries}
+    again, _ = assign(collect([tmp_path]), ASSIGNMENT, recorded)
+    assert {e.student: e.submission.origin for e in again} == recorded  # a rerun finds the same rows
 
 
-def test_ids_are_unique_against_the_gradebook_and_metadata_never_displaces_a_real_student(tmp_path):
-    (tmp_path / "bob.ipynb").write_bytes(NOTEBOOK)
-    claims_bob = new_notebook(cells=[new_code_cell("x = 1")], metadata={"rlfd_teach": {"student_id": "bob"}})
-    nbformat.write(claims_bob, tmp_path / "04_demo_potential.ipynb")
-    entries, _ = assign(collect([tmp_path]), ASSIGNMENT)
-    assert {(e.student, e.submission.parts[-1], e.status) for e in entries} == {
-        ("bob", "bob.ipynb", ""), ("bob#2", "04_demo_potential.ipynb", DUPLICATE)}
-    assert "metadata" in next(e for e in entries if e.status).notes[0]
+def test_ids_are_unique_against_the_gradebook(tmp_path):
     recorded = {"carol": "/elsewhere/carol.ipynb"}  # a row of an earlier run, from another file
     (tmp_path / "carol.ipynb").write_bytes(NOTEBOOK)
     entries, _ = assign(collect([tmp_path / "carol.ipynb"]), ASSIGNMENT, recorded)
-    assert [(e.student, e.status) for e in entries] == [("carol#2", DUPLICATE)]
+    assert [(e.student, e.status) for e in entries] == [("carol#1", DUPLICATE)]
+    assert "came from another file" in entries[0].notes[0] and not entries[0].voids
     entries, _ = assign(collect([tmp_path / "carol.ipynb"]), ASSIGNMENT, {"carol": str(tmp_path / "carol.ipynb")})
     assert [(e.student, e.status) for e in entries] == [("carol", "")]  # its own row: the same file
 
@@ -130,10 +149,56 @@ def test_nbgraders_submitted_layout_names_students_by_folder_and_ignores_other_a
             folder.mkdir(parents=True)
             (folder / f"{assignment}.ipynb").write_bytes(NOTEBOOK)
             (folder / "timestamp.txt").write_text("2026-12-17 05:00:00")
-    entries, ignored = assign(collect([tmp_path / "submitted"]), ASSIGNMENT)
-    assert sorted(entry.student for entry in entries) == ["ann", "ben"]
-    assert all(entry.submission.parts[-2] == ASSIGNMENT for entry in entries)
-    assert len(ignored) == 6  # the other assignment's notebooks and every timestamp.txt
+    for given in (tmp_path / "submitted", tmp_path):
+        entries, ignored = assign(collect([given]), ASSIGNMENT)
+        assert sorted(entry.student for entry in entries) == ["ann", "ben"]
+        assert all(entry.submission.parts[0] == ASSIGNMENT for entry in entries)
+        assert len(ignored) == 6  # the other assignment's notebooks and every timestamp.txt
+
+
+def test_archives_are_read_within_bounds(tmp_path, monkeypatch):
+    from rlfd_teach.grading import submissions
+
+    with zipfile.ZipFile(tmp_path / "bomb.zip", "w", zipfile.ZIP_DEFLATED) as archive:
+        archive.writestr(f"{ASSIGNMENT}.ipynb", b" " * (4 << 20))  # 4 MB of spaces: about 4 kB compressed
+    with zipfile.ZipFile(tmp_path / "many.zip", "w") as archive:
+        for number in range(30):
+            archive.writestr(f"n{number}.ipynb", NOTEBOOK)
+    with zipfile.ZipFile(tmp_path / "slip.zip", "w") as archive:
+        archive.writestr(f"{ASSIGNMENT}.ipynb", NOTEBOOK)
+        archive.writestr("../../etc/x.ipynb", NOTEBOOK)
+    monkeypatch.setattr(submissions, "MAX_MEMBERS", 20)
+    entries, _ = assign(collect([tmp_path]), ASSIGNMENT)
+    for entry in entries:
+        with pytest.raises(SubmissionProblem) as problem:
+            entry.submission.notebook()
+        assert problem.value.status == REJECTED
+        assert {"bomb": "compressed more than", "many": "30 members", "slip": "points outside"}[entry.student] \
+            in problem.value.detail
+
+
+def test_names_from_a_submission_reach_no_terminal_or_file_with_control_characters(tmp_path):
+    hostile = "\x1b[2J\x1b[1;1Hgraded 40 submission(s)\u202e7/7"
+    with zipfile.ZipFile(tmp_path / "mallory.zip", "w") as archive:
+        archive.writestr(f"{hostile}.ipynb", NOTEBOOK)
+        archive.writestr(f"{ASSIGNMENT}.ipynb", NOTEBOOK)
+    (entry,), _ = assign(collect([tmp_path]), ASSIGNMENT)
+    assert entry.student == "mallory" and "\x1b" not in entry.flags[0] and "\u202e" not in entry.flags[0]
+    book = Gradebook(tmp_path / "g.csv", ["t"])
+    book.record({"student": "mallory", "detail": hostile, "file": entry.submission.origin})
+    assert "\x1b" not in (tmp_path / "g.csv").read_text() and "\u202e" not in (tmp_path / "g.csv").read_text()
+
+
+def test_one_grader_per_gradebook(tmp_path):
+    from rlfd_teach.grading.gradebook import GradebookBusy
+
+    book = Gradebook(tmp_path / "g.csv", ["t"])
+    with book.lock():
+        with pytest.raises(GradebookBusy, match="another grader is writing"):
+            with Gradebook(tmp_path / "g.csv", ["t"]).lock():
+                pass
+    with Gradebook(tmp_path / "g.csv", ["t"]).lock():  # released
+        pass
 
 
 def test_gradebook_cells_never_start_a_formula_and_read_back_unchanged(tmp_path):

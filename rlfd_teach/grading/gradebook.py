@@ -9,16 +9,26 @@ came from, so that ids stay unique across runs
 
 A spreadsheet opening the file must not run anything in it: a cell that starts
 with ``=``, ``+``, ``-``, ``@``, a tab or a carriage return is written with a
-leading ``'`` (OWASP's rule against CSV injection) and read back without it.
+leading ``'`` (OWASP's rule against CSV injection) and read back without it;
+every cell is written without control or bidirectional characters
+(:func:`~rlfd_teach.grading.safe_text.printable`).
+
+One grader at a time writes a gradebook: :meth:`Gradebook.lock` takes an
+exclusive ``fcntl`` lock on ``.<name>.lock`` beside it, and a second grader is
+refused with :class:`GradebookBusy` before it runs anything.
 """
 
 from __future__ import annotations
 
 import csv
+import fcntl
 import io
+import os
+from contextlib import contextmanager
 from pathlib import Path
 
 from ..atomic import write_text
+from .safe_text import printable
 
 #: A row with this status is graded again on the next run (the grader, not the student, failed).
 GRADER_ERROR = "grader-error"
@@ -31,6 +41,10 @@ def escape_cell(text: str) -> str:
     text = str(text)
     return "'" + text if text.startswith(FORMULA_STARTS) or (text.startswith("'") and text[1:2] in
                                                             FORMULA_STARTS + ("'",)) else text
+
+
+class GradebookBusy(RuntimeError):
+    """Another grader is writing the same gradebook."""
 
 
 def unescape_cell(text: str) -> str:
@@ -75,10 +89,31 @@ class Gradebook:
 
     def record(self, row: dict) -> None:
         """Add or replace the student's row and rewrite the file."""
-        self.rows[row["student"]] = {column: str(row.get(column, "")) for column in self.columns}
+        self.rows[row["student"]] = {column: printable(row.get(column, "")) for column in self.columns}
         self.write()
 
+    def remove(self, student: str) -> None:
+        """Drop the student's row, if any (the next :meth:`record` rewrites the file)."""
+        self.rows.pop(student, None)
+
+    @contextmanager
+    def lock(self):
+        """Hold the gradebook's lock for a grading run; :class:`GradebookBusy` if another grader holds it."""
+        lock_path = self.path.with_name(f".{self.path.name}.lock")
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        descriptor = os.open(lock_path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600)
+        try:
+            try:
+                fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                raise GradebookBusy(f"another grader is writing {self.path} (it holds {lock_path}); wait for it to "
+                                    "finish, or pass another --out") from None
+            yield self
+        finally:
+            os.close(descriptor)
+
     def write(self) -> None:
+        """Rewrite the whole file atomically."""
         buffer = io.StringIO()
         writer = csv.DictWriter(buffer, fieldnames=self.columns, lineterminator="\n")
         writer.writeheader()

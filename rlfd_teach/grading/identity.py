@@ -1,122 +1,137 @@
-"""Who a submission belongs to: one id per student, never another student's.
+"""Who a submission belongs to: the name of the upload it came in, and nothing a student wrote.
 
-The id comes, in this order of trust, from
+An *upload* (:mod:`rlfd_teach.grading.submissions`) is named by the instructor's
+side: the notebook, folder or zip archive in the folder passed to the grader, or
+the student's folder in nbgrader's ``submitted/<student>/``.  Its id is that
+name with the assignment's name taken out (``alice_04_demo_potential.ipynb`` →
+``alice``, ``alice.zip`` → ``alice``), or, when nothing else is left, the name of
+the folder it is in.  File names inside a folder or archive, and notebook
+metadata, are never read for an id: ``alice.zip`` holding
+``bob_04_demo_potential.ipynb`` is Alice's.
 
-1. nbgrader's layout ``<student>/<assignment>/<assignment>.ipynb`` (as in
-   ``submitted/``): the student's folder.  Notebooks of *other* assignments in
-   that layout, and nbgrader's ``timestamp.txt``, are ignored;
-2. the file name, with the assignment's name taken out
-   (``alice_04_demo_potential.ipynb`` → ``alice``);
-3. the folder (or zip archive) when the file is named after the assignment
-   (``alice/04_demo_potential.ipynb``, ``alice.zip``);
-4. only for a file named after the assignment with nothing around it, the
-   notebook's metadata (``metadata.rlfd_teach.student_id``), which the student
-   wrote and is trusted least.
+One upload gives one gradebook row.  Its graded notebook is ``<assignment>.ipynb``
+if it holds one (in nbgrader's layout only ``<student>/<assignment>/`` is read;
+other assignments and ``timestamp.txt`` are ignored), else one named after the
+assignment, else its only notebook; an upload with more than one notebook is
+flagged for the instructor to look at.
 
-Ids are unique against this run *and* the existing gradebook (whose rows say
-which file they came from).  A second file claiming a taken id is recorded as
-``duplicate-id`` under ``<id>#<n>`` — ``#`` never occurs in a real id, so a
-duplicate can never take, or overwrite, another student's row — and is not run;
-the first owner's row notes the clash.  Path ids claim before metadata ids, so a
-notebook whose metadata names ``bob`` can never push the real bob aside.
+Claims that conflict are refused, never ranked: when two uploads of one run give
+the same id, each is recorded as ``duplicate-id`` under ``<id>#<n>`` and neither
+is run (nor does an earlier row of that id stand); an upload whose id the
+gradebook already holds from another file is refused the same way.  ``#``
+never occurs in a real id, so a refusal can never take another student's row.
 """
 
 from __future__ import annotations
 
-import json
 import re
 from dataclasses import dataclass, field
-from pathlib import PurePosixPath
 
-from .submissions import Submission
+from .submissions import Submission, is_notebook_name
 
 DUPLICATE = "duplicate-id"
-NBGRADER_TIMESTAMP = "timestamp.txt"
 
 
 @dataclass
 class Entry:
-    """A submission with the id it is recorded under, and notes for its gradebook row."""
+    """A submission with the id it is recorded under, and notes for its gradebook row.
+
+    ``flags`` are notes that make an otherwise clean run ``flagged``; ``voids``
+    is an id whose earlier gradebook row this entry's refusal replaces.
+    """
 
     student: str
     submission: Submission
     status: str = ""  # "" when it is to be graded; DUPLICATE when it is not
     notes: list = field(default_factory=list)
-
-
-@dataclass(frozen=True)
-class _Claim:
-    student: str
-    from_metadata: bool
+    flags: list = field(default_factory=list)
+    voids: str = ""
 
 
 def safe_id(text: str) -> str:
     """An id usable as a file name and a spreadsheet cell: letters, digits and ``.@_-``, not starting with ``@-``."""
-    return re.sub(r"[^\w.@-]+", "_", text, flags=re.ASCII).strip("._@-") or "unnamed"
+    return re.sub(r"[^\w.@-]+", "_", text, flags=re.ASCII).strip("._@-")[:100] or "unnamed"
 
 
-def _nbgrader_folders(submissions: list[Submission]) -> set[tuple[str, ...]]:
-    """Folders ``.../<student>/<X>/`` holding ``X.ipynb`` or nbgrader's ``timestamp.txt``."""
-    all_parts = {submission.parts for submission in submissions}
-    return {parts[:-1] for parts in all_parts
-            if len(parts) >= 3 and (parts[-1] == NBGRADER_TIMESTAMP or parts[-1] == f"{parts[-2]}.ipynb")}
+def upload_id(names: tuple[str, str], assignment: str) -> str:
+    """The id an upload's name gives (``names``: its own, a file's without suffix, and its folder's).
 
-
-def _claim(submission: Submission, assignment: str, nbgrader_folders) -> _Claim | None:
-    """The id ``submission`` claims, or ``None`` for a file that is not this assignment's submission."""
-    parts = submission.parts
-    if parts[:-1] in nbgrader_folders:
-        if parts[-2] != assignment or parts[-1] != f"{assignment}.ipynb":
-            return None
-        return _Claim(safe_id(parts[-3]), False)
-    stem = PurePosixPath(parts[-1]).stem
+    The upload's name without the assignment's, else the name of the folder it is in.
+    """
+    name = names[0]
     pattern = re.compile(rf"(^|[\s_.-]+){re.escape(assignment)}($|[\s_.-]+)", re.IGNORECASE)
-    from_name = pattern.sub(" ", stem).strip(" _.-")
-    if from_name:
-        return _Claim(safe_id(from_name), False)
-    if len(parts) > 1:
-        return _Claim(safe_id(parts[-2]), False)
-    try:
-        metadata_id = str(json.loads(submission.content)["metadata"]["rlfd_teach"]["student_id"])
-    except Exception:  # noqa: BLE001 -- anything unreadable simply names no one
-        metadata_id = ""
-    return _Claim(safe_id(metadata_id), True) if metadata_id.strip() else _Claim(safe_id(stem), False)
+    return safe_id(pattern.sub(" ", name).strip(" _.-") or names[1])
+
+
+def _graded_file(files: list[Submission], assignment: str) -> tuple[Submission | None, list, list]:
+    """The file of one upload to grade, the other notebooks in it, and the files ignored."""
+    if any(len(f.parts) > 1 and f.parts[0] == assignment for f in files):  # nbgrader's <student>/<assignment>/
+        ignored = [f for f in files if not (len(f.parts) > 1 and f.parts[0] == assignment)]
+        files = [f for f in files if f not in ignored]
+    else:
+        ignored = []
+    notebooks = [f for f in files if is_notebook_name(f.parts[-1])]
+    if not notebooks:
+        return (files[0] if files else None), [], ignored + files[1:]
+    name = assignment.lower()
+    chosen = min(notebooks, key=lambda f: (f.parts[-1].lower() != f"{name}.ipynb", name not in f.parts[-1].lower(),
+                                           len(f.parts), f.origin))
+    others = [f for f in notebooks if f is not chosen]
+    return chosen, others, ignored + [f for f in files if f not in notebooks]
 
 
 def assign(submissions: list[Submission], assignment: str, recorded: dict | None = None
            ) -> tuple[list[Entry], list[Submission]]:
-    """Give each submission its id; return the entries (in the submissions' order) and the ignored files.
+    """Give each upload its id and graded file; return the entries (by upload) and the files ignored.
 
     ``recorded`` maps the ids already in the gradebook to the file each came from.
     """
-    submissions = list({submission.origin: submission for submission in submissions}.values())  # once each
-    folders = _nbgrader_folders(submissions)
-    claims, ignored = [], []
+    uploads: dict[str, list[Submission]] = {}
     for submission in submissions:
-        claim = _claim(submission, assignment, folders)
-        if claim is None:
-            ignored.append(submission)
-        else:
-            claims.append((claim, submission))
-    owners = dict(recorded or {})  # id -> origin
-    entries: dict[str, Entry] = {}
-    by_origin = {}
-    for claim, submission in sorted(claims, key=lambda pair: pair[0].from_metadata):  # stable: path ids first
-        origin = submission.origin
-        owner = owners.get(claim.student)
-        if owner is None or owner == origin:
-            owners[claim.student] = origin
-            by_origin[origin] = entries[claim.student] = Entry(claim.student, submission)
+        uploads.setdefault(submission.upload, []).append(submission)
+    claims: dict[str, list[Entry]] = {}
+    ignored = []
+    for files in uploads.values():
+        chosen, others, skipped = _graded_file(files, assignment)
+        ignored += skipped
+        if chosen is None:
             continue
-        number = 2
-        while owners.get(f"{claim.student}#{number}", origin) != origin:
-            number += 1
-        name = f"{claim.student}#{number}"
-        owners[name] = origin
-        how = "its notebook's metadata names" if claim.from_metadata else "it claims"
-        note = (f"{how} the id {claim.student!r}, which belongs to {owner}; it was not graded (rename the file, "
-                "or grade it alone with --out of its own)")
-        by_origin[origin] = Entry(name, submission, DUPLICATE, [note])
-        if claim.student in entries:
-            entries[claim.student].notes.append(f"{origin} also claims this id (recorded as {name})")
-    return [by_origin[submission.origin] for _, submission in claims], ignored
+        entry = Entry(upload_id(chosen.names, assignment), chosen)
+        if others:
+            entry.flags.append(f"the upload holds {len(others) + 1} notebooks; graded {'/'.join(chosen.parts)}, "
+                               f"not {', '.join('/'.join(f.parts) for f in others[:5])}; the instructor should "
+                               "look at them")
+        claims.setdefault(entry.student, []).append(entry)
+    recorded = dict(recorded or {})
+    taken = set(recorded)
+    entries = []
+    for student, claimants in claims.items():
+        owner = recorded.get(student)
+        if len(claimants) == 1 and owner in (None, claimants[0].submission.origin):
+            entries.append(claimants[0])
+            continue
+        origins = [entry.submission.origin for entry in claimants]
+        for entry in claimants:
+            entry.student = _refusal_id(student, entry.submission.origin, recorded, taken)
+            entry.status = DUPLICATE
+            if len(claimants) > 1:
+                entry.voids = student if owner is not None else ""
+                entry.notes.append(f"{len(claimants)} uploads claim the id {student!r} ({', '.join(origins)}); "
+                                   "none was graded: give each its own name and grade again")
+            else:
+                entry.notes.append(f"the gradebook's row {student!r} came from another file ({owner}); this "
+                                   "upload was not graded: remove that row, or grade it with --out of its own")
+            entries.append(entry)
+    return sorted(entries, key=lambda entry: entry.submission.origin), ignored
+
+
+def _refusal_id(student: str, origin: str, recorded: dict, taken: set) -> str:
+    """``<student>#<n>``: the number this file had in the gradebook, else the first one free."""
+    for name, file in recorded.items():
+        if file == origin and name.startswith(f"{student}#"):
+            return name
+    number = 1
+    while f"{student}#{number}" in taken:
+        number += 1
+    taken.add(f"{student}#{number}")
+    return f"{student}#{number}"
