@@ -8,7 +8,6 @@ the expression, ``--check`` catches a rendered text edited by hand, and a releas
 rendered text without the template.
 """
 
-import importlib.util
 import sys
 from pathlib import Path
 
@@ -17,19 +16,17 @@ import pytest
 
 from rlfd_teach.release import release_notebook
 
-ROOT = Path(__file__).resolve().parents[1]
-if "notebook_sync" not in sys.modules:
-    _SPEC = importlib.util.spec_from_file_location("notebook_sync", ROOT / "tools" / "notebooks" / "sync.py")
-    sys.modules["notebook_sync"] = importlib.util.module_from_spec(_SPEC)  # dataclasses look it up
-    _SPEC.loader.exec_module(sys.modules["notebook_sync"])
-sync = sys.modules["notebook_sync"]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from prose_numbers import load_sync  # noqa: E402
+
+sync = load_sync()
 
 CODE = "from pathlib import Path\nscores = [float(word) for word in Path('scores.txt').read_text().split()]"
 PROSE = "The first episode scores {{ scores[0]:.0f }} points, the mean is {{ sum(scores) / len(scores):.1f }}."
 
 
 def _course(tmp_path, *cells):
-    """A course with one lecture, ``tiny``, whose source is the banner and then ``cells`` (("code"|"markdown", text))."""
+    """A course with one lecture, ``tiny``: the banner, then ``cells`` (pairs of "code" or "markdown" and a text)."""
     pair = sync.Pair(tmp_path, Path("notebooks/tiny.ipynb"), Path("tools/notebooks/lectures/tiny.py"))
     (tmp_path / "notebooks").mkdir(exist_ok=True)
     (tmp_path / pair.source).parent.mkdir(parents=True, exist_ok=True)
@@ -42,7 +39,8 @@ def _course(tmp_path, *cells):
 
 
 def _markdown(pair):
-    return [cell for cell in nbformat.read(pair.root / pair.notebook, as_version=4).cells if cell.cell_type == "markdown"]
+    notebook = nbformat.read(pair.root / pair.notebook, as_version=4)
+    return [cell for cell in notebook.cells if cell.cell_type == "markdown"]
 
 
 def test_a_placeholder_is_rendered_from_the_kernel_and_new_data_rewrites_the_sentence(tmp_path):

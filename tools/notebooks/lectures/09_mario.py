@@ -273,6 +273,7 @@ for label in DEMONSTRATOR_TYPES:
     points = figure4[f"demonstrator/{label}/points"]
     print(f"{label:18s} {ci_text(points):>30s} {PAPER_POINTS[label.replace('simulated ', '')]:18.1f}")
 demonstrator_points = {label: figure4[f"demonstrator/{label}/points"].mean() for label in DEMONSTRATOR_TYPES}
+hat_curve, rl_curve = figure3["RLfD (HAT)/mean_curve"], figure3["RL/mean_curve"]  # for the answers below
 ranked = sorted(demonstrator_points, key=demonstrator_points.get, reverse=True)
 print(f"\nbest to worst on MiniMario: {', '.join(ranked)}")
 assert ranked[0] == "near-optimal RL" and ranked[-1] == "simulated human"  # the prose below says so
@@ -299,9 +300,11 @@ assert ranked[0] == "near-optimal RL" and ranked[-1] == "simulated human"  # the
 #
 # <details><summary>Answer (open after you have run the next two cells)</summary>
 #
-# (1) HAT, by far: in episode 1 a blank table plays its ties and dawdles (RL's mean is 51 points), while the tree's
-# advice, poor as it is, at least moves Mario right (363 points). HAT stays above RL for the first six episodes.
-# (2) RL: from episode 7 on, HAT's curve lies below RL's in all but three isolated episodes of the thousand. Once
+# (1) HAT, by far: in episode 1 a blank table plays its ties and dawdles (RL's mean is {{ rl_curve[0]:.0f }} points),
+# while the tree's advice, poor as it is, at least moves Mario right ({{ hat_curve[0]:.0f }} points). HAT stays above
+# RL for the first {{ np.argmin(hat_curve > rl_curve) }} episodes. (2) RL: from episode
+# {{ np.argmin(hat_curve > rl_curve) + 1 }} on, HAT's curve lies below RL's in all but
+# {{ np.sum(hat_curve > rl_curve) - np.argmin(hat_curve > rl_curve) }} isolated episodes of the thousand. Once
 # tried, the suggested action's value grows with the game's mostly positive rewards, so the agent keeps following a
 # poor tree, and the other eleven actions are tried only by the 5% exploration.
 # </details>
@@ -356,22 +359,28 @@ print(f"\nshaping's gain over RL: {gain:+.0%} of RL's points per episode")
 hat_above = np.flatnonzero(figure3["RLfD (HAT)/mean_curve"] > figure3["RL/mean_curve"]) + 1
 print(f"HAT's mean curve is above RL's in episodes {hat_above.tolist()} "
       f"(episode 1: HAT {figure3['RLfD (HAT)/mean_curve'][0]:.0f}, RL {figure3['RL/mean_curve'][0]:.0f} points)")
-# the prose: +9% over RL, significant; final policies not significantly different; HAT above RL only at the start
-assert round(100 * gain) == 9 and welch_greater(average["RLfD (shaping)"], average["RL"])["p"] < 0.05
+hat_lead = int(np.argmin(hat_curve > rl_curve))  # HAT is above RL in episodes 1 to hat_lead
+hat_later = hat_above[hat_lead:]  # and in these episodes after them
+# the prose: shaping gains over RL, significantly but less than "much" (10%); final policies not significantly
+# different; HAT above RL at the start, then below in all but a few isolated episodes
+assert 0 < gain < 0.10 and welch_greater(average["RLfD (shaping)"], average["RL"])["p"] < 0.05
 assert welch_greater(figure3["RL/final"], figure3["RLfD (shaping)/final"])["p"] > 0.05
-assert hat_above[:6].tolist() == [1, 2, 3, 4, 5, 6] and 7 not in hat_above and len(hat_above) <= 9
+assert hat_lead >= 2 and hat_above[:hat_lead].tolist() == list(range(1, hat_lead + 1))
+assert len(hat_later) <= 5 and np.all(np.diff(hat_later) > 1)  # a few, none of them next to another
 
 # %% [markdown]
 # What reproduces, by the criteria fixed before the paper-scale run (`rlfd-teach reproduce mario-fig3` writes them
 # with every number into its `summary.md`):
 #
-# * **RLfD (shaping) learns faster than RL and than HAT**: significantly, over the 1000 episodes. But by about 9%,
-#   not "much" (our criterion for "much" is 10% of RL's mean, fixed in advance), so the first claim holds in its
-#   direction and misses its adverb. The head start is large (the first 100 episodes), the rest is a slow approach
+# * **RLfD (shaping) learns faster than RL and than HAT**: significantly, over the 1000 episodes. But by about
+#   {{ 100 * gain:.0f }}%, not "much" (our criterion for "much" is 10% of RL's mean, fixed in advance), so the first
+#   claim holds in its direction and misses its adverb. The head start is large (the first {{ early }} episodes), the
+#   rest is a slow approach
 #   of the same level; the greedy policies after 1000 episodes are not significantly different.
-# * **HAT's "small initial improvement" lasts six episodes, and then HAT is worse than RL.** HAT's mean curve is
-#   above RL's in episodes 1 to 6 (363 against 51 points in episode 1) and below it from episode 7 on, in all but
-#   three isolated episodes; over the 1000 episodes it is significantly below RL, not "statistically the same". A
+# * **HAT's "small initial improvement" lasts {{ hat_lead }} episodes, and then HAT is worse than RL.** HAT's mean
+#   curve is above RL's in episodes 1 to {{ hat_lead }} ({{ hat_curve[0]:.0f }} against {{ rl_curve[0]:.0f }} points in
+#   episode 1) and below it from episode {{ hat_lead + 1 }} on, in all but {{ len(hat_later) }} isolated episodes; over
+#   the 1000 episodes it is significantly below RL, not "statistically the same". A
 #   likely reason: its prior gives $B = 1$ to one action per state and 0 to the other eleven; the game's rewards are
 #   mostly positive, so once tried the suggested action's value grows, and the agent keeps following the tree while
 #   the other actions are tried only by the 5% exploration. A tree fitted to one suboptimal run suggests poor
@@ -388,10 +397,11 @@ assert hat_above[:6].tolist() == [1, 2, 3, 4, 5, 6] and 7 not in hat_above and l
 #
 # <details><summary>Answer (open after you have run the next two cells)</summary>
 #
-# With the **near-optimal RL agent** (516 points), not the hand-coded one (−1): the hand-coded agent chooses among
-# its three actions at random, so its runs are consistent in *which* actions it uses but not in *where* it uses
-# them, and a tree cannot summarise a coin toss. Worst, as in the paper, is the (simulated) human (−286). Every LfD
-# bar is far below RL's band.
+# With the **near-optimal RL agent** ({{ figure4['LfD/near-optimal RL/final'].mean():.0f }} points), not the
+# hand-coded one ({{ figure4['LfD/hand-coded/final'].mean():.0f }}): the hand-coded agent chooses among its three
+# actions at random, so its runs are consistent in *which* actions it uses but not in *where* it uses them, and a
+# tree cannot summarise a coin toss. Worst, as in the paper, is the (simulated) human
+# ({{ figure4['LfD/simulated human/final'].mean():.0f }}). Every LfD bar is far below RL's band.
 # </details>
 
 # %%
@@ -481,8 +491,9 @@ assert max(lfd_final, key=lfd_final.get) == "near-optimal RL" and min(lfd_final,
 # * With a table, initialising is literal, $Q_0(s, a) = \Phi^D(\bar s, a)$ for every state, and in Mario the paper
 #   only initialises. With σ = 0.5 the potential is coarse (a boolean counts as much as the whole window) and small
 #   next to the Q-values it biases.
-# * On MiniMario at the paper's scale, RLfD (shaping) learns faster than RL and HAT (by about 9% over learning, not
-#   "much"); HAT's head start over RL lasts six episodes and it then stays below RL; LfD is poor. The demonstrators'
+# * On MiniMario at the paper's scale, RLfD (shaping) learns faster than RL and HAT (by about {{ 100 * gain:.0f }}%
+#   over learning, not "much"); HAT's head start over RL lasts {{ hat_lead }} episodes and it then stays below RL
+#   (but for {{ len(hat_later) }} isolated episodes); LfD is poor. The demonstrators'
 #   order differs from the paper's, and LfD is worst with the (simulated) human but best with the near-optimal agent.
 #
 # **Now:** write the abstraction and the initial Q-table yourself in

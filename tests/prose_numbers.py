@@ -1,0 +1,102 @@
+"""Which numbers of a notebook's prose are typed: the rules of ``tests/test_prose_numbers.py``.
+
+A number in a markdown cell is *rendered* when it came from a placeholder (``tools/notebooks/sync.py``
+keeps each rendered cell's template in its ``prose`` metadata, so the numbers of the template's literal
+text are the typed ones).  A typed number is allowed only when one of the structural rules below says what
+kind of number it is, each rule with its reason, or when it is on a notebook's short reviewed list (in the
+test).  Everything else is a computed number typed by hand: render it from the code instead.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def load_sync():
+    """``tools/notebooks/sync.py`` as a module (it is a script, not a package; dataclasses look it up by name)."""
+    if "notebook_sync" not in sys.modules:
+        spec = importlib.util.spec_from_file_location("notebook_sync", ROOT / "tools" / "notebooks" / "sync.py")
+        sys.modules["notebook_sync"] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules["notebook_sync"])
+    return sys.modules["notebook_sync"]
+
+
+#: a number as the prose writes it: 7072, 20,000, 0.37, −286, 10⁻⁵ (not a digit inside a name like C4.5 or Q2)
+NUMBER = re.compile(r"(?<![\w.\-−])[−-]?\d+(?:,\d{3})*(?:\.\d+)?(?:⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?(?![\w])")
+
+#: Each rule: (reason, pattern). Whatever a pattern matches is blanked out before the numbers are counted.
+RULES: list[tuple[str, re.Pattern]] = [
+    # code is not prose: a fenced block or an inline span that holds code (a name, a call, an operator) is what
+    # the reader types or reads in the library; a span holding only a number is still counted
+    ("code: a fenced block", re.compile(r"```.*?```", re.S)),
+    ("code: an inline span that is not just a number", re.compile(r"`(?![\d.,\s−-]+`)[^`\n]+`")),
+    # where a link points (a file, an anchor, an address) is not a claim
+    ("a link's target or an address", re.compile(r"\]\([^)\s]*\)|<?https?://[^\s)>]+>?")),
+    # a link whose text starts with a number names a notebook, exercise or section: [04](...), [10 · Beyond]
+    ("a notebook's number as a link's text", re.compile(r"\[\d+(?=[\]\s·])")),
+    # the number of a heading is the section's own number (## 3 · ..., # 09 · Mario)
+    ("a heading's number", re.compile(r"^#+\s+[A-Z]?\d+(?:\.\d+)*", re.M)),
+    # enumerations: markdown's ordered lists (1. ...) and the parts of a question or an answer ((1) ..., (2) ...)
+    ("an ordered list's or a question's item number", re.compile(r"^\s*\d+\.(?=\s)|\(\d\)", re.M)),
+    # references to numbered things of the paper or the course (section 5.2, Figures 3 and 4, equation (2),
+    # notebook 10, footnote 4, claims 1-6, task 2, step 3, deep dive C is a letter), ranges and lists included
+    ("a reference to a numbered section, figure, equation, table, footnote, notebook, exercise, claim, task, "
+     "part, step, cell or question",
+     re.compile(r"(?:§|\b(?:[Ss]ections?|[Ff]igures?|Figs?\.|[Ee]quations?|[Ee]qs?\.|[Tt]ables?|[Ff]ootnotes?|"
+                r"[Nn]otebooks?|[Ee]xercises?|[Ll]ectures?|[Cc]laims?|[Tt]asks?|[Pp]arts?|[Ss]teps?|[Cc]ells?|"
+                r"[Qq]uestions?|[Aa]lgorithm|[Cc]hapters?|[Ii]ssue))\s*\(?\d+(?:\.\d+)*\)?(?:\s*(?:,|–|-|and|or|to|&)"
+                r"\s*\(?\d+(?:\.\d+)*\)?)*")),
+    # a citation's year: "Brys et al., IJCAI 2015", "[Karakovskiy and Togelius, 2012]", "Machado et al. 2009"
+    ("a year in a citation",
+     re.compile(r"(?:et al\.|[A-Z][A-Za-z&\-]+),?\s+\(?(?:19|20)\d\d[a-z]?\b")),
+    # the paper's own words, quoted: its numbers are the paper's, not ours ("Mario can take 12 distinct ...")
+    ("the paper quoted", re.compile(r"\"[^\"\n]*\"|“[^”]*”")),
+    # LaTeX: definitions, parameters and the arithmetic of a formula, which the reader can redo by hand
+    # (a result of a run is never typed inside math: render it outside, e.g. "$p$ = {{ p:.3f }}")
+    ("inside LaTeX math", re.compile(r"\$\$.*?\$\$|\$[^$\n]+\$", re.S)),
+    # a parameter set by the paper or the course, written as a definition: σ = 0.5, γ = 0.9, λ = 0.25
+    ("a parameter's definition (Greek letter = value)", re.compile(r"[σγλεαθκτηβμ]\S{0,3}\s*=\s*[−-]?\d+(?:\.\d+)?")),
+    # the study-time line of each lecture's header: the authors' estimate of reading time, not a measurement
+    ("the study-time estimate of the header", re.compile(r"^\*\*Study time\.\*\*.*?(?=\n\s*\n|\Z)", re.M | re.S)),
+    # a duration in minutes or hours is the authors' estimate of study or run time (a measured duration is what
+    # a cell prints, never typed): "about 45 minutes", "40 (+20 optional) min", "30–45 minutes", "15 hours"
+    ("a study- or run-time estimate",
+     re.compile(r"\d+(?:\s*(?:[–+-]|\(\+)\s*\d+(?:–\d+)?(?: optional)?\)?)*\s*(?:min(?:utes?)?|hours?|h)\b")),
+    # the level of every confidence interval of the course (95%, a convention stated in notebook 01)
+    ("the confidence level", re.compile(r"95\s?%")),
+    # the settings of the paper's experiments and of the course's live runs, named by their unit: Cart Pole's
+    # 500-step cap, Figure 1's 128-step demonstrations with 5% random moves, the paper's 100 trials (10
+    # demonstrations x 10 trials) of 1000 episodes, the live runs' 10 trials of 300 episodes, Mario's 12 actions
+    ("an experiment's setting (the paper's or a live run's), named by its unit",
+     re.compile(r"\b(?:500(?:-step| steps)|128(?:-step| steps| samples)|5\s?% (?:random|exploration|exploratory)|"
+                r"100 (?:trials|runs)|1000 (?:learning )?episodes|10 (?:distinct )?(?:demonstrations|trials)|"
+                r"300 episodes|12 (?:distinct composite )?actions?)\b")),
+    # 0 and 1 standing alone are the bounds and units of the course's definitions far more often than results
+    # (HAT's B = 1 and C = 0 "for the others", [0, 1], "1 apart", episode 1, Q(terminal) = 0); a result that is 0
+    # or 1 is still rendered in the notebooks that compute it
+    ("0 or 1 standing alone", re.compile(r"(?<![\w.,\-−])[01](?![\w.,]\d|[\w%])")),
+    # the first cell of a table row is a notebook's number in the course outline (| 05 | ...)
+    ("a notebook's number in the outline table", re.compile(r"^\|\s*\d\d\s*\|", re.M)),
+]
+
+
+def blank(text: str) -> str:
+    """``text`` with everything a rule allows replaced by spaces (so what remains are the typed claims)."""
+    for _, pattern in RULES:
+        text = pattern.sub(lambda match: re.sub(r"[^\n]", " ", match.group()), text)  # lines stay lines
+    return text
+
+
+def typed_numbers(text: str) -> list[tuple[str, str]]:
+    """Each number that no rule allows, with the line it stands in."""
+    blanked = blank(text)
+    lines = text.splitlines()
+    found = []
+    for number, line in enumerate(blanked.splitlines()):
+        found += [(match.group(), lines[number].strip()) for match in NUMBER.finditer(line)]
+    return found
