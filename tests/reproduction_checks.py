@@ -1,11 +1,13 @@
 """What every reduced-scale reproduction test checks: all files, byte-identical reruns, the summary's structure."""
 
+import dataclasses
 import json
 
 import numpy as np
 
 from rlfd_teach.cli import main
 from rlfd_teach.reproduce import reproduce
+from rlfd_teach.reproduce.claims import Claim
 
 COMMON_FILES = ["curves.npz", "trials.csv", "summary.json", "summary.md", "package_data.npz"]
 
@@ -28,8 +30,12 @@ def run_twice_and_check(name: str, trials: int, episodes: int, tmp_path, files: 
     assert summary["scale"]["n_trials"] == trials and summary["scale"]["n_episodes"] == episodes
     assert [claim["number"] for claim in summary["claims"]] == claims
     for claim in summary["claims"]:
-        assert set(claim) == {"number", "statement", "criterion", "held", "evidence"}
-        assert claim["held"] in (True, False) and claim["criterion"] and claim["evidence"]
+        assert set(claim) == {field.name for field in dataclasses.fields(Claim)}
+        assert claim["held"] in (True, False) and claim["criterion"]
+        assert claim["evidence"] or claim["tests"] or claim["conditions"]
+        for test in claim["tests"].values():  # every test at the demonstration level, Holm-adjusted, with its CI
+            assert test["p_holm"] >= test["p"] and test["ci95"][0] <= test["difference"] <= test["ci95"][1]
+            assert "trial_level" in test
     markdown = (first / "summary.md").read_text()
     assert "REDUCED scale" in markdown and all(f"## Claim {n}" in markdown for n in claims)
 

@@ -8,7 +8,7 @@ from rlfd_teach.reproduce import reproduce
 FILES = {"cartpole-fig1": ["figure1.png", "figure1.svg", "curves.csv"],
          "cartpole-fig2": ["figure2.png", "figure2.svg"],
          "cartpole-ablation": ["ablation.png", "ablation.svg"]}
-CLAIMS = {"cartpole-fig1": [1, 2], "cartpole-fig2": [3, 4, 5, 6], "cartpole-ablation": [1, 2, 3, 4]}
+CLAIMS = {"cartpole-fig1": [1, 2], "cartpole-fig2": [3, 4, 5, 6, 7, 8], "cartpole-ablation": [1, 2, 3, 4, 5]}
 
 
 @pytest.fixture(scope="module")

@@ -18,9 +18,9 @@ from ..domains.cartpole import PAPER
 from ..methods import PAPER_SIGMA, rl, rlfd_shaping
 from ..plots import plot_learning_curves
 from .cartpole import FIGURE1_LENGTH, TRIAL_HEADER, look_ahead_method, run_with_figure1_demonstrations
-from .claims import Claim, welch_greater
+from .claims import SESOI_CAP_FRACTION, Claim, decide, measure
 from .report import write_reproduction
-from .summaries import Scale, ci_summary, scale_note, trial_rows
+from .summaries import Scale, arm_sample, ci_summary, per_demonstration, scale_note, trial_rows
 
 SIGMA = PAPER_SIGMA["cartpole"]
 
@@ -39,58 +39,105 @@ def variants() -> dict:
     }
 
 
+PAPER_VARIANT, LOOK_AHEAD_VARIANT = "init + shape, a' taken (paper)", "init + shape + look-ahead"
+SECTION = "the ablation (not in the paper)"
+#: The paper's one sentence about how Φᴰ is used in Cart Pole (claim 5).
+BEST_ALTERNATIVE = ("Also, the potential function can be used to shape, initialize or both. In Cart Pole, both "
+                    "initializing and shaping proved to be the best alternative, ...")
+
+
+SOURCE = f"{FIGURE1_LENGTH}-step demonstrations"
+
+
+def ablation_claims(arms: dict, identical: bool, n_demos: int = 10, cap: int = PAPER.max_steps) -> list[Claim]:
+    """The ablation's claims 1 to 5, decided as one family.
+
+    ``arms[label]`` has per-trial ``"average"``, ``"final"`` and ``"final_explore"``; ``identical``:
+    whether init and shape + look-ahead gave identical learning curves.
+    """
+    def s(label, kind="average"):
+        return arm_sample(label, arms[label][kind], n_demos, SOURCE)
+
+    sesoi = SESOI_CAP_FRACTION * cap
+    plateau = measure(s("RL"), s(PAPER_VARIANT), shift=sesoi)
+    fragile = measure(s(PAPER_VARIANT, "final"), s(PAPER_VARIANT, "final_explore"), shift=sesoi)
+    paper_final = s(PAPER_VARIANT, "final").mean
+    removes = measure(s(LOOK_AHEAD_VARIANT), s(PAPER_VARIANT), shift=sesoi)
+    best = {f"init + shape > {other} + SESOI (average)": measure(s(PAPER_VARIANT), s(other), shift=sesoi)
+            for other in ("init", "shape, a' taken")}
+    claims = [
+        Claim(1, "Initialising with Φ and shaping with look-ahead advice are the same algorithm.",
+              "Wiewiora et al. (2003): Q₀ = Φ and shaping with F (greedy a', acting on Q + Φ) see the same "
+              "TD errors; with the same seeds the learning curves must be identical",
+              identical, {"curves identical": identical}, conditions={"curves identical": identical},
+              section=SECTION),
+        Claim(2, "The paper's init + shape learns more slowly than plain RL (the 'plateau').",
+              f"mean performance over learning: RL > paper's init + shape by at least {sesoi:g} steps, one-sided, "
+              "per demonstration, Holm within the ablation", None, {}, tests={"RL > paper + SESOI (average)": plateau},
+              section=SECTION, effect=_effect("RL − paper's init + shape, average steps", plateau)),
+        Claim(3, "The plateau is fragility, not a bad greedy policy: the paper's final greedy policy balances, "
+                 "but fails under the 5% exploratory moves it makes while learning.",
+              f"greedy final ≥ 95% of the step cap, and greedy final > final with ε = 0.05 by at least {sesoi:g} "
+              "steps (paired by demonstration, one-sided, Holm within the ablation)", None,
+              {"paper's greedy final": paper_final},
+              tests={"paper greedy final > final with ε + SESOI": fragile},
+              conditions={"greedy final ≥ 95% of the cap": paper_final >= 0.95 * cap}, section=SECTION,
+              effect=_effect("greedy final − final with ε, steps", fragile)),
+        Claim(4, "Look-ahead advice removes the plateau.",
+              f"mean performance over learning: init + shape + look-ahead > paper's init + shape by at least "
+              f"{sesoi:g} steps (paired by demonstration, one-sided, Holm within the ablation)", None, {},
+              tests={"look-ahead > paper + SESOI (average)": removes}, section=SECTION,
+              effect=_effect("look-ahead − paper, average steps", removes)),
+        Claim(5, "Both initialising and shaping is the best way of using Φᴰ in Cart Pole.",
+              f"mean performance over learning: the paper's init + shape > init only and > shape only (a' taken), "
+              f"each by at least {sesoi:g} steps (paired by demonstration, one-sided, Holm within the ablation)",
+              None, {}, tests=best, quote=BEST_ALTERNATIVE, section="section 6",
+              effect=_effect("init + shape − init only, average steps", best["init + shape > init + SESOI (average)"])),
+    ]
+    return decide(claims)
+
+
+def _effect(name: str, t: dict) -> dict:
+    return {"name": name, "estimate": t["difference"], "ci95": list(t["ci95"]),
+            "trial_level_ci95": list(t["trial_level"]["ci95"])}
+
+
+def ablation_table(arms: dict, n_demos: int = 10) -> list[str]:
+    """docs/reproduction.md's ablation table: per variant, mean [95% CI per demonstration] of each measure."""
+    table = ["| variant | average over learning | greedy final | final with ε = 0.05 |", "|---|---|---|---|"]
+    for label, numbers in arms.items():
+        cells = [ci_summary(arm_sample(label, numbers[kind], n_demos, SOURCE))
+                 for kind in ("average", "final", "final_explore")]
+        table.append(f"| {label} | " + " | ".join(f"{c['mean']:.1f} [{c['ci95'][0]:.1f}, {c['ci95'][1]:.1f}]"
+                                                  for c in cells) + " |")
+    return table
+
+
 def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     """The ablation of how Φᴰ is used: initialise, shape (a' taken or greedy), both, look-ahead advice."""
     results = run_with_figure1_demonstrations(variants(), scale, "cartpole-ablation", progress)
 
     figure, ax = plt.subplots(figsize=(7.5, 4.5))
-    plot_learning_curves(results, ax, title=f"How Φᴰ enters Q(λ): {FIGURE1_LENGTH}-step demonstrations, 95% CI")
+    plot_learning_curves({label: per_demonstration(label, r, scale.demos_used) for label, r in results.items()}, ax,
+                         title=f"How Φᴰ enters Q(λ): {FIGURE1_LENGTH}-step demonstrations, 95% CI over demonstrations")
     for line in ax.get_lines():
         if "look-ahead" in line.get_label() or line.get_label() == "init":
             line.set_linestyle("--")
     ax.legend(frameon=False, fontsize=8)
 
-    paper, rl_results = results["init + shape, a' taken (paper)"], results["RL"]
-    speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
+    arms = {label: {"average": r.curves.mean(axis=1), "final": r.final, "final_explore": r.final_explore}
+            for label, r in results.items()}
     identical = bool(np.array_equal(results["init"].curves, results["shape + look-ahead"].curves))
-    claims = [
-        Claim(1, "Initialising with Φ and shaping with look-ahead advice are the same algorithm.",
-              "Wiewiora et al. (2003): Q₀ = Φ and shaping with F (greedy a', acting on Q + Φ) see the same "
-              "TD errors; with the same seeds the learning curves must be identical",
-              identical, {"curves identical": identical}),
-        Claim(2, "The paper's init + shape learns more slowly than plain RL (the 'plateau').",
-              "mean performance over learning: RL > paper's init + shape, one-sided Welch t-test at α = 0.05",
-              welch_greater(speed["RL"], speed["init + shape, a' taken (paper)"])["significant"],
-              {"RL vs paper (average steps per episode)":
-               welch_greater(speed["RL"], speed["init + shape, a' taken (paper)"])}),
-        Claim(3, "The plateau is fragility, not a bad greedy policy: the paper's final greedy policy balances, "
-                 "but fails under the 5% exploratory moves it makes while learning.",
-              "greedy final ≥ 95% of the step cap, and greedy final > final with ε = 0.05 (one-sided Welch, α = 0.05)",
-              paper.final.mean() >= 0.95 * PAPER.max_steps
-              and welch_greater(paper.final, paper.final_explore)["significant"],
-              {"paper greedy final vs final with ε": welch_greater(paper.final, paper.final_explore),
-               "RL greedy final vs final with ε": welch_greater(rl_results.final, rl_results.final_explore)}),
-        Claim(4, "Look-ahead advice removes the plateau.",
-              "mean performance over learning: init + shape + look-ahead > paper's init + shape "
-              "(one-sided Welch, α = 0.05)",
-              welch_greater(speed["init + shape + look-ahead"], speed["init + shape, a' taken (paper)"])["significant"],
-              {"look-ahead vs paper": welch_greater(speed["init + shape + look-ahead"],
-                                                     speed["init + shape, a' taken (paper)"]),
-               "look-ahead vs RL": welch_greater(speed["init + shape + look-ahead"], speed["RL"])}),
-    ]
-    table = ["| variant | average over learning | greedy final | final with ε = 0.05 |", "|---|---|---|---|"]
-    for label, r in results.items():
-        cells = [ci_summary(speed[label]), ci_summary(r.final), ci_summary(r.final_explore)]
-        table.append(f"| {label} | " + " | ".join(f"{c['mean']:.1f} [{c['ci95'][0]:.1f}, {c['ci95'][1]:.1f}]"
-                                                  for c in cells) + " |")
+    claims = ablation_claims(arms, identical, scale.demos_used)
+    table = ablation_table(arms, scale.demos_used)
     summary = {"figure": "cartpole-ablation", "scale": scale.__dict__, "demonstration_length": FIGURE1_LENGTH,
-               "variants": {label: {"average": ci_summary(speed[label]), "final": ci_summary(r.final),
-                                    "final_explore": ci_summary(r.final_explore)} for label, r in results.items()}}
+               "variants": {label: {kind: ci_summary(arm_sample(label, values, scale.demos_used, SOURCE))
+                                    for kind, values in numbers.items()} for label, numbers in arms.items()}}
     arrays = {f"{label}/{kind}": getattr(r, kind) for label, r in results.items()
               for kind in ("curves", "final", "final_explore")}
     rows = [row for label, r in results.items() for row in trial_rows(label, FIGURE1_LENGTH, r)]
     write_reproduction(out, "ablation", figure, arrays, TRIAL_HEADER, rows, None, summary, claims,
                        "Cart Pole: how Φᴰ enters Q(λ) (ablation)",
-                       scale_note(scale) + "\n\nMean and 95% CI over trials (steps balanced, cap 500).\n\n"
-                       + "\n".join(table))
+                       scale_note(scale) + "\n\nMean and 95% CI per demonstration (RL: over its independent "
+                       "trials; steps balanced, cap 500).\n\n" + "\n".join(table))
     return summary

@@ -23,7 +23,7 @@ from ..methods import PAPER_SIGMA, paper_methods, rlfd_shaping
 from ..plots import plot_against_length, plot_learning_curves
 from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
 from .report import write_reproduction
-from .summaries import Scale, ci_summary, rl_band, scale_note, trial_rows
+from .summaries import Scale, arm_sample, ci_summary, per_demonstration, rl_band, scale_note, trial_rows
 
 FIGURE2_LENGTHS = tuple(2**k for k in range(13))  # 1, 2, 4, ..., 4096
 
@@ -68,11 +68,13 @@ def figure1(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     results = run_with_figure1_demonstrations(methods, scale, "cartpole-fig1", progress)
 
     figure, ax = plt.subplots(figsize=(6.4, 4.0))
-    plot_learning_curves({k: results[k] for k in ("RL", SHAPING, "RLfD (HAT)", LOOK_AHEAD)}, ax,
-                         levels={"LfD": results["LfD"]},
-                         title=f"Cart Pole, {FIGURE1_LENGTH}-step demonstration ({scale.n_trials} trials, 95% CI)")
+    bands = {label: per_demonstration(label, r, scale.demos_used) for label, r in results.items()}
+    plot_learning_curves({k: bands[k] for k in ("RL", SHAPING, "RLfD (HAT)", LOOK_AHEAD)}, ax,
+                         levels={"LfD": bands["LfD"]},
+                         title=f"Cart Pole, {FIGURE1_LENGTH}-step demonstration ({scale.n_trials} trials; 95% CI over "
+                               f"{scale.demos_used} demonstrations)")
     speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
-    claims = {label: figure1_claims(results, label) for label in (SHAPING, LOOK_AHEAD)}
+    claims = {label: figure1_claims(results, label, n_demos=scale.demos_used) for label in (SHAPING, LOOK_AHEAD)}
     arrays = {f"{label}/{kind}": getattr(r, kind) for label, r in results.items()
               for kind in ("curves", "final", "final_explore")}
     curve_rows = []
@@ -81,8 +83,10 @@ def figure1(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
         curve_rows += [[label, e + 1, float(mean[e]), float(low[e]), float(high[e])] for e in range(r.n_episodes)]
     rows = [row for label, r in results.items() for row in trial_rows(label, FIGURE1_LENGTH, r)]
     summary = {"figure": "cartpole-fig1", "scale": scale.__dict__, "demonstration_length": FIGURE1_LENGTH,
-               "methods": {label: {"average": ci_summary(speed[label]), "final": ci_summary(r.final),
-                                   "final_explore": ci_summary(r.final_explore)} for label, r in results.items()}}
+               "methods": {label: {kind: ci_summary(arm_sample(label, values, scale.demos_used))
+                                   for kind, values in (("average", speed[label]), ("final", r.final),
+                                                        ("final_explore", r.final_explore))}
+                           for label, r in results.items()}}
     write_reproduction(out, "figure1", figure, arrays, TRIAL_HEADER, rows, curve_rows, summary, claims,
                   "Cart Pole, Figure 1: the paper's claims tested", scale_note(scale))
     return summary
@@ -102,15 +106,18 @@ def figure2(out: Path, scale: Scale = Scale(), lengths=FIGURE2_LENGTHS, progress
                 per_length[label].append(_run(methods[label], scale, demonstrations, bar))
 
     figure, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11.5, 4.0))
-    plot_against_length(lengths, {k: per_length[k] for k in (SHAPING, LOOK_AHEAD, "RLfD (HAT)")}, ax_a,
+    bands = {label: [per_demonstration(label, r, scale.demos_used) for r in rs] for label, rs in per_length.items()}
+    plot_against_length(lengths, {k: bands[k] for k in (SHAPING, LOOK_AHEAD, "RLfD (HAT)")}, ax_a,
                         metric="average", title="(a) average performance over learning")
     rl_band(ax_a, rl_results.curves.mean(axis=1))
-    plot_against_length(lengths, per_length, ax_b, metric="final",
+    plot_against_length(lengths, bands, ax_b, metric="final",
                         title=f"(b) final performance (after {scale.n_episodes} episodes)")
     rl_band(ax_b, rl_results.final)
-    figure.suptitle(f"Cart Pole: the effect of demonstration length ({scale.n_trials} trials per point, 95% CI)")
+    figure.suptitle(f"Cart Pole: the effect of demonstration length ({scale.n_trials} trials per point; 95% CI over "
+                    f"{scale.demos_used} demonstrations)")
 
-    claims = {label: figure2_claims(lengths, per_length, label) for label in (SHAPING, LOOK_AHEAD)}
+    claims = {label: figure2_claims(lengths, per_length, label, rl=rl_results, n_demos=scale.demos_used)
+              for label in (SHAPING, LOOK_AHEAD)}
     arrays = {"lengths": np.array(lengths), "RL/curves": rl_results.curves, "RL/final": rl_results.final}
     for label in learners:
         for kind in ("curves", "final", "final_explore"):
@@ -120,8 +127,9 @@ def figure2(out: Path, scale: Scale = Scale(), lengths=FIGURE2_LENGTHS, progress
         for row in trial_rows(label, length, r)]
     summary = {"figure": "cartpole-fig2", "scale": scale.__dict__, "lengths": list(lengths),
                "RL": {"average": ci_summary(rl_results.curves.mean(axis=1)), "final": ci_summary(rl_results.final)},
-               "methods": {label: [{"length": length, "average": ci_summary(r.curves.mean(axis=1)),
-                                    "final": ci_summary(r.final)}
+               "methods": {label: [{"length": length,
+                                    "average": ci_summary(arm_sample(label, r.curves.mean(axis=1), scale.demos_used)),
+                                    "final": ci_summary(arm_sample(label, r.final, scale.demos_used))}
                                    for length, r in zip(lengths, per_length[label])] for label in learners}}
     write_reproduction(out, "figure2", figure, arrays, TRIAL_HEADER, rows, None, summary, claims,
                   "Cart Pole, Figure 2: the paper's claims tested", scale_note(scale))

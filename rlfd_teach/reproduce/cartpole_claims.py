@@ -1,79 +1,279 @@
-"""The paper's Cart Pole claims (section 5.1) as tests with fixed criteria.
+"""The paper's Cart Pole claims (section 5.1) as tests with fixed criteria, at the demonstration level.
 
-Each function takes the measured Results and the label of the method that stands
-for RLfD (shaping) -- the paper's reading, or look-ahead advice -- so the same
-criteria judge both readings.
+Each function takes the measured Results and the label of the method that stands for RLfD
+(shaping) -- the paper's reading, or look-ahead advice -- so the same criteria judge both readings.
+The rule (unit, one-sided tests, smallest effect of interest, families, thresholds) is
+:mod:`rlfd_teach.reproduce.claims`'s.  Trial i used demonstration i mod ``n_demos``; the arms that
+share a demonstration length share its demonstrations, and are compared paired.
 """
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..domains.cartpole import PAPER
-from .claims import NEAR_OPTIMAL_FRACTION, Claim, smallest_length, welch_greater
+from .claims import (
+    BOOTSTRAP_SEED,
+    MUCH,
+    N_BOOT,
+    NEAR_OPTIMAL_FRACTION,
+    SESOI_CAP_FRACTION,
+    Claim,
+    decide,
+    measure,
+)
+from .statistics import Sample, resample_clusters
 
 FIGURE1_LENGTH = 128
+#: The lengths below which claim 4 says LfD is never near-optimal ("only with the longest").
+LONGEST_FROM = 1024
+#: "Just two samples" (claim 8).
+TWO_SAMPLES = 2
+HAT, LFD = "RLfD (HAT)", "LfD"
+
+SECTION = "section 5.1"
+QUOTES = {
+    1: "Given this demonstration, RLfD (shaping) manages to learn much faster compared to basic RL that only learns "
+       "from the sparse reward signal.",
+    2: "RLfD (HAT) performs worse, as the demonstration is not sufficient to derive a meaningful classifier that "
+       "summarizes the demonstrator's policy, as shown by the LfD performance in the graph.",
+    3: "RLfD (shaping) needs many fewer demonstrated samples to quickly learn good policies than RLfD (HAT), which "
+       "requires more samples in order to derive a meaningful classifier.",
+    4: "LfD on its own manages to build near-optimal policies only with the longest of demonstrations.",
+    5: "Finally, RLfD (shaping) obtains near-optimal policies with demonstrations that are orders of magnitude "
+       "smaller, and does so much faster than basic RL.",
+    6: "The fact that for the longest demonstrations, RLfD (shaping) is outperformed by RLfD (HAT) and LfD can be "
+       "explained by C4.5 smoothing out the inconsistencies present in the demonstrations (5% random moves) ...",
+    7: "RLfD (HAT), biasing learning with the classifiers built by our LfD implementation, improves final policy "
+       "quality over basic LfD through on-line experiences.",
+    8: "In Cart Pole, an optimal policy can be sufficiently well demonstrated with just two samples, and RLfD "
+       "(shaping) manages to take advantage of this.",
+}
 
 
-def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps) -> list[Claim]:
-    """Claims 1 and 2, with ``results[shaping]`` standing for RLfD (shaping); ``cap``: the episodes' step cap."""
-    speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
-    faster = welch_greater(speed[shaping], speed["RL"])
-    hat_worse = welch_greater(speed[shaping], speed["RLfD (HAT)"])
-    lfd_level = float(results["LfD"].curves.mean())
-    return [
-        Claim(1, f"With a {FIGURE1_LENGTH}-step demonstration, RLfD (shaping) learns much faster than RL.",
-              "mean performance over all learning episodes: shaping > RL by a one-sided Welch t-test at α = 0.05, "
-              "and by at least 10% of RL's mean ('much')",
-              faster["significant"] and faster["difference"] >= 0.1 * faster["mean_b"],
-              {"shaping vs RL (average steps per episode)": faster,
-               "relative improvement": faster["difference"] / faster["mean_b"]}),
-        Claim(2, "RLfD (HAT) does worse than RLfD (shaping), and LfD alone is poor.",
-              "mean performance over learning: shaping > HAT (one-sided Welch, α = 0.05), and the LfD policy "
-              "balances for less than half of the step cap on average",
-              hat_worse["significant"] and lfd_level < 0.5 * cap,
-              {"shaping vs HAT (average steps per episode)": hat_worse, "LfD mean steps": lfd_level,
-               "half the step cap": 0.5 * cap}),
-    ]
+def _average(results) -> np.ndarray:
+    return np.asarray(results.curves, dtype=float).mean(axis=1)
 
 
-def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = PAPER.max_steps) -> list[Claim]:
-    """Claims 3 to 6; ``per_length[shaping]`` (one Results per length) stands for RLfD (shaping).
+def _effect(name: str, t: dict, relative_to: float | None = None) -> dict:
+    """A claim's headline effect: a test's difference and its per-demonstration 95% CI (and relative size)."""
+    effect = {"name": name, "estimate": t["difference"], "ci95": list(t["ci95"]),
+              "trial_level_ci95": list(t["trial_level"]["ci95"])}
+    if relative_to:
+        effect["relative"] = t["difference"] / relative_to
+    return effect
 
-    ``cap`` as above.
+
+def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps, *, n_demos: int = 10,
+                   family: bool = True) -> list[Claim]:
+    """Claims 1 and 2, with ``results[shaping]`` standing for RLfD (shaping); ``cap``: the episodes' step cap.
+
+    ``family=False`` leaves the Holm adjustment and the verdicts to the caller (the sensitivity
+    study's families are each claim across its readings).
     """
-    compared = (shaping, "RLfD (HAT)", "LfD")
-    average = {label: [r.curves.mean() for r in per_length[label]] for label in compared}
-    final = {label: [float(r.final.mean()) for r in per_length[label]] for label in compared}
-    best_average = max(max(values) for label, values in average.items() if label != "LfD")
-    quick = 0.9 * best_average
-    l_shaping, l_hat = smallest_length(lengths, average[shaping], quick), smallest_length(
-        lengths, average["RLfD (HAT)"], quick)
-    near = NEAR_OPTIMAL_FRACTION * cap
-    lfd_near = [length for length, value in zip(lengths, final["LfD"]) if value >= near]
-    first_near = {label: smallest_length(lengths, final[label], near) for label in compared}
-    longest = len(lengths) - 1
-    hat_beats = welch_greater(per_length["RLfD (HAT)"][longest].final, per_length[shaping][longest].final)
-    lfd_beats = welch_greater(per_length["LfD"][longest].final, per_length[shaping][longest].final)
-    return [
-        Claim(3, "RLfD (shaping) needs far fewer demonstrated samples than RLfD (HAT) to learn quickly.",
-              "'learning quickly' = average performance over learning ≥ 90% of the best average any learner reaches "
-              "at any length; the smallest such length for shaping is at most 1/4 of HAT's (or HAT never gets there)",
-              l_shaping is not None and (l_hat is None or l_shaping * 4 <= l_hat),
-              {"threshold (steps per episode)": quick, "smallest length, shaping": l_shaping,
-               "smallest length, HAT": l_hat}),
-        Claim(4, "LfD is near-optimal only with the longest demonstrations.",
-              f"LfD's final performance is ≥ {NEAR_OPTIMAL_FRACTION:.0%} of the step cap at the longest length, "
-              "and at no length below 1024",
-              bool(lfd_near) and lengths[longest] in lfd_near and min(lfd_near) >= 1024,
-              {"lengths where LfD is near-optimal": lfd_near, "LfD final by length": final["LfD"]}),
-        Claim(5, "RLfD (shaping) reaches near-optimal final policies with demonstrations orders of magnitude shorter.",
-              f"the shortest length at which shaping's final performance is ≥ {NEAR_OPTIMAL_FRACTION:.0%} of the cap "
-              "is at least 100× shorter than LfD's (or than the longest length, if LfD never gets there)",
-              first_near[shaping] is not None
-              and first_near[shaping] * 100 <= (first_near["LfD"] or lengths[longest]),
-              {"shortest near-optimal length": first_near, "shaping final by length": final[shaping]}),
-        Claim(6, "With the longest demonstrations, RLfD (HAT) and LfD outperform RLfD (shaping).",
-              f"at {lengths[longest]} steps, final performance HAT > shaping and LfD > shaping, each by a one-sided "
-              "Welch t-test at α = 0.05",
-              hat_beats["significant"] and lfd_beats["significant"],
-              {"HAT vs shaping (final)": hat_beats, "LfD vs shaping (final)": lfd_beats}),
+    source = f"{FIGURE1_LENGTH}-step demonstrations"
+    rl = Sample.independent(_average(results["RL"]))
+    arm = {label: Sample.by_demonstration(_average(results[label]), n_demos, source) for label in (shaping, HAT, LFD)}
+    sesoi = SESOI_CAP_FRACTION * cap
+    faster = measure(arm[shaping], rl, ratio=1 + MUCH)
+    hat_worse = measure(arm[shaping], arm[HAT], shift=sesoi)
+    lfd_poor = measure(arm[LFD], None, shift=0.5 * cap, alternative="less")
+    claims = [
+        Claim(1, f"With a {FIGURE1_LENGTH}-step demonstration, RLfD (shaping) learns much faster than RL.",
+              f"mean performance over all learning episodes: shaping > (1 + {MUCH:.0%}) × RL ('much'), one-sided, "
+              "per demonstration, Holm within Figure 1",
+              None, {"relative gain over RL": faster["difference"] / faster["mean_b"]},
+              tests={"shaping > 1.1 × RL (average)": faster}, quote=QUOTES[1], section=SECTION,
+              effect=_effect("shaping − RL, average steps per episode", faster, faster["mean_b"])),
+        Claim(2, "RLfD (HAT) does worse than RLfD (shaping), and LfD alone is poor.",
+              f"mean performance over learning: shaping > HAT by at least {SESOI_CAP_FRACTION:.0%} of the cap "
+              f"({sesoi:g} steps), paired by demonstration; and LfD's mean < half the step cap; one-sided, Holm "
+              "within Figure 1",
+              None, {"LfD mean steps": lfd_poor["mean_a"], "half the step cap": 0.5 * cap},
+              tests={"shaping > HAT + SESOI (average)": hat_worse, "LfD < cap / 2": lfd_poor}, quote=QUOTES[2],
+              section=SECTION, effect=_effect("shaping − HAT, average steps per episode", hat_worse)),
     ]
+    return decide(claims) if family else claims
+
+
+def _first(lengths: np.ndarray, values: np.ndarray, threshold) -> np.ndarray:
+    """The smallest length whose value reaches ``threshold`` along the last axis (NaN where none does)."""
+    reached = values >= np.asarray(threshold)[..., np.newaxis]
+    return np.where(reached.any(axis=-1), lengths[np.argmax(reached, axis=-1)], np.nan)
+
+
+def thresholds(lengths, average: dict, final: dict, cap: int, shaping: str) -> dict:
+    """Claims 3, 4, 5 (its first half) and 8 on per-length means, along the last axis (leading axes: draws).
+
+    ``average[label]`` and ``final[label]`` are arrays (..., n_lengths).  Returns, per claim, whether
+    it holds and its effect: 3, HAT's smallest "quick" length over shaping's (∞: HAT never, 0: shaping
+    never); 4, LfD's smallest near-optimal length (∞: never); 5, LfD's (or the longest) near-optimal
+    length over shaping's (0: shaping never); 8, shaping's final at two samples.
+    """
+    lengths = np.asarray(lengths, dtype=float)
+    best = np.maximum(average[shaping].max(axis=-1), average[HAT].max(axis=-1))
+    l_shaping, l_hat = (_first(lengths, average[label], 0.9 * best) for label in (shaping, HAT))
+    near = NEAR_OPTIMAL_FRACTION * cap
+    lfd_near = final[LFD] >= near
+    first_shaping = _first(lengths, final[shaping], near)
+    first_lfd = np.nan_to_num(_first(lengths, final[LFD], near), nan=lengths[-1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio_3 = np.where(np.isnan(l_shaping), 0.0, np.where(np.isnan(l_hat), np.inf, l_hat / l_shaping))
+        ratio_5 = np.where(np.isnan(first_shaping), 0.0, first_lfd / first_shaping)
+    out = {3: (~np.isnan(l_shaping) & (np.isnan(l_hat) | (4 * l_shaping <= l_hat)), ratio_3),
+           4: (lfd_near[..., -1] & ~lfd_near[..., lengths < LONGEST_FROM].any(axis=-1),
+               np.nan_to_num(_first(lengths, final[LFD], near), nan=np.inf)),
+           5: (~np.isnan(first_shaping) & (first_shaping * 100 <= first_lfd), ratio_5)}
+    if TWO_SAMPLES in lengths:
+        at_two = final[shaping][..., list(lengths).index(TWO_SAMPLES)]
+        out[8] = (at_two >= near, at_two)
+    return out
+
+
+def _cluster_means(per_length, n_demos: int, of) -> np.ndarray:
+    """(n_lengths, n_demos) per-demonstration means of ``of(results)`` at every length."""
+    return np.stack([Sample.by_demonstration(of(r), n_demos).means() for r in per_length])
+
+
+def _bootstrap(lengths, means_average: dict, means_final: dict, cap: int, shaping: str) -> dict:
+    """Each threshold claim's probability of holding and its effect's 95% interval, over cluster-bootstrap draws.
+
+    At each length the arms share their demonstrations, so one draw of demonstrations resamples every arm.
+    """
+    n_lengths, n_clusters = next(iter(means_average.values())).shape
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    draws = np.stack([resample_clusters(n_clusters, N_BOOT, rng) for _ in range(n_lengths)], axis=1)
+    rows = np.arange(n_lengths)[np.newaxis, :, np.newaxis]
+
+    def resampled(means):
+        return {label: m[rows, draws].mean(axis=-1) for label, m in means.items()}
+
+    verdicts = thresholds(lengths, resampled(means_average), resampled(means_final), cap, shaping)
+    return {number: (float(held.mean()), [float(v) for v in np.quantile(effect, [0.025, 0.975],
+                                                                          method="inverted_cdf")])
+            for number, (held, effect) in verdicts.items()}
+
+
+def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = PAPER.max_steps, *, rl=None,
+                   n_demos: int = 10, family: bool = True) -> list[Claim]:
+    """Claims 3 to 8; ``per_length[shaping]`` (one Results per length) stands for RLfD (shaping).
+
+    ``cap`` as above; ``rl``: RL's Results, for the second half of claim 5 ("and does so much faster
+    than basic RL"): without it claim 5 is not judged (held = None).  ``family`` as for
+    :func:`figure1_claims`.
+    """
+    lengths = [int(length) for length in lengths]
+    compared = (shaping, HAT, LFD)
+    cm_average = {label: _cluster_means(per_length[label], n_demos, _average) for label in compared}
+    cm_final = {label: _cluster_means(per_length[label], n_demos, lambda r: r.final) for label in compared}
+    point = thresholds(lengths, {k: v.mean(axis=1) for k, v in cm_average.items()},
+                       {k: v.mean(axis=1) for k, v in cm_final.items()}, cap, shaping)
+    boot = _bootstrap(lengths, cm_average, cm_final, cap, shaping)
+    near, sesoi, longest = NEAR_OPTIMAL_FRACTION * cap, SESOI_CAP_FRACTION * cap, len(lengths) - 1
+
+    def sample(label, index, kind="final"):
+        r = per_length[label][index]
+        return Sample.by_demonstration(r.final if kind == "final" else _average(r), n_demos,
+                                       f"{lengths[index]}-step demonstrations")
+
+    final_means = {label: cm_final[label].mean(axis=1) for label in compared}
+    average_means = {label: cm_average[label].mean(axis=1) for label in compared}
+    quick = 0.9 * max(average_means[shaping].max(), average_means[HAT].max())
+
+    def threshold_claim(number, statement, criterion, effect_name, evidence, **extra):
+        held, effect = point[number]
+        probability, interval = boot[number]
+        return Claim(number, statement, criterion, bool(held), evidence, quote=QUOTES[number], section=SECTION,
+                     conditions={"threshold verdict": bool(held), **extra.pop("conditions", {})},
+                     effect={"name": effect_name, "estimate": float(effect), "ci95": interval},
+                     probability=probability, **extra)
+
+    claims = [
+        threshold_claim(
+            3, "RLfD (shaping) needs far fewer demonstrated samples than RLfD (HAT) to learn quickly.",
+            "'learning quickly' = average performance over learning ≥ 90% of the best average any learner reaches "
+            "at any length; the smallest such length for shaping is at most 1/4 of HAT's (or HAT never gets there)",
+            "HAT's smallest quick length / shaping's (∞: HAT never; 0: shaping never)",
+            {"threshold (steps per episode)": quick,
+             "smallest length, shaping": _int_or_none(_first(np.array(lengths), average_means[shaping], quick)),
+             "smallest length, HAT": _int_or_none(_first(np.array(lengths), average_means[HAT], quick))}),
+        threshold_claim(
+            4, "LfD is near-optimal only with the longest demonstrations.",
+            f"LfD's final performance is ≥ {NEAR_OPTIMAL_FRACTION:.0%} of the step cap at the longest length, "
+            f"and at no length below {LONGEST_FROM}",
+            "LfD's smallest near-optimal length (∞: never)",
+            {"lengths where LfD is near-optimal": [n for n, v in zip(lengths, final_means[LFD]) if v >= near],
+             "LfD final by length": final_means[LFD].tolist()}),
+        _claim_5(lengths, point, boot, final_means, shaping, rl, per_length, n_demos, near),
+        _claim_6(lengths, longest, sample, shaping, sesoi),
+        _claim_7(lengths, sample, final_means, near, sesoi),
+    ]
+    if 8 in point:
+        claims.append(threshold_claim(
+            8, "Two demonstrated samples suffice: RLfD (shaping) is near-optimal with a 2-step demonstration.",
+            f"shaping's final performance with {TWO_SAMPLES}-step demonstrations ≥ {NEAR_OPTIMAL_FRACTION:.0%} "
+            "of the step cap", f"shaping's final performance at {TWO_SAMPLES} steps",
+            {"near-optimal level": near}))
+    return decide(claims) if family else claims
+
+
+def _int_or_none(value) -> int | None:
+    return None if np.isnan(value) else int(value)
+
+
+def _claim_5(lengths, point, boot, final_means, shaping, rl, per_length, n_demos, near) -> Claim:
+    """Claim 5 as a whole sentence: near-optimal with far shorter demonstrations, *and* much faster than RL."""
+    held, effect = point[5]
+    probability, interval = boot[5]
+    first = _first(np.array(lengths), final_means[shaping], near)
+    tests, conditions = {}, {"near-optimal ≥ 100× shorter than LfD": bool(held)}
+    if rl is not None and not np.isnan(first):
+        index = lengths.index(int(first))
+        tests["shaping > 1.1 × RL (average), at that length"] = measure(
+            Sample.by_demonstration(_average(per_length[shaping][index]), n_demos, f"{lengths[index]}-step"),
+            Sample.independent(_average(rl)), ratio=1 + MUCH)
+    elif rl is not None:
+        conditions["shaping near-optimal at some length"] = False
+    claim = Claim(
+        5, "RLfD (shaping) reaches near-optimal final policies with demonstrations orders of magnitude shorter, "
+           "and does so much faster than RL.",
+        f"the shortest length at which shaping's final performance is ≥ {NEAR_OPTIMAL_FRACTION:.0%} of the cap is "
+        "at least 100× shorter than LfD's (or than the longest length, if LfD never gets there); and at that "
+        "length shaping's average over learning > 1.1 × RL's (one-sided, Holm within Figure 2)"
+        + ("" if rl is not None else " — NOT JUDGED: no RL results were given"),
+        None, {"shortest near-optimal length, shaping": _int_or_none(first),
+               "shaping final by length": final_means[shaping].tolist()},
+        tests=tests, conditions=conditions, quote=QUOTES[5], section=SECTION,
+        effect={"name": "LfD's (or the longest) near-optimal length / shaping's (0: shaping never)",
+                "estimate": float(effect), "ci95": interval}, probability=probability)
+    if rl is None:
+        claim.conditions = {}
+    return claim
+
+
+def _claim_6(lengths, longest, sample, shaping, sesoi) -> Claim:
+    tests = {f"{label} > shaping + SESOI (final, {lengths[longest]} steps)":
+             measure(sample(label, longest), sample(shaping, longest), shift=sesoi) for label in (HAT, LFD)}
+    smaller = min(tests.values(), key=lambda t: t["difference"])
+    return Claim(6, "With the longest demonstrations, RLfD (HAT) and LfD outperform RLfD (shaping).",
+                 f"at {lengths[longest]} steps, final performance HAT > shaping and LfD > shaping, each by at least "
+                 f"{SESOI_CAP_FRACTION:.0%} of the cap ({sesoi:g} steps), paired by demonstration, one-sided, Holm "
+                 "within Figure 2", None, {}, tests=tests, quote=QUOTES[6], section=SECTION,
+                 effect=_effect("the smaller of HAT − shaping and LfD − shaping, final steps", smaller))
+
+
+def _claim_7(lengths, sample, final_means, near, sesoi) -> Claim:
+    room = [k for k, value in enumerate(final_means[LFD]) if value < near]
+    tests = {f"HAT > LfD + SESOI (final, {lengths[k]} steps)": measure(sample(HAT, k), sample(LFD, k), shift=sesoi)
+             for k in room}
+    smallest = min(tests.values(), key=lambda t: t["difference"]) if tests else None
+    return Claim(7, "RLfD (HAT) improves final policy quality over LfD alone.",
+                 f"at every length where LfD's final policy is not near-optimal (< {NEAR_OPTIMAL_FRACTION:.0%} of the "
+                 f"cap), HAT's final performance > LfD's by at least {sesoi:g} steps, paired by demonstration, "
+                 "one-sided, Holm within Figure 2", None,
+                 {"lengths tested": [lengths[k] for k in room]}, tests=tests,
+                 conditions={} if tests else {"some length leaves LfD room to improve": False}, quote=QUOTES[7],
+                 section=SECTION, effect=None if smallest is None else _effect(
+                     "the smallest HAT − LfD over the lengths tested, final steps", smallest))
+
+

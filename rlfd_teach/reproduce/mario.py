@@ -33,9 +33,10 @@ from ..experiments import run_trials
 from ..experiments.progress import TrialBar
 from ..methods import paper_methods, rl
 from ..plots import colour, plot_learning_curves
-from .claims import Claim, welch_greater
+from .mario_claims import figure3_claims, figure4_claims
 from .report import write_reproduction
-from .summaries import Scale, ci_summary, rl_band, scale_note, trial_rows
+from .statistics import Sample
+from .summaries import Scale, ci_summary, per_demonstration, rl_band, scale_note, trial_rows
 
 #: Runs that measure each demonstrator's mean points (the numbers in brackets of section 5.2).
 DEMONSTRATOR_RUNS = 100
@@ -81,6 +82,15 @@ def _describe(row: dict) -> dict:
 TRIAL_HEADER = ["method", "demonstrator"]
 
 
+def _per_trial(results: dict, early: int) -> dict:
+    """Per arm and trial, for Figure 3's claims: average, final, the first ``early`` episodes, the rest, the last."""
+    def numbers(r):
+        rest = r.curves[:, early:] if early < r.n_episodes else r.curves
+        return {"average": r.curves.mean(axis=1), "final": r.final, "early": r.curves[:, :early].mean(axis=1),
+                "late": rest.mean(axis=1), "last": r.curves[:, -early:].mean(axis=1)}
+    return {label: numbers(r) for label, r in results.items()}
+
+
 def _arrays(results: dict) -> dict:
     return {f"{label}/{kind}": getattr(r, kind) for label, r in results.items()
             for kind in ("curves", "final", "final_explore")}
@@ -112,43 +122,13 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
         results = {label: _run(method, scale, row["demonstrations"], bar) for label, method in methods.items()}
 
     figure, ax = plt.subplots(figsize=(6.4, 4.0))
-    plot_learning_curves({k: results[k] for k in ("RL", "RLfD (shaping)", "RLfD (HAT)")}, ax,
-                         levels={"LfD": results["LfD"]}, ylabel="points",
+    bands = {label: per_demonstration(label, r, scale.demos_used) for label, r in results.items()}
+    plot_learning_curves({k: bands[k] for k in ("RL", "RLfD (shaping)", "RLfD (HAT)")}, ax,
+                         levels={"LfD": bands["LfD"]}, ylabel="points",
                          title=f"MiniMario, single-run suboptimal RL demonstrations ({scale.n_trials} trials, 95% CI)")
     speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
     early = max(1, round(EARLY_FRACTION * scale.n_episodes))
-    faster = welch_greater(speed["RLfD (shaping)"], speed["RL"])
-    hat_early = welch_greater(results["RLfD (HAT)"].curves[:, :early].mean(axis=1),
-                              results["RL"].curves[:, :early].mean(axis=1))
-    hat_late, rl_late = (results[k].curves[:, early:].mean(axis=1) if early < scale.n_episodes else speed[k]
-                         for k in ("RLfD (HAT)", "RL"))
-    hat_above, rl_above = welch_greater(hat_late, rl_late), welch_greater(rl_late, hat_late)
-    last = results["RL"].curves[:, -early:].mean(axis=1)
-    lfd_poor = welch_greater(last, speed["LfD"])
-    claims = [
-        Claim(1, "RLfD (shaping) learns much faster than RL from the suboptimal demonstration.",
-              "mean points over all learning episodes: shaping > RL by a one-sided Welch t-test at α = 0.05, and by "
-              "at least 10% of |RL's mean| ('much')",
-              faster["significant"] and faster["difference"] >= 0.1 * abs(faster["mean_b"]),
-              {"shaping vs RL (average points per episode)": faster}),
-        Claim(2, "RLfD (shaping) learns faster than RLfD (HAT).",
-              "mean points over all learning episodes: shaping > HAT, one-sided Welch t-test at α = 0.05",
-              welch_greater(speed["RLfD (shaping)"], speed["RLfD (HAT)"])["significant"],
-              {"shaping vs HAT (average points per episode)": welch_greater(speed["RLfD (shaping)"],
-                                                                             speed["RLfD (HAT)"])}),
-        Claim(3, "RLfD (HAT) yields a small initial improvement, but otherwise statistically the same behaviour as RL.",
-              f"mean points over the first {EARLY_FRACTION:.0%} of the episodes: HAT > RL "
-              "(one-sided Welch, α = 0.05); "
-              "over the remaining episodes neither HAT > RL nor RL > HAT (one-sided Welch, α = 0.05)",
-              hat_early["significant"] and not hat_above["significant"] and not rl_above["significant"],
-              {f"HAT vs RL, first {early} episodes": hat_early, "HAT vs RL, the rest": hat_above,
-               "RL vs HAT, the rest": rl_above}),
-        Claim(4, "The LfD policy derived from the suboptimal demonstration is poor.",
-              f"LfD's mean points < RL's mean points over its last {EARLY_FRACTION:.0%} of learning episodes "
-              "(one-sided Welch, α = 0.05)",
-              lfd_poor["significant"],
-              {f"RL's last {early} episodes vs LfD": lfd_poor, "demonstrator's points": ci_summary(row["points"])}),
-    ]
+    claims = figure3_claims(_per_trial(results, early), scale.demos_used, early)
     curve_rows = []
     for label, r in results.items():
         mean, low, high = r.mean_curve()
@@ -170,8 +150,8 @@ def _bars(ax, types: list[str], results: dict, learners, metric: str, rl_values,
     """Grouped bars (mean, 95% CI) per demonstrator type; RL as a band; demonstrators' points as diamonds."""
     width = 0.8 / len(learners)
     for k, label in enumerate(learners):
-        stats = [ci_summary(results[label][t].curves.mean(axis=1) if metric == "average" else results[label][t].final)
-                 for t in types]
+        stats = [ci_summary(Sample.by_demonstration(results[label][t].curves.mean(axis=1) if metric == "average"
+                                                    else results[label][t].final)) for t in types]
         mean = np.array([s["mean"] for s in stats])
         error = np.abs(np.array([s["ci95"] for s in stats]).T - mean)
         ax.bar(np.arange(len(types)) + (k - (len(learners) - 1) / 2) * width, mean, width, yerr=np.nan_to_num(error),
@@ -217,43 +197,10 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
     average = {label: {t: r.curves.mean(axis=1) for t, r in per_type.items()} for label, per_type in results.items()}
     final = {label: {t: r.final for t, r in per_type.items()} for label, per_type in results.items()}
     rl_average, rl_final = rl_results.curves.mean(axis=1), rl_results.final
-    order = {f"{low} < {high}": welch_greater(high_row["points"], low_row["points"])
-             for (low, low_row), (high, high_row) in zip(zip(types, rows), zip(types[1:], rows[1:]))}
-    speed_deficits = {f"{other} > shaping, {t}": welch_greater(rl_average if other == "RL" else average[other][t],
-                                                               average["RLfD (shaping)"][t])
-                      for t in types for other in ("RL", "RLfD (HAT)")}
-    final_deficits = {f"{other} > shaping, {t}": welch_greater(rl_final if other == "RL" else final[other][t],
-                                                               final["RLfD (shaping)"][t])
-                      for t in types for other in ("RL", "RLfD (HAT)")}
-    lfd_below = {t: welch_greater(final["RLfD (shaping)"][t], final["LfD"][t]) for t in types}
-    lfd_means = {t: float(final["LfD"][t].mean()) for t in types}
-    hat_above_rl = {t: welch_greater(average["RLfD (HAT)"][t], rl_average) for t in types}
-    human = types[2]
-    claims = [
-        Claim(5, f"The demonstrators are ordered by quality: {' < '.join(types)}.",
-              f"mean points over {DEMONSTRATOR_RUNS} runs of each: every demonstrator > the one before it, "
-              "one-sided Welch t-test at α = 0.05",
-              all(test["significant"] for test in order.values()),
-              {**order, "paper": PAPER_POINTS}),
-        Claim(6, "RLfD (shaping) learns at least as fast as the other techniques, whatever the demonstrator.",
-              "for every demonstrator type, neither RL nor HAT has greater mean points over learning than shaping "
-              "(one-sided Welch, α = 0.05)",
-              not any(test["significant"] for test in speed_deficits.values()), speed_deficits),
-        Claim(7, "RLfD (shaping) converges on policies as good as the other learners'.",
-              "for every demonstrator type, neither RL nor HAT has a greater final performance than shaping "
-              "(one-sided Welch, α = 0.05)",
-              not any(test["significant"] for test in final_deficits.values()), final_deficits),
-        Claim(8, "Deriving a policy with C4.5 LfD alone is insufficient.",
-              "for every demonstrator type, shaping's final performance > LfD's (one-sided Welch, α = 0.05)",
-              all(test["significant"] for test in lfd_below.values()), lfd_below),
-        Claim(9, f"LfD is best with the hand-coded demonstrations and worst with the {human} ones.",
-              "LfD's mean points is highest with the hand-coded demonstrator and lowest with the human one",
-              max(lfd_means, key=lfd_means.get) == "hand-coded" and min(lfd_means, key=lfd_means.get) == human,
-              {"LfD mean points by demonstrator": lfd_means}),
-        Claim(10, "Bootstrapping from the (low-quality) LfD policies, RLfD (HAT) improves on plain RL.",
-              "for every demonstrator type, HAT's mean points over learning > RL's (one-sided Welch, α = 0.05)",
-              all(test["significant"] for test in hat_above_rl.values()), hat_above_rl),
-    ]
+    claims = figure4_claims(types, {label: {t: {"average": average[label][t], "final": final[label][t]} for t in types}
+                                    for label in LEARNERS},
+                            {"average": rl_average, "final": rl_final},
+                            {row["label"]: row["points"] for row in rows}, scale.demos_used)
     arrays = _arrays({"RL": rl_results})
     for label, per_type in results.items():
         arrays.update(_arrays({f"{label}/{t}": r for t, r in per_type.items()}))

@@ -39,6 +39,7 @@ from ..experiments.runner import plan_trials, run_plans
 from ..methods import PAPER_SIGMA, lfd, rl, rlfd_hat, rlfd_shaping
 from .cartpole import SHAPING, TRIAL_HEADER, cartpole_demonstrations
 from .cartpole_claims import FIGURE1_LENGTH, figure1_claims, figure2_claims
+from .claims import decide
 from .report import write_reproduction
 from .summaries import Scale, scale_note
 from .summaries import trial_rows as summary_rows
@@ -200,38 +201,54 @@ class Sweep:
 
 
 def judge(reading: Reading, results: dict) -> list:
-    """Claims 1-6 for one reading's results, by the fixed criteria of Figures 1 and 2 (relative to its cap)."""
+    """Claims 1-6 for one reading's results, by the fixed criteria of Figures 1 and 2 (relative to its cap).
+
+    The tests are not yet adjusted: each claim's family is that claim across all readings
+    (:func:`decide_readings`).  ``results`` maps "RL" to its Results and every other arm to its
+    Results per length of :data:`LENGTHS`.
+    """
     at_128 = LENGTHS.index(FIGURE1_LENGTH)
     figure1 = {"RL": results["RL"], **{label: results[label][at_128] for label in (SHAPING, HAT, LFD)}}
     per_length = {label: results[label] for label in (SHAPING, HAT, LFD)}
-    return (figure1_claims(figure1, SHAPING, cap=reading.cap)
-            + figure2_claims(LENGTHS, per_length, SHAPING, cap=reading.cap))
+    claims = (figure1_claims(figure1, SHAPING, cap=reading.cap, family=False)
+              + figure2_claims(LENGTHS, per_length, SHAPING, cap=reading.cap, rl=results["RL"], family=False))
+    return [claim for claim in claims if claim.number in CLAIM_NUMBERS]
+
+
+def decide_readings(verdicts: dict) -> dict:
+    """Holm within each claim across all readings (the study's families); sets every claim's verdict."""
+    for column in range(len(CLAIM_NUMBERS)):
+        decide([claims[column] for claims in verdicts.values()])
+    return verdicts
 
 
 def claim_effect(claim) -> tuple[float, float | None]:
-    """One effect size per claim and its p-value (None where the criterion is not a test).
+    """One effect size per claim and the p-value that decides it (None where the criterion is not a test).
 
-    1: shaping's relative gain over RL; 2: shaping's relative gain over HAT; 3: HAT's smallest
-    "quick" length over shaping's; 4: the smallest length at which LfD is near-optimal;
-    5: LfD's (or the longest) near-optimal length over shaping's; 6: the smaller relative gain of
-    HAT and of LfD over shaping at the longest length (p: the larger of the two).
+    1, 2, 6: the effect's difference as a fraction of the comparator's mean (shaping's gain over RL; over
+    HAT; the smaller gain of HAT and LfD over shaping); 3: HAT's smallest "quick" length over shaping's;
+    4: the smallest length at which LfD is near-optimal; 5: LfD's (or the longest) near-optimal length over
+    shaping's.  The p-value is the largest raw p of the claim's tests (every test must reject).
     """
-    evidence = claim.evidence
-    if claim.number in (1, 2):
-        test = next(value for value in evidence.values() if isinstance(value, dict))
-        return test["difference"] / test["mean_b"], test["p"]
-    if claim.number == 3:
-        shaping, hat = evidence["smallest length, shaping"], evidence["smallest length, HAT"]
-        return (math.nan if shaping is None else math.inf if hat is None else hat / shaping), None
-    if claim.number == 4:
-        near = evidence["lengths where LfD is near-optimal"]
-        return (float(min(near)) if near else math.nan), None
-    if claim.number == 5:
-        first = evidence["shortest near-optimal length"]
-        lfd_length = first[LFD] or LENGTHS[-1]
-        return (math.nan if first[SHAPING] is None else lfd_length / first[SHAPING]), None
-    tests = [evidence["HAT vs shaping (final)"], evidence["LfD vs shaping (final)"]]
-    return min(t["difference"] / t["mean_b"] for t in tests), max(t["p"] for t in tests)
+    return _effect_interval(claim)[0], (max(t["p"] for t in claim.tests.values()) if claim.tests else None)
+
+
+def _effect_interval(claim) -> tuple[float, list[float]]:
+    effect = claim.effect or {"estimate": math.nan, "ci95": [math.nan, math.nan]}
+    if claim.number in (1, 2, 6):
+        test = next(t for t in claim.tests.values() if t["difference"] == effect["estimate"])
+        scale = abs(test["mean_b"]) or math.nan
+        return effect["estimate"] / scale, [bound / scale for bound in effect["ci95"]]
+    return effect["estimate"], list(effect["ci95"])
+
+
+def claim_record(claim) -> dict:
+    """A claim's verdict as the summary and the digest keep it: held, effect [CI], raw and Holm p, probability."""
+    effect, interval = _effect_interval(claim)
+    tests = claim.tests.values()
+    return {"held": bool(claim.held), "effect": effect, "ci95": interval,
+            "p": max(t["p"] for t in tests) if tests else None,
+            "p_holm": max(t["p_holm"] for t in tests) if tests else None, "probability": claim.probability}
 
 
 def n_held(claims) -> int:
@@ -292,44 +309,56 @@ def claims_heat_map(readings: list[dict]):
     Blue and orange stay apart under every common colour-vision deficiency, and the marks say it
     without colour at all (in print, too).  ``readings`` is the summary's (and the shipped
     results') ``"readings"``: per reading its ``"label"`` and, by claim number, whether it
-    ``"held"``, its ``"effect"`` and ``"p"`` (:func:`claim_effect`).
+    ``"held"``, its ``"effect"`` with its ``"ci95"``, and the Holm-adjusted ``"p_holm"`` that decided it
+    (:func:`claim_record`).
     """
     labels = [reading["label"] for reading in readings]
     held = np.array([[float(reading["claims"][str(n)]["held"]) for n in CLAIM_NUMBERS] for reading in readings])
-    figure, ax = plt.subplots(figsize=(8.5, 0.42 * len(labels) + 1.6))
+    figure, ax = plt.subplots(figsize=(9.5, 0.6 * len(labels) + 1.6))
     ax.imshow(held, cmap=HELD_COLOURS, vmin=0.0, vmax=1.0, aspect="auto")
     for row, reading in enumerate(readings):
         for column, number in enumerate(CLAIM_NUMBERS):
             claim = reading["claims"][str(number)]
             text = (("✓ " if claim["held"] else "✗ ") + _effect_text(number, claim["effect"])
-                    + ("" if claim["p"] is None else f"\np={claim['p']:.2g}"))
-            ax.text(column, row, text, ha="center", va="center", fontsize=6.5,
+                    + f"\n{_interval_text(number, claim.get('ci95'))}"
+                    + ("" if claim.get("p_holm") is None else f"\nHolm p={claim['p_holm']:.2g}"))
+            ax.text(column, row, text, ha="center", va="center", fontsize=6,
                     color="white" if claim["held"] else "black")
     ax.set_xticks(range(len(CLAIM_NUMBERS)), [f"claim {n}" for n in CLAIM_NUMBERS])
     ax.set_yticks(range(len(labels)), labels, fontsize=7.5)
     ax.xaxis.tick_top()
-    ax.set_title("Cart Pole claims under each reading (✓ held, ✗ not; effect size, Welch p)", fontsize=9, pad=24)
+    ax.set_title("Cart Pole claims under each reading (✓ held, ✗ not; effect [95% CI] per demonstration; "
+                 "Holm-adjusted p within the claim)", fontsize=9, pad=24)
     return figure
 
 
 def _effect_text(number: int, effect: float) -> str:
-    if math.isnan(effect):
+    if effect is None or math.isnan(effect):
         return "–"
     if math.isinf(effect):
-        return "∞×"
+        return "∞" if number == 4 else "∞×"
     return f"{effect:+.1%}" if number in (1, 2, 6) else (f"{effect:.0f}" if number == 4 else f"{effect:.0f}×")
 
 
+def _interval_text(number: int, interval) -> str:
+    """``[low, high]`` in the effect's own form (a percentage, a length or a ratio); "" without one."""
+    if not interval:
+        return ""
+    low, high = (_effect_text(number, bound) for bound in interval)
+    return f"[{low}, {high}]"
+
+
 def claims_table(verdicts: dict) -> str:
-    """The claims × readings table of summary.md: held or not, effect size and p per cell."""
+    """The claims × readings table of summary.md: held or not, effect [95% CI], raw and Holm p per cell."""
     lines = ["| reading | held | " + " | ".join(f"claim {n}" for n in CLAIM_NUMBERS) + " |",
              "|---|---|" + "---|" * len(CLAIM_NUMBERS)]
     for reading, claims in verdicts.items():
         cells = []
         for claim in claims:
-            effect, p = claim_effect(claim)
-            cells.append(("**yes**" if claim.held else "no") + f" {_effect_text(claim.number, effect)}"
-                         + ("" if p is None else f" (p = {p:.2g})"))
+            record = claim_record(claim)
+            cells.append(("**yes**" if claim.held else "no") + f" {_effect_text(claim.number, record['effect'])} "
+                         + _interval_text(claim.number, record["ci95"])
+                         + ("" if record["p"] is None else f" (p = {record['p']:.2g}, Holm {record['p_holm']:.2g})"))
         lines.append(f"| {reading.label} | {n_held(claims)}/6 | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -350,17 +379,51 @@ def docs_block(meta: dict) -> str:
     lines = [DOCS_BLOCK[0],
              f"Scale: {scale.n_trials} trials ({scale.demos_used} demonstrations) × "
              f"{scale.n_episodes} episodes per point, seed {scale.seed}; {len(readings)} readings.", "",
-             "| reading | held | claim 1: shaping vs RL (Welch p) | which hold |", "|---|---|---|---|"]
+             "| reading | held | claim 1: shaping's gain over RL [95% CI], per demonstration | p | Holm p "
+             "(claim 1 across readings) | which hold |", "|---|---|---|---|---|---|"]
     for reading in readings:
         gain = reading["claims"]["1"]
         held = [number for number, claim in reading["claims"].items() if claim["held"]]
         label = f"**{reading['label']}**" if reading["claims held"] == most else reading["label"]
-        lines.append(f"| {label} | {reading['claims held']} | {gain['effect']:+.0%}, p = {gain['p']:.2g} | "
+        lines.append(f"| {label} | {reading['claims held']} | {gain['effect']:+.0%} "
+                     f"[{gain['ci95'][0]:+.0%}, {gain['ci95'][1]:+.0%}] | {gain['p']:.2g} | {gain['p_holm']:.2g} | "
                      f"{', '.join(held) or 'none'} |")
-    lines += ["", "Promising by the fixed rule: " + (", ".join(meta["promising"]) or "none") + ". All six claims hold "
-              "under: " + (", ".join(meta["smallest readings where all claims hold"]) or "no reading") + ".",
+    lines += ["", "Promising by the fixed rule, as the shipped run chose them (stage 2 combines them): "
+              + (", ".join(meta["promising"]) or "none") + ". All six claims hold under: "
+              + (", ".join(meta["smallest readings where all claims hold"]) or "no reading") + ".",
               DOCS_BLOCK[1]]
     return "\n".join(lines)
+
+
+def readings_summary(verdicts: dict) -> list[dict]:
+    """The summary's (and the digest's) ``"readings"``: per reading its label, changes and claims' records."""
+    return [{"label": reading.label, "changes": reading.changes(), "claims held": n_held(claims),
+             "claims": {str(c.number): claim_record(c) for c in claims}} for reading, claims in verdicts.items()]
+
+
+def shipped_results(data: dict) -> dict:
+    """A shipped digest's per-trial numbers as Results by reading, for :func:`judge` (curves: each trial's average).
+
+    The readings are those of the digest's ``meta["readings"]``, rebuilt from their changes.
+    """
+    from ..experiments.results import Results
+
+    def results(average, final):
+        return Results(curves=np.asarray(average, dtype=float)[:, np.newaxis], final=np.asarray(final, dtype=float))
+
+    out = {}
+    for entry in data["meta"]["readings"]:
+        reading, label = dataclasses.replace(DEFAULT, **entry["changes"]), entry["label"]
+        out[reading] = {"RL": results(data[f"{label}/RL/average"], data[f"{label}/RL/final"]),
+                        **{arm: [results(a, f) for a, f in zip(data[f"{label}/{arm}/average"],
+                                                               data[f"{label}/{arm}/final"])]
+                           for arm in (SHAPING, HAT, LFD)}}
+    return out
+
+
+def reanalyse(data: dict) -> dict:
+    """Every reading of a shipped digest judged again from its arrays: ``{reading: [claims 1-6, decided]}``."""
+    return decide_readings({reading: judge(reading, r) for reading, r in shipped_results(data).items()})
 
 
 def shipped_arrays(results: dict, with_curves: list[Reading]) -> dict:
@@ -392,10 +455,12 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
     with TrialBar(0, "cartpole-sensitivity", progress) as bar:
         sweep = Sweep(scale, backend, bar)
         results = sweep.run(single_readings())
-        verdicts = {reading: judge(reading, r) for reading, r in results.items()}
+        verdicts = decide_readings({reading: judge(reading, r) for reading, r in results.items()})
+        chosen = promising(verdicts)  # by stage 1's verdicts (its families: each claim across stage 1)
         stage2 = [reading for reading in combinations(verdicts) if reading not in results]
         results.update(sweep.run(stage2))
     verdicts.update({reading: judge(reading, results[reading]) for reading in stage2})
+    decide_readings(verdicts)
 
     smallest = smallest_readings(verdicts)
     arrays, trial_rows = {"lengths": np.array(LENGTHS)}, []
@@ -411,17 +476,14 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
     summary = {
         "figure": "cartpole-sensitivity", "scale": scale.__dict__, "lengths": list(LENGTHS),
         "questions": {name: list(choices) for name, choices in QUESTIONS.items()},
-        "readings": [{"label": reading.label, "changes": reading.changes(), "claims held": n_held(claims),
-                      "claims": {str(c.number): {"held": bool(c.held), "effect": claim_effect(c)[0],
-                                                 "p": claim_effect(c)[1]} for c in claims}}
-                     for reading, claims in verdicts.items()],
-        "promising": [reading.label for reading in promising(verdicts)],
+        "readings": readings_summary(verdicts),
+        "promising": [reading.label for reading in chosen],
         "smallest readings where all claims hold": [reading.label for reading in smallest],
     }
     answer = ("All six claims hold under: " + "; ".join(f"**{r.label}**" for r in smallest) + "."
               if smallest else "**No reading in the grid makes all six claims hold.**")
     preamble = (scale_note(scale) + "\n\n" + answer + "\n\nPromising single changes (stage 2 combines them): "
-                + (", ".join(r.label for r in promising(verdicts)) or "none") + ".\n\n" + claims_table(verdicts))
+                + (", ".join(r.label for r in chosen) or "none") + ".\n\n" + claims_table(verdicts))
     claims = {None: verdicts[DEFAULT],
               **{reading.label: verdicts[reading] for reading in verdicts if reading != DEFAULT}}
     write_reproduction(out, "sensitivity", claims_heat_map(summary["readings"]), arrays, ["reading", *TRIAL_HEADER],

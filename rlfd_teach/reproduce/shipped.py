@@ -26,22 +26,38 @@ VERDICT_KEYS = ("readings", "promising", "smallest readings where all claims hol
 
 
 def compact(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, np.ndarray]:
-    """Mean curves with CI bands and per-trial summaries instead of every trial's every episode."""
+    """Mean curves with CI bands and per-trial summaries instead of every trial's every episode.
+
+    A band is the 95% t-interval over demonstrations (trial i used demonstration i mod
+    ``n_demos``): over the per-demonstration mean curves, or over the trials of RL, which uses none.
+    A ``label/average`` given in ``arrays`` (e.g. per length) is kept, not replaced by the curves' own.
+    """
     meta = {key: summary[key] for key in ("figure", "scale", *VERDICT_KEYS) if key in summary}
     small = {"meta": np.array(json.dumps(meta, sort_keys=True))}
+    n_demos = min(summary["scale"]["n_demos"], summary["scale"]["n_trials"]) if "scale" in summary else None
     for key, value in arrays.items():
         if key.endswith("/curves"):
             label = key[: -len("/curves")]
-            mean, low, high = t_interval(value, axis=value.ndim - 2)
+            mean, low, high = t_interval(_per_demonstration(value, n_demos, label), axis=value.ndim - 2)
             small[f"{label}/mean_curve"] = mean.astype(np.float32)
             small[f"{label}/ci_low"] = low.astype(np.float32)
             small[f"{label}/ci_high"] = high.astype(np.float32)
-            small[f"{label}/average"] = value.mean(axis=-1).astype(np.float32)
+            if f"{label}/average" not in arrays:
+                small[f"{label}/average"] = value.mean(axis=-1).astype(np.float32)
         elif np.issubdtype(value.dtype, np.floating):
             small[key] = value.astype(np.float32)
         else:
             small[key] = value
     return small
+
+
+def _per_demonstration(curves: np.ndarray, n_demos: int | None, label: str) -> np.ndarray:
+    """(..., n_trials, n_episodes) curves -> (..., n_demos, n_episodes) per-demonstration means (RL: unchanged)."""
+    if n_demos is None or "RL" in label.split("/"):
+        return curves
+    trials = curves.shape[-2]
+    ids = np.arange(trials) % n_demos
+    return np.stack([curves[..., ids == d, :].mean(axis=-2) for d in range(n_demos)], axis=-2)
 
 
 def shipped_path(name: str) -> Path:

@@ -6,8 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..experiments.results import t_interval
+from ..experiments.results import Results, t_interval
 from ..plots import colour
+from .statistics import Sample, demonstration_of
 
 
 @dataclass(frozen=True)
@@ -26,8 +27,41 @@ class Scale:
         return min(self.n_demos, self.n_trials)
 
 
+def arm_sample(label: str, values, n_demos: int, source=None) -> Sample:
+    """An arm's per-trial values as a :class:`~rlfd_teach.reproduce.statistics.Sample`.
+
+    RL uses no demonstration, so its trials are independent; every other arm's trial i used
+    demonstration i mod ``n_demos`` (``source`` names them, for paired comparisons).
+    """
+    if label == "RL":
+        return Sample.independent(values)
+    return Sample.by_demonstration(values, n_demos, source)
+
+
+def per_demonstration(label: str, results: Results, n_demos: int) -> Results:
+    """An arm's Results with one row per demonstration (the mean of its trials), so that a figure's band is over them.
+
+    RL's trials are independent and stay as they are.
+    """
+    if label == "RL":
+        return results
+
+    ids = demonstration_of(results.n_trials, n_demos)
+
+    def means(values):
+        return None if values is None else np.stack([np.asarray(values)[ids == d].mean(axis=0)
+                                                     for d in range(ids.max() + 1)])
+    return Results(curves=means(results.curves), final=means(results.final),
+                   final_explore=means(results.final_explore), config=results.config)
+
+
 def ci_summary(values) -> dict:
-    """The mean of ``values`` and its 95% confidence interval (Student's t), as plain floats for JSON."""
+    """The mean of ``values`` and its 95% confidence interval (Student's t), as plain floats for JSON.
+
+    ``values`` a :class:`~rlfd_teach.reproduce.statistics.Sample`: the interval is over its cluster means
+    (one per demonstration), the unit of the design.  An array: over its values as given.
+    """
+    values = values.means() if isinstance(values, Sample) else values
     mean, low, high = t_interval(np.asarray(values, dtype=float))
     return {"mean": float(mean), "ci95": [float(low), float(high)]}
 

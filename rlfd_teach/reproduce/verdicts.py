@@ -1,0 +1,195 @@
+"""Every claim of the paper judged from the shipped digests: the per-claim table and the power analysis of the docs.
+
+:func:`shipped_claims` judges every figure's claims from ``rlfd_teach/data/*.npz`` with the same
+functions as the reproductions (per demonstration, Holm within the figure); :func:`claims_block`
+writes docs/reproduction.md's per-claim table from them, with the sensitivity readings under which
+each Cart Pole claim holds; :func:`power_block` says how many distinct demonstrations would give each
+test 80% power.  ``tools/reproduction_docs.py`` writes both into the docs and a test compares them.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import stats
+
+from ..experiments.results import Results
+from . import shipped
+from .ablation import ablation_claims
+from .cartpole_claims import figure1_claims, figure2_claims
+from .claims import ALPHA, EQUIVALENCE_MARGIN, MUCH, SESOI_CAP_FRACTION
+from .mario_claims import figure3_claims, figure4_claims
+from .sensitivity import CLAIM_NUMBERS, reanalyse
+from .statistics import t_power
+
+SHAPING, LOOK_AHEAD, HAT, LFD = "RLfD (shaping)", "RLfD (shaping, look-ahead)", "RLfD (HAT)", "LfD"
+#: The power the design should have, and the largest number of demonstrations the search tries.
+POWER, MAX_DEMOS = 0.8, 10_000
+BLOCKS = {
+    "claims": ("<!-- per-claim table: written by tools/reproduction_docs.py from the shipped digests -->",
+               "<!-- end of the per-claim table -->"),
+    "power": ("<!-- power table: written by tools/reproduction_docs.py from the shipped digests -->",
+              "<!-- end of the power table -->"),
+}
+
+
+def _results(data: dict, label: str, index=()) -> Results:
+    average = np.asarray(data[f"{label}/average"], dtype=float)[index]
+    return Results(curves=average[:, np.newaxis], final=np.asarray(data[f"{label}/final"], dtype=float)[index])
+
+
+def _arms(data: dict, labels, kinds=("average", "final")) -> dict:
+    return {label: {kind: np.asarray(data[f"{label}/{kind}"], dtype=float) for kind in kinds} for label in labels}
+
+
+def shipped_claims() -> dict:
+    """Every figure's claims from the shipped digests: ``{(figure, reading): [Claim, ...]}``."""
+    out = {}
+    figure1 = shipped.load("cartpole-fig1")
+    for shaping in (SHAPING, LOOK_AHEAD):
+        out[("Figure 1", shaping)] = figure1_claims({label: _results(figure1, label)
+                                                     for label in ("RL", shaping, HAT, LFD)}, shaping)
+    figure2 = shipped.load("cartpole-fig2")
+    lengths = [int(length) for length in figure2["lengths"]]
+    for shaping in (SHAPING, LOOK_AHEAD):
+        per_length = {label: [_results(figure2, label, k) for k in range(len(lengths))]
+                      for label in (shaping, HAT, LFD)}
+        out[("Figure 2", shaping)] = figure2_claims(lengths, per_length, shaping, rl=_results(figure2, "RL"))
+    ablation = shipped.load("cartpole-ablation")
+    labels = sorted({key.rsplit("/", 1)[0] for key in ablation if key != "meta"})
+    identical = all(np.array_equal(ablation[f"init/{kind}"], ablation[f"shape + look-ahead/{kind}"])
+                    for kind in ("average", "final", "final_explore", "mean_curve"))
+    out[("ablation", None)] = ablation_claims(_arms(ablation, labels, ("average", "final", "final_explore")),
+                                              identical)
+    figure3 = shipped.load("mario-fig3")
+    out[("Figure 3", None)] = figure3_claims(_arms(figure3, ("RL", SHAPING, HAT, LFD)))
+    figure4 = shipped.load("mario-fig4")
+    types = [key.split("/")[1] for key in figure4 if key.startswith("demonstrator/")]
+    order = sorted(types, key=["suboptimal RL", "hand-coded", "simulated human", "near-optimal RL"].index)
+    out[("Figure 4", None)] = figure4_claims(
+        order, {label: {t: arm for t, arm in zip(order, _arms(figure4, [f"{label}/{t}" for t in order]).values())}
+                for label in (SHAPING, HAT, LFD)},
+        _arms(figure4, ["RL"])["RL"],
+        {t: np.asarray(figure4[f"demonstrator/{t}/points"], dtype=float) for t in order})
+    return out
+
+
+def holding_readings() -> dict:
+    """Per Cart Pole claim number, the sensitivity readings under which it holds (the study's families)."""
+    verdicts = reanalyse(shipped.load("cartpole-sensitivity"))
+    return {number: [reading.label for reading, claims in verdicts.items() if claims[column].held]
+            for column, number in enumerate(CLAIM_NUMBERS)}
+
+
+def verdict_text(claim) -> str:
+    """Held / not held / not judged, with the adjusted p of the deciding test or the bootstrap probability."""
+    if claim.held is None:
+        return "not judged"
+    parts = ["**held**" if claim.held else "**not held**"]
+    if claim.tests:
+        parts.append(f"Holm p = {max(t['p_holm'] for t in claim.tests.values()):.2g}")
+    if claim.probability is not None:
+        parts.append(f"P(verdict) = {claim.probability:.2f}")
+    return ", ".join(parts)
+
+
+def effect_text(claim) -> str:
+    """The claim's headline effect and its 95% interval per demonstration (– when it has none)."""
+    effect = claim.effect
+    if not effect:
+        return "–"
+    low, high = effect["ci95"]
+    return f"{effect['name']}: {_number(effect['estimate'])} [{_number(low)}, {_number(high)}]"
+
+
+def _number(value: float) -> str:
+    if math.isinf(value):
+        return "∞"
+    return f"{value:.0f}" if abs(value) >= 100 or float(value).is_integer() else f"{value:.1f}"
+
+
+def claims_block(claims: dict | None = None, readings: dict | None = None) -> str:
+    """docs/reproduction.md's per-claim table: the paper's words, our criterion, effect [CI], verdict, readings."""
+    claims = shipped_claims() if claims is None else claims
+    readings = holding_readings() if readings is None else readings
+    lines = [BLOCKS["claims"][0],
+             "| figure (RLfD (shaping) as) | # | the paper's words | our criterion | effect [95% CI], per "
+             "demonstration | verdict | sensitivity readings under which it holds |",
+             "|---|---|---|---|---|---|---|"]
+    for (figure, reading), figure_claims in claims.items():
+        where = f"{figure} ({'look-ahead' if reading == LOOK_AHEAD else 'the paper'})" if reading else figure
+        for claim in figure_claims:
+            cartpole = figure in ("Figure 1", "Figure 2") and reading == SHAPING and claim.number in CLAIM_NUMBERS
+            held_under = (", ".join(readings[claim.number]) or "none") if cartpole else "–"
+            quote = f"“{claim.quote}” ({claim.section})" if claim.quote else f"— ({claim.section})"
+            lines.append(f"| {where} | {claim.number} | {quote} | {claim.criterion} | {effect_text(claim)} | "
+                         f"{verdict_text(claim)} | {held_under} |")
+    lines.append(BLOCKS["claims"][1])
+    return "\n".join(lines)
+
+
+def demonstrations_for_power(t: dict, effect: float, power: float = POWER) -> int | None:
+    """Distinct demonstrations (per arm, 10 trials each) for ``power`` if the contrast's true value is ``effect``.
+
+    Scales the test's standard error from its k clusters to n as √(k/n) (RL's trials grow with the
+    demonstrations, 10 per demonstration) and its degrees of freedom in proportion; None when the effect
+    is not in the claimed direction (no number of demonstrations helps).
+    """
+    k = max(t["clusters"])
+    df = t["df"] if np.ndim(t["df"]) == 0 else min(t["df"])
+    se = abs((t["difference"] - t["ci95"][0]) / stats.t.ppf(1 - ALPHA / 2, df)) if t["ci95"][0] != t["difference"] \
+        else 0.0
+    if effect <= 0:
+        return None
+    for n in range(2, MAX_DEMOS + 1):
+        if t_power(effect, se * math.sqrt(k / n), max(1.0, (df + 1) * n / k - 1)) >= power:
+            return n
+    return None
+
+
+def _tested_effect(name: str, t: dict, claim_number: int, figure: str) -> tuple[float, float | None]:
+    """The observed value of the contrast a test asks about, and (Cart Pole) the contrast at the SESOI itself."""
+    cap_sesoi = SESOI_CAP_FRACTION * 500 if figure in ("Figure 1", "Figure 2", "ablation") else None
+    difference, mean_b = t["difference"], t["mean_b"]
+    if "margin" in t:  # TOST: the nearer bound decides
+        margin = EQUIVALENCE_MARGIN * abs(mean_b)
+        return margin - abs(difference), margin
+    if "1.1 ×" in name:
+        return difference - MUCH * mean_b, MUCH * abs(mean_b)
+    if "≥ (1 −" in name:
+        return difference + EQUIVALENCE_MARGIN * abs(mean_b), EQUIVALENCE_MARGIN * abs(mean_b)
+    if "cap / 2" in name:
+        return -difference, None
+    if "SESOI" in name:
+        return difference - cap_sesoi, cap_sesoi
+    return difference, None
+
+
+def power_block(claims: dict | None = None) -> str:
+    """docs/reproduction.md's power table: per test, the demonstrations needed for 80% power."""
+    claims = shipped_claims() if claims is None else claims
+    lines = [BLOCKS["power"][0],
+             "| figure | # | test | difference [95% CI], per demonstration | demonstrations for 80% power if the "
+             "observed effect is the true one | … to detect the declared effect (SESOI; 10% for 'much'; no "
+             "difference for TOST and non-inferiority) |", "|---|---|---|---|---|---|"]
+    for (figure, reading), figure_claims in claims.items():
+        if reading == LOOK_AHEAD:
+            continue
+        for claim in figure_claims:
+            for name, t in claim.tests.items():
+                observed, sesoi = _tested_effect(name, t, claim.number, figure)
+                at_observed = demonstrations_for_power(t, observed)
+                at_sesoi = None if sesoi is None else demonstrations_for_power(t, sesoi)
+                lines.append(f"| {figure} | {claim.number} | {name} | {t['difference']:+.1f} "
+                             f"[{t['ci95'][0]:+.1f}, {t['ci95'][1]:+.1f}] | "
+                             f"{_n_text(at_observed, observed)} | "
+                             f"{'–' if sesoi is None else _n_text(at_sesoi, sesoi)} |")
+    lines.append(BLOCKS["power"][1])
+    return "\n".join(lines)
+
+
+def _n_text(n: int | None, effect: float) -> str:
+    if n is None:
+        return "never (the effect is against the claim)" if effect <= 0 else f"> {MAX_DEMOS:,}"
+    return f"{n:,}"
