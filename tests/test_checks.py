@@ -49,7 +49,7 @@ def test_tolerance_says_what_is_wrong():
     tolerance = Tolerance()
     assert tolerance.problem(0.5, 0.5 + 1e-12) is None
     assert tolerance.problem(0.5, 0.6) == WRONG_VALUE
-    assert "None" in tolerance.problem(0.5, None) and "return" in tolerance.problem(0.5, None)
+    assert "None" in tolerance.problem(0.5, None) and "`return`" in tolerance.problem(0.5, None)
     assert "shape (1,)" in tolerance.problem(0.5, np.array([0.5]))
     assert "a str" in tolerance.problem(0.5, "0.5")
     assert "NaN" in tolerance.problem(0.5, float("nan"))
@@ -289,13 +289,18 @@ def test_inputs_are_seeded_and_references_run(task):
 
 @pytest.mark.parametrize("task", TASKS, ids=lambda task: task.name)
 def test_every_likely_mistake_is_caught_and_explained(task):
-    for index, checked in enumerate(task.checks):
-        for mistake in checked.mistakes:
-            report = task.run(mistake.variant)
-            result = report.checks[index]
-            assert not result.passed, f"{task.name}: {checked.name!r} does not catch {mistake.hint!r}"
-            assert mistake.hint in result.diagnosis.explanation or any(
-                other.hint in result.diagnosis.explanation for other in checked.mistakes), result.diagnosis
+    """Each mistake fails some check that lists it; where a listing check fails it, a mistake's hint is said.
+
+    (A check may list a mistake its inputs cannot show: the mistake is then simply never matched there.)
+    """
+    for mistake in {id(m): m for checked in task.checks for m in checked.mistakes}.values():
+        report = task.run(mistake.variant)
+        listing = [index for index, checked in enumerate(task.checks) if mistake in checked.mistakes]
+        caught = [index for index in listing if not report.checks[index].passed]
+        assert caught, f"{task.name}: no check that lists it catches {mistake.hint!r}"
+        for index in caught:
+            explanation = report.checks[index].diagnosis.explanation
+            assert any(other.hint in explanation for other in task.checks[index].mistakes), explanation
 
 
 def _likely_mistakes(task):

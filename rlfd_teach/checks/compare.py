@@ -62,7 +62,7 @@ class Tolerance:
     >>> Tolerance().problem(0.36787944, 0.36787944117) is None
     True
     >>> Tolerance().problem(0.3679, None)
-    'returned None (is a `return` statement missing?)'
+    'returned None (what a function returns when it reaches no `return` statement)'
     """
 
     rtol: float = 1e-6
@@ -75,7 +75,7 @@ class Tolerance:
     def problem(self, expected, received) -> str | None:
         """``None`` if ``received`` is right, else what is wrong with it (or :data:`WRONG_VALUE`)."""
         if received is None:
-            return "returned None (is a `return` statement missing?)"
+            return "returned None (what a function returns when it reaches no `return` statement)"
         want = np.asarray(expected, dtype=np.float64)
         got = as_numeric_array(received)
         if got is None:
@@ -85,7 +85,7 @@ class Tolerance:
         if np.allclose(got, want, rtol=self.rtol, atol=self.atol, equal_nan=True):
             return None
         if np.isnan(got).any() and not np.isnan(want).any():
-            return "returned NaN (a division by zero, or the max of an empty set?)"
+            return "returned NaN where the answer is a number (NaN comes from 0/0, ∞ − ∞, 0 · log 0, ...)"
         return WRONG_VALUE
 
 

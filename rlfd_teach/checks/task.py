@@ -35,7 +35,7 @@ import numpy as np
 from .compare import WRONG_VALUE, Tolerance, format_pair, format_value
 from .report import (FAILED, MISSING, NOT_EVALUATED, NOT_IMPLEMENTED, PASSED, CheckResult, Diagnosis,
                      TaskReport)
-from .wire import Raised, WireError, call_cases, decode, encode, read_outcomes
+from .wire import ChangedInputs, Raised, WireError, call_cases, decode, encode, read_outcomes
 
 #: The seed of the inputs students see; graders may pass a secret one instead.
 PUBLIC_SEED = 2015
@@ -147,6 +147,9 @@ class Task:
         σ = 0.5"); without it, diagnoses say "for the input above".
     function : str, optional
         Name of the student's function in the notebook (default: ``name``).
+    may_change : tuple of str, optional
+        The parameters the function may write into (the exercise says so, e.g. "return the table after the
+        update: a copy, or ``q`` itself updated"); writing into any other argument fails the input.
     """
 
     name: str
@@ -156,6 +159,7 @@ class Task:
     quantity: str = "result"
     where: Callable[..., str] | None = None
     function: str = ""
+    may_change: tuple[str, ...] = ()
 
     @property
     def function_name(self) -> str:
@@ -251,6 +255,8 @@ class PreparedTask:
                            Diagnosis(arguments, expected, received, explanation, len(wrong), len(positions)))
 
     def _shown(self, case: int, outcome) -> tuple[str, str]:
+        if isinstance(outcome, ChangedInputs):
+            outcome = outcome.returned
         if isinstance(outcome, Raised):
             return format_value(self.expected[case]), f"raised {outcome.kind}"
         return format_pair(self.expected[case], outcome)
@@ -261,6 +267,11 @@ class PreparedTask:
         where = task.where(*args) if task.where else "for the input above"
         if isinstance(outcome, Raised):
             return _sentence(f"`{task.function_name}` raised {outcome.kind}: {outcome.message} ({where})", check.hint)
+        if isinstance(outcome, ChangedInputs):
+            changed = self._forbidden_changes(outcome)
+            if changed:
+                return self._changed_sentence(changed, where)
+            outcome = outcome.returned
         problem = check.tolerance.problem(self.expected[case], outcome)
         if problem is None:
             return None
@@ -272,6 +283,17 @@ class PreparedTask:
             if check.tolerance.matches(variant, outcome):
                 return f"{found}: {mistake.hint}"
         return _sentence(found, self._fallback(case, check, outcome))
+
+    def _forbidden_changes(self, outcome: ChangedInputs) -> list[str]:
+        names = self.task.parameters
+        return [names[i] for i in outcome.arguments if i < len(names) and names[i] not in self.task.may_change]
+
+    def _changed_sentence(self, changed: list[str], where: str) -> str:
+        names = " and ".join(f"`{name}`" for name in changed)
+        copy = changed[0]
+        return (f"`{self.task.function_name}` changed the contents of its argument{'s' * (len(changed) > 1)} "
+                f"{names} {where}: the caller's data must stay as it was, so write into a copy "
+                f"(e.g. `{copy} = np.array({copy})` first), never into the argument itself")
 
     def _fallback(self, case: int, check: Check, outcome) -> str:
         """The hint of the first symptom the answer shows, else the check's advice."""

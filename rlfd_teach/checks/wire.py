@@ -152,6 +152,13 @@ class Raised(NamedTuple):
     bad_signature: bool  # the call failed because the function takes other parameters
 
 
+class ChangedInputs(NamedTuple):
+    """The outcome of a call that returned ``returned`` but wrote into some of its arguments."""
+
+    returned: object
+    arguments: tuple[int, ...]  # positions of the arguments whose contents changed
+
+
 def read_outcomes(response: dict, n_cases: int) -> list:
     """The decoded outcomes of :func:`call_cases`: each a returned value or a :class:`Raised`.
 
@@ -168,6 +175,12 @@ def read_outcomes(response: dict, n_cases: int) -> list:
             if "raised" in outcome:
                 kind, message = (str(part)[:MAX_TEXT] for part in outcome["raised"][:2])
                 decoded.append(Raised(kind, message, bool(outcome.get("bad_signature"))))
+            elif "changed" in outcome:
+                changed = outcome["changed"]
+                if not (isinstance(changed, list) and changed and all(
+                        isinstance(i, int) and not isinstance(i, bool) and 0 <= i <= MAX_DEPTH for i in changed)):
+                    raise WireError(f"malformed list of changed arguments {changed!r:.60}")
+                decoded.append(ChangedInputs(decode(outcome["returned"]), tuple(changed)))
             else:
                 decoded.append(decode(outcome["returned"]))
         return decoded
@@ -194,6 +207,18 @@ def _accepts(function, n_args: int) -> bool:
     return True
 
 
+def _changed_arguments(encoded, args: tuple) -> list[int]:
+    """Positions of the arguments whose contents differ, after the call, from what was passed."""
+    before = encoded.get("__tuple__") if isinstance(encoded, dict) else None
+    if not isinstance(before, list):
+        return []
+    try:
+        after = [encode(arg) for arg in args]
+    except Exception:  # an argument the function replaced by an object whose methods raise
+        return list(range(len(before)))
+    return [i for i, (old, new) in enumerate(zip(before, after)) if old != new]
+
+
 def call_cases(function, encoded_cases: list) -> dict:
     """Call ``function(*args)`` on every case; return the outcomes as JSON-compatible data.
 
@@ -204,13 +229,15 @@ def call_cases(function, encoded_cases: list) -> dict:
     encoded_cases : list
         One :func:`encode`-d tuple of positional arguments per case.  Each call
         gets freshly decoded arrays, so a function that modifies its inputs in
-        place cannot affect the next case.
+        place cannot affect the next case; the arguments are compared with what
+        was passed after each call, to tell which ones the function wrote into.
 
     Returns
     -------
     dict
         ``{"defined": bool, "callable": bool, "signature": str, "outcomes": [...]}``
-        where each outcome is ``{"returned": encoded value}`` or
+        where each outcome is ``{"returned": encoded value}`` (with ``"changed": [positions]`` when the
+        function wrote into some of its arguments) or
         ``{"raised": [exception type, message], "bad_signature": bool}``.
     """
     if function is None or not callable(function):
@@ -225,9 +252,13 @@ def call_cases(function, encoded_cases: list) -> dict:
                              "bad_signature": isinstance(error, TypeError) and not _accepts(function, len(args))})
         else:
             try:
-                outcomes.append({"returned": encode(value)})
+                outcome = {"returned": encode(value)}
             except Exception:  # a returned object whose methods raise
-                outcomes.append({"returned": _unreadable(value)})
+                outcome = {"returned": _unreadable(value)}
+            changed = _changed_arguments(encoded, args)
+            if changed:
+                outcome["changed"] = changed
+            outcomes.append(outcome)
     return {"defined": True, "callable": True, "signature": signature_text(function), "outcomes": outcomes}
 
 

@@ -40,6 +40,23 @@ def _golf_name(values, labels) -> str | None:
 # -- entropy -----------------------------------------------------------------------------------------------------------
 
 
+def _has_absent_class(labels) -> bool:
+    """Whether some class 0 … max(labels) has no case (``np.bincount`` then counts 0 for it)."""
+    return bool(np.any(np.bincount(np.asarray(labels, dtype=np.int64)) == 0))
+
+
+def _nan_with_absent_class(subsets):
+    """A :class:`Symptom` test: the answer is NaN and one of ``subsets(*args)`` (label vectors) lacks a class."""
+    def test(received, expected, *args):
+        return bool(np.isnan(float(received))) and any(_has_absent_class(labels) for labels in subsets(*args))
+    return test
+
+
+_ZERO_LOG_ZERO = ("here a class between 0 and the largest label has no case, and 0 · log 0 is NaN in NumPy: a class "
+                  "that does not occur contributes nothing (take the shares of the classes that occur, e.g. from "
+                  "np.unique(labels, return_counts=True))")
+
+
 def entropy_by_the_library(labels):
     """info(T) = −Σ_j p_j log₂ p_j of a label vector, in bits (:func:`rlfd_teach.c45.criteria.info`)."""
     return info(np.bincount(np.asarray(labels, dtype=np.int64)))
@@ -59,6 +76,7 @@ _NOT_NORMALISED = Mistake(lambda labels: entropy_by_the_library(labels) * len(la
 _GINI = Mistake(_gini, "this is the Gini impurity 1 − Σ p_j² (CART's and scikit-learn's default); C4.5 uses the "
                        "entropy −Σ p_j log₂ p_j")
 _ENTROPY_MISTAKES = (_NATURAL_LOG, _LOG_10, _NOT_NORMALISED, _GINI)
+_ENTROPY_NAN = Symptom(_nan_with_absent_class(lambda labels: [labels]), _ZERO_LOG_ZERO)
 
 
 def golf_labels(rng):
@@ -66,12 +84,15 @@ def golf_labels(rng):
 
 
 def pure_and_uniform(rng):
-    """One class (0 bits), two equal classes (1 bit), three equal classes (log₂ 3 bits)."""
-    return [(np.zeros(5, dtype=np.int64),), (np.array([0, 1, 1, 0]),), (np.repeat([0, 1, 2], 4),)]
+    """One class (0 bits), two equal classes (1 bit), three equal classes (log₂ 3 bits), also without class 0."""
+    return [(np.zeros(5, dtype=np.int64),), (np.array([0, 1, 1, 0]),), (np.repeat([0, 1, 2], 4),),
+            (np.full(4, 2),), (np.array([2, 1, 1, 2, 1, 2]),)]
 
 
 def random_labels(rng):
-    return [(rng.integers(0, k, n),) for k, n in ((2, 10), (3, 20), (4, 15), (2, 7))]
+    """Random labels; the last two vectors have no case of class 0."""
+    return [(rng.integers(0, k, n),) for k, n in ((2, 10), (3, 20), (4, 15), (2, 7))] + [
+        (rng.integers(1, 4, 12),), (rng.integers(2, 4, 9),)]
 
 
 def _where_labels(labels):
@@ -90,8 +111,8 @@ entropy = Task(
     checks=(
         Check("Quinlan's golf data: info(T) = 0.940 bits", golf_labels, mistakes=_ENTROPY_MISTAKES),
         Check("one class: 0 bits; k equal classes: log₂ k bits", pure_and_uniform, mistakes=_ENTROPY_MISTAKES,
-              hint="a class that does not occur contributes nothing (0 · log 0 = 0)"),
-        Check("random label vectors", random_labels, mistakes=_ENTROPY_MISTAKES),
+              symptoms=(_ENTROPY_NAN,)),
+        Check("random label vectors", random_labels, mistakes=_ENTROPY_MISTAKES, symptoms=(_ENTROPY_NAN,)),
     ),
 )
 
@@ -131,6 +152,16 @@ _GAIN_IN_NATS = Mistake(lambda values, labels: information_gain_by_the_library(v
 _GAIN_MISTAKES = (_REMAINDER, _NEGATIVE, _UNWEIGHTED, _GAIN_IN_NATS)
 
 
+def _subsets(values, labels):
+    """T and its subsets T_i, as label vectors."""
+    values, labels = np.asarray(values), np.asarray(labels)
+    return [labels] + [labels[values == value] for value in np.unique(values)]
+
+
+_SUBSET_NAN = Symptom(_nan_with_absent_class(_subsets), _ZERO_LOG_ZERO.replace("here a class", "here, in T or a "
+                                                                                              "subset T_i, a class"))
+
+
 def golf_nominal(rng):
     """outlook (gain 0.247) and windy (gain 0.048)."""
     X, y = golf_data()
@@ -165,10 +196,10 @@ information_gain = Task(
     where=lambda values, labels: f"for {_describe_attribute(values, labels)}",
     checks=(
         Check("Quinlan's golf data: gain(outlook) = 0.247, gain(windy) = 0.048", golf_nominal,
-              mistakes=_GAIN_MISTAKES),
+              mistakes=_GAIN_MISTAKES, symptoms=(_SUBSET_NAN,)),
         Check("the class itself gains info(T); an unrelated attribute gains 0", telling_and_useless,
-              mistakes=(_REMAINDER, _NEGATIVE, _GAIN_IN_NATS)),
-        Check("random nominal attributes", random_attributes, mistakes=_GAIN_MISTAKES),
+              mistakes=(_REMAINDER, _NEGATIVE, _GAIN_IN_NATS), symptoms=(_SUBSET_NAN,)),
+        Check("random nominal attributes", random_attributes, mistakes=_GAIN_MISTAKES, symptoms=(_SUBSET_NAN,)),
     ),
 )
 
@@ -234,13 +265,14 @@ gain_ratio = Task(
     quantity="gain ratio",
     where=_where_ratio,
     checks=(
-        Check("Quinlan's outlook: 0.2467 / 1.5774 = 0.1564", golf_outlook, mistakes=_RATIO_MISTAKES),
+        Check("Quinlan's outlook: 0.2467 / 1.5774 = 0.1564", golf_outlook, mistakes=_RATIO_MISTAKES,
+              symptoms=(_SUBSET_NAN,)),
         Check("an identifier attribute has a large split information", identifiers,
-              mistakes=(_RETURNED_GAIN, _BY_CLASS_ENTROPY, _MIXED_BASES)),
+              mistakes=(_RETURNED_GAIN, _BY_CLASS_ENTROPY, _MIXED_BASES), symptoms=(_SUBSET_NAN,)),
         Check("a single-valued attribute has gain ratio 0", single_value, mistakes=(),
               hint="an attribute with one value does not split the cases: its split information is 0, and C4.5 "
                    "gives it gain ratio 0 (never 0/0)"),
-        Check("random nominal attributes", random_attributes, mistakes=_RATIO_MISTAKES),
+        Check("random nominal attributes", random_attributes, mistakes=_RATIO_MISTAKES, symptoms=(_SUBSET_NAN,)),
     ),
 )
 
@@ -267,12 +299,16 @@ def best_threshold_by_the_library(values, labels):
     return reported_threshold(split, space).threshold
 
 
-def _cut_gains(values, labels):
-    """Sorted values, the admissible cuts and their gains and split informations (for the mistakes)."""
+def _cut_gains(values, labels, between_equal_values=False):
+    """Sorted values, the admissible cuts and their gains and split informations (for the mistakes).
+
+    ``between_equal_values`` also admits cuts between two equal values (a mistake's).
+    """
     x, y = np.asarray(values, dtype=np.float64), np.asarray(labels, dtype=np.int64)
     order = np.argsort(x, kind="stable")
     one_hot = np.eye(int(y.max()) + 1)[y[order]]
-    cuts, below, above = admissible_cuts(x[order], one_hot, minimum_split_weight(len(y), one_hot.shape[1], 2))
+    sorted_values = np.arange(len(y), dtype=np.float64) if between_equal_values else x[order]
+    cuts, below, above = admissible_cuts(sorted_values, one_hot, minimum_split_weight(len(y), one_hot.shape[1], 2))
     gains = gain(np.stack([below[cuts], above[cuts]], axis=1), len(y))
     split_infos = split_info(np.stack([below[cuts].sum(axis=1), above[cuts].sum(axis=1)], axis=1), len(y))
     return x[order], cuts, gains, split_infos
@@ -281,6 +317,27 @@ def _cut_gains(values, labels):
 def _by_gain_ratio(values, labels):
     sorted_values, cuts, gains, split_infos = _cut_gains(values, labels)
     return float(sorted_values[cuts[int(np.argmax(library_gain_ratio(gains, split_infos)))]])
+
+
+def _first_best(gains) -> int:
+    """The first cut of largest gain, as C4.5 takes it (a later cut must beat it by more than rounding)."""
+    return int(np.flatnonzero(gains >= np.max(gains) - 1e-12)[0])
+
+
+def _ignoring_ties(values, labels):
+    sorted_values, cuts, gains, _ = _cut_gains(values, labels, between_equal_values=True)
+    return float(np.sort(np.asarray(values, dtype=np.float64))[cuts[_first_best(gains)]])
+
+
+def _last_of_equal_cuts(values, labels):
+    sorted_values, cuts, gains, _ = _cut_gains(values, labels)
+    return float(sorted_values[cuts[int(np.flatnonzero(gains >= np.max(gains) - 1e-12)[-1])]])
+
+
+def _edge_cuts_skipped(values, labels):
+    sorted_values, cuts, gains, _ = _cut_gains(values, labels)
+    inner = (cuts > cuts.min()) & (cuts < cuts.max())
+    return float(sorted_values[cuts[inner][_first_best(gains[inner])]]) if inner.any() else np.nan
 
 
 def _midpoint(values, labels):
@@ -298,7 +355,17 @@ _VALUE_ABOVE = Mistake(_value_above, "this is the value just above the cut; the 
                                      "value on the left-hand side of the cut")
 _BY_RATIO = Mistake(_by_gain_ratio, "C4.5 picks the threshold by *gain*; the gain ratio only compares this "
                                     "attribute's best test with the other attributes' tests")
-_THRESHOLD_MISTAKES = (_MIDPOINT, _VALUE_ABOVE)
+_BETWEEN_EQUAL_VALUES = Mistake(_ignoring_ties,
+                                "a cut lies between two neighbouring *different* values only: cases with equal values "
+                                "always go to the same side of A ≤ t, so skip the positions where x[i − 1] == x[i]")
+_LAST_OF_EQUAL_CUTS = Mistake(_last_of_equal_cuts,
+                              "two cuts have exactly the same gain here, and C4.5 keeps the *first* (lowest) one: "
+                              "replace a cut only by one of strictly larger gain (>, not >=)")
+_EDGE_CUTS_SKIPPED = Mistake(_edge_cuts_skipped,
+                             "the best cut here leaves exactly 2 cases on one side, which is admissible: try every "
+                             "cut from 2 cases on the left to 2 cases on the right (an off-by-one in the range of "
+                             "cuts skips an edge)")
+_THRESHOLD_MISTAKES = (_MIDPOINT, _VALUE_ABOVE, _BETWEEN_EQUAL_VALUES, _LAST_OF_EQUAL_CUTS, _EDGE_CUTS_SKIPPED)
 
 
 def _has_clear_best_cut(values, labels, margin=1e-4):
@@ -352,8 +419,28 @@ def gain_not_ratio(rng):
 
 
 def repeated_values(rng):
-    """Few distinct values, each repeated: a cut lies between two *different* values only."""
-    return [_noisy_concept(rng, n, np.arange(0.0, 6.0)) for n in (15, 24, 30)]
+    """Few distinct values, each repeated: a cut lies between two *different* values only.
+
+    The last two attributes are drawn so that a cut between equal values would win.
+    """
+    return [_noisy_concept(rng, n, np.arange(0.0, 6.0)) for n in (15, 24, 30)] + [
+        _noisy_concept(rng, n, np.arange(0.0, 6.0), _differs_from_reference(_ignoring_ties)) for n in (20, 30)]
+
+
+def edges_and_ties(rng):
+    """The best cut leaves 2 cases on its left, or on its right; two cuts of exactly equal gain (the first wins).
+
+    The values come shuffled, as an attribute's column does.
+    """
+    n = 12
+    values = np.round(np.sort(rng.uniform(0, 10, n)), 2)
+    cases = [(values, np.array([0, 0] + [1] * (n - 2))), (values, np.array([0] * (n - 2) + [1, 1])),
+             (values, np.array([0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0])), (values, np.array([1, 1, 1] + [0] * 6 + [1] * 3))]
+    shuffled = []
+    for x, y in cases:
+        order = rng.permutation(n)
+        shuffled.append((x[order], y[order]))
+    return shuffled
 
 
 def _where_threshold(values, labels):
@@ -376,9 +463,10 @@ best_threshold = Task(
               hint="sort the values, try every cut between two neighbouring distinct values, and keep the one of "
                    "largest gain (the first one on ties)"),
         Check("the cut of largest gain, not of largest gain ratio", gain_not_ratio, mistakes=(_BY_RATIO,)),
-        Check("repeated values are never separated", repeated_values, mistakes=_THRESHOLD_MISTAKES,
-              hint="cut only between two neighbouring *different* values: cases with equal values always go to "
-                   "the same side"),
+        Check("repeated values are never separated", repeated_values,
+              mistakes=(_BETWEEN_EQUAL_VALUES, _MIDPOINT, _VALUE_ABOVE)),
+        Check("the best cut at an edge (2 cases on one side), and the first of two equal cuts", edges_and_ties,
+              mistakes=(_EDGE_CUTS_SKIPPED, _LAST_OF_EQUAL_CUTS, _BETWEEN_EQUAL_VALUES, _MIDPOINT, _VALUE_ABOVE)),
     ),
 )
 
@@ -451,6 +539,15 @@ def grow_tree_by_the_library(X, y, rows):
 
 _SWAPPED = Mistake(lambda X, y, rows: np.array(_node_rows(_library_tree(X, y, rows), swap_branches=True)),
                    "after a test comes its ≤ subtree (the cases with x ≤ t), then its > subtree")
+def _leaves_of_all_cases(X, y, rows):
+    tree = grow_tree_by_the_library(X, y, rows)
+    tree[tree[:, 0] == LEAF, 2] = np.argmax(np.bincount(np.asarray(y, dtype=np.int64)))
+    return tree
+
+
+_GLOBAL_MAJORITY = Mistake(_leaves_of_all_cases,
+                           "a leaf predicts the majority class of *its own* cases, np.bincount(y[rows]), not of all "
+                           "the cases in y")
 _TREE_HINT = ("make a leaf exactly when choose_split returns None, send a case left when X[row, feature] ≤ "
               "threshold, and grow both sides from their own rows")
 _OTHER_SIZE = Symptom(different_shape, f"a tree of another size: {_TREE_HINT}")
@@ -493,9 +590,10 @@ grow_tree = Task(
     quantity="tree",
     where=_where_tree,
     checks=(
-        Check("small trees, all cases", small_trees, mistakes=(_SWAPPED,), symptoms=(_OTHER_SIZE,), hint=_TREE_HINT),
-        Check("grown from a subset of rows", subsets_of_rows, mistakes=(_SWAPPED,), symptoms=(_OTHER_SIZE,),
+        Check("small trees, all cases", small_trees, mistakes=(_SWAPPED, _GLOBAL_MAJORITY), symptoms=(_OTHER_SIZE,),
               hint=_TREE_HINT),
+        Check("grown from a subset of rows", subsets_of_rows, mistakes=(_SWAPPED, _GLOBAL_MAJORITY),
+              symptoms=(_OTHER_SIZE,), hint=_TREE_HINT),
     ),
 )
 
@@ -599,6 +697,10 @@ _TRAINING_ONLY = Mistake(lambda counts, cf: np.array([_training_errors(counts).s
                          "these are the training errors, which a subtree never exceeds; pessimistic pruning predicts "
                          "N·U_CF(E, N) errors for each leaf")
 _RATES = Mistake(_rates, "add up predicted error *counts*, N·U_CF(E, N) per leaf, not the rates U_CF(E, N)")
+_LEAF_AS_RATE = Mistake(lambda counts, cf: pruning_errors_by_the_library(counts, cf)
+                        / np.array([1.0, np.asarray(counts).sum()]),
+                        "both numbers are predicted error *counts*: the leaf's is N·U_CF(E, N) too, with N all the "
+                        "subtree's cases, not the rate U_CF(E, N)")
 _SUMMED_LEAF_ERRORS = Mistake(_leaf_errors_summed,
                               "the leaf that replaces the subtree predicts its majority class for all the cases: its "
                               "E counts the cases not of the *overall* majority class")
@@ -630,7 +732,7 @@ pruning_errors = Task(
     where=_where_subtree,
     checks=(
         Check("Quinlan's example: 3.273 errors as a subtree", quinlans_subtree,
-              mistakes=(_TRAINING_ONLY, _RATES, _SUMMED_LEAF_ERRORS)),
-        Check("random subtrees", random_subtrees, mistakes=(_TRAINING_ONLY, _RATES, _SUMMED_LEAF_ERRORS)),
+              mistakes=(_TRAINING_ONLY, _RATES, _LEAF_AS_RATE, _SUMMED_LEAF_ERRORS)),
+        Check("random subtrees", random_subtrees, mistakes=(_TRAINING_ONLY, _RATES, _LEAF_AS_RATE, _SUMMED_LEAF_ERRORS)),
     ),
 )

@@ -214,6 +214,7 @@ q_learning_update = Task(
     parameters=("q", "state", "action", "reward", "next_state", "next_is_terminal", "alpha", "gamma"),
     quantity="updated Q table",
     where=_where_update,
+    may_change=("q",),  # "Return the table after the update (a copy, or `q` itself updated)"
     checks=(
         Check("Q(s, a) ← Q(s, a) + α δ for a non-terminal s′", non_terminal_steps, mistakes=_UPDATE_MISTAKES,
               symptoms=(_OTHER_ENTRIES,)),
@@ -247,6 +248,12 @@ def _ignoring_terminal(transition, reward, gamma, terminal):
     return value_iteration_by_the_library(transition, reward, gamma, np.zeros(len(terminal), dtype=bool))
 
 
+def _terminal_zeroed_at_the_end(transition, reward, gamma, terminal):
+    q = _ignoring_terminal(transition, reward, gamma, terminal)
+    q[np.asarray(terminal, dtype=bool)] = 0.0
+    return q
+
+
 def _reward_not_weighted(transition, reward, gamma, terminal):
     return value_iteration_by_the_library(transition, np.asarray(reward).mean(axis=2), gamma, terminal)
 
@@ -260,13 +267,16 @@ def _uniform_policy_values(transition, reward, gamma, terminal):
 _TERMINAL_HAS_VALUE = Mistake(_ignoring_terminal,
                               "a terminal state has no future: Q(terminal, ·) = 0 and V(terminal) = 0, whatever "
                               "transition[terminal] and reward[terminal] hold")
+_TERMINAL_ZEROED_LATE = Mistake(_terminal_zeroed_at_the_end,
+                                "a terminal state has no future in the sweeps too: use V(s′) = 0 for a terminal s′ "
+                                "in every backup, not only Q(terminal, ·) = 0 in the table you return")
 _REWARD_UNWEIGHTED = Mistake(_reward_not_weighted,
                              "weight each reward by the probability of its transition: "
                              "Σ_s′ T(s′ | s, a) [R(s, a, s′) + γ V(s′)], not the plain mean of R(s, a, ·)")
 _MEAN_NOT_MAX = Mistake(_uniform_policy_values,
                         "these are the values of the uniformly random policy: the backup takes the best next "
                         "action, V(s′) = max_a′ Q(s′, a′), not the mean over a′")
-_VALUE_MISTAKES = (_TERMINAL_HAS_VALUE, _REWARD_UNWEIGHTED, _MEAN_NOT_MAX)
+_VALUE_MISTAKES = (_TERMINAL_HAS_VALUE, _TERMINAL_ZEROED_LATE, _REWARD_UNWEIGHTED, _MEAN_NOT_MAX)
 
 
 def _random_mdp(rng, n_states, n_actions, n_terminal):

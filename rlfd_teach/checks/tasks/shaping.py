@@ -58,7 +58,23 @@ _GAMMA_ON_BOTH = Mistake(lambda reward, potential, gamma, terminal: (
     np.asarray(reward) + gamma * _shaping_only(reward, potential, 1.0, terminal)),
     "only the next potential is discounted: F = γΦ(s′) − Φ(s), not γ(Φ(s′) − Φ(s))")
 _NOT_ADDED = Mistake(_shaping_only, "the shaped reward is R + F: add the shaping reward to the environment's reward")
-_SHAPING_MISTAKES = (_SIGN_REVERSED, _GAMMA_MISSING, _GAMMA_ON_BOTH, _NOT_ADDED)
+_STATES_SWAPPED = Mistake(lambda reward, *args: np.asarray(reward) + np.swapaxes(_shaping_only(reward, *args), 0, 2),
+                          "reward[s, a, s′] has s on its first axis and s′ on its last: F = γΦ(s′) − Φ(s) is "
+                          "γ·phi[np.newaxis, np.newaxis, :] − phi[:, np.newaxis, np.newaxis], not the other way round")
+
+
+def _terminal_zero_only_as_next(reward, potential, gamma, terminal):
+    """Φ(s′) = 0 for a terminal s′, but a terminal s keeps its potential in −Φ(s)."""
+    terminal = np.asarray(terminal, dtype=bool)
+    shaped = shaped_rewards_by_the_library(reward, potential, gamma, terminal)
+    shaped[terminal] -= np.asarray(potential, dtype=np.float64)[terminal][:, None, None]
+    return shaped
+
+
+_TERMINAL_AS_SOURCE = Mistake(_terminal_zero_only_as_next,
+                              "the potential of a terminal state is 0 wherever it appears, also as s: the rows "
+                              "reward[terminal, :, :] get F = γΦ(s′) − 0")
+_SHAPING_MISTAKES = (_SIGN_REVERSED, _GAMMA_MISSING, _GAMMA_ON_BOTH, _NOT_ADDED, _STATES_SWAPPED)
 
 
 def _reward_table(rng, n_states, n_actions):
@@ -98,7 +114,7 @@ shaped_rewards = Task(
     checks=(
         Check("R_F = R + γΦ(s′) − Φ(s)", without_terminal_states, mistakes=_SHAPING_MISTAKES),
         Check("the potential of a terminal state is 0", with_terminal_states,
-              mistakes=(_TERMINAL_KEEPS_POTENTIAL, *_SHAPING_MISTAKES)),
+              mistakes=(_TERMINAL_KEEPS_POTENTIAL, _TERMINAL_AS_SOURCE, *_SHAPING_MISTAKES)),
     ),
 )
 
@@ -200,6 +216,31 @@ def _terminal_potential_counted(transition, reward, gamma, terminal, potential):
                                         potential)
 
 
+def _shaping_in_the_reward(transition, reward, gamma, terminal, potential, next_potential):
+    """Q* of the problem whose rewards hold R + γ·next_potential(s′) − Φ(s, a) (0 after a terminal s′)."""
+    terminal = np.asarray(terminal, dtype=bool)
+    phi = np.asarray(potential, dtype=np.float64)
+    following = gamma * np.where(terminal[None, None, :], 0.0, next_potential(phi))
+    shaped = np.asarray(reward, dtype=np.float64) + following - phi[:, :, None]
+    return value_iteration(_mdp(transition, shaped, gamma, terminal)).q
+
+
+def _separate_maxes(transition, reward, gamma, terminal, potential):
+    return _shaping_in_the_reward(transition, reward, gamma, terminal, potential,
+                                  lambda phi: np.max(phi, axis=1)[None, None, :])
+
+
+def _same_action_potential(transition, reward, gamma, terminal, potential):
+    return _shaping_in_the_reward(transition, reward, gamma, terminal, potential,
+                                  lambda phi: np.swapaxes(phi, 0, 1)[None, :, :])
+
+
+_SEPARATE_MAXES = Mistake(_separate_maxes,
+                          "max_a′ Φ(s′, a′) + max_a′ Q(s′, a′) takes two maxes over different a′: the best "
+                          "continuation is the *one* a′ that maximises Φ(s′, a′) + Q(s′, a′)")
+_SAME_ACTION_POTENTIAL = Mistake(_same_action_potential,
+                                 "Φ(s′, a) uses this step's action at s′: the next potential is that of the a′ the "
+                                 "continuation takes, max_a′ (Φ(s′, a′) + Q(s′, a′))")
 _UNSHAPED = Mistake(lambda transition, reward, gamma, terminal, potential: value_iteration(
     _mdp(transition, reward, gamma, terminal)).q,
     "this is Q* of the unshaped problem: add F = γΦ(s′, a′) − Φ(s, a) to every reward (the shaped values are Q* − Φ)")
@@ -249,8 +290,7 @@ shaped_q_star = Task(
         Check("a state potential Φ(s): Q*_Φ = Q* − Φ", state_potentials,
               mistakes=(_UNSHAPED, _POTENTIAL_SIGN, _TERMINAL_COUNTED), tolerance=_Q_TOLERANCE),
         Check("a state-action potential Φ(s, a)", state_action_potentials,
-              mistakes=(_UNSHAPED, _POTENTIAL_SIGN, _TERMINAL_COUNTED), tolerance=_Q_TOLERANCE,
-              hint="the best continuation picks a′ to maximise Φ(s′, a′) + Q(s′, a′): the shaping reward depends "
-                   "on a′, so it belongs inside the max"),
+              mistakes=(_UNSHAPED, _POTENTIAL_SIGN, _TERMINAL_COUNTED, _SEPARATE_MAXES, _SAME_ACTION_POTENTIAL),
+              tolerance=_Q_TOLERANCE),
     ),
 )

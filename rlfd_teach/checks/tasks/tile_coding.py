@@ -35,10 +35,24 @@ def _without_modulo(n_tilings, n_dims):
     return t * (2 * i + 1) / n_tilings
 
 
+def _dimensions_from_one(n_tilings, n_dims):
+    return library_asymmetric_offsets(n_tilings, n_dims + 1)[:, 1:]
+
+
+def _tilings_from_one(n_tilings, n_dims):
+    return np.roll(library_asymmetric_offsets(n_tilings, n_dims), -1, axis=0)
+
+
 _UNIFORM = Mistake(_uniform_offsets, "these are uniform offsets (t/n in every dimension), which line all tilings up "
                                      "along the diagonal; shift dimension i by t·(2i + 1)/n instead")
 _NO_MODULO = Mistake(_without_modulo, "take the shift modulo one tile: offset[t, i] = ((t·(2i + 1)) mod n) / n, "
                                       "a fraction of a tile in [0, 1)")
+_DIMENSIONS_FROM_ONE = Mistake(_dimensions_from_one,
+                               "count the dimensions from 0: dimension i = 0 has the displacement 2·0 + 1 = 1, so "
+                               "the first column is t/n (these are the displacements 3, 5, 7, ... of i = 1, 2, 3)")
+_TILINGS_FROM_ONE = Mistake(_tilings_from_one,
+                            "count the tilings from 0: tiling t = 0 is not shifted (its row is all 0), tiling 1 by "
+                            "(2i + 1)/n")
 
 asymmetric_offsets = Task(
     name="asymmetric_offsets",
@@ -47,9 +61,10 @@ asymmetric_offsets = Task(
     quantity="offsets",
     where=lambda n_tilings, n_dims: f"for {n_tilings} tilings in {n_dims} dimension{'s' * (n_dims > 1)}",
     checks=(
-        Check("one dimension: tiling t is shifted by t/n", lambda rng: [(4, 1), (16, 1)], mistakes=()),
+        Check("one dimension: tiling t is shifted by t/n", lambda rng: [(4, 1), (16, 1)],
+              mistakes=(_TILINGS_FROM_ONE, _DIMENSIONS_FROM_ONE)),
         Check("dimension i is shifted by t·(2i + 1)/n, modulo one tile", lambda rng: [(4, 2), (8, 3), (16, 4)],
-              mistakes=(_UNIFORM, _NO_MODULO)),
+              mistakes=(_UNIFORM, _NO_MODULO, _TILINGS_FROM_ONE, _DIMENSIONS_FROM_ONE)),
     ),
 )
 
@@ -83,7 +98,24 @@ _NO_EXTRA_TILE = Mistake(_with_coder(lambda coder: {"strides": coder.tiles_per_d
 _NO_TILING_BASE = Mistake(_with_coder(lambda coder: {"tiles_per_tiling": 0}),
                           "each tiling has its own block of features: add t·(tiles_per_dim + 1)^d to the index of "
                           "tiling t, or the tilings share (and overwrite) each other's weights")
-_TILE_MISTAKES = (_UNIFORM_TILES, _NO_EXTRA_TILE, _NO_TILING_BASE)
+_OFFSET_IN_STATE_UNITS = Mistake(_with_coder(lambda coder: {"offsets": coder.offsets * coder.tiles_per_dim}),
+                                 "the offsets are fractions of a *tile*: add offset[t, i] to x_i · tiles_per_dim, "
+                                 "not to x_i before scaling (a tile is 1/tiles_per_dim wide)")
+_TILE_MISTAKES = (_UNIFORM_TILES, _NO_EXTRA_TILE, _NO_TILING_BASE, _OFFSET_IN_STATE_UNITS)
+
+
+def _unclipped(rounding):
+    """A variant that skips the clipping to [0, 1] and rounds the tile columns with ``rounding``."""
+    def variant(x, n_tilings, tiles_per_dim):
+        x = np.asarray(x, dtype=np.float64)
+        coder = make_tile_coder(len(x), n_tilings, tiles_per_dim)
+        columns = rounding(x * tiles_per_dim + coder.offsets).astype(np.int64)
+        return np.arange(n_tilings) * coder.tiles_per_tiling + columns @ coder.strides
+    return variant
+
+
+_CLIP_HINT = "clip each x_i to [0, 1] first: the edge tiles absorb everything beyond the bounds"
+_NOT_CLIPPED = (Mistake(_unclipped(np.floor), _CLIP_HINT), Mistake(_unclipped(np.trunc), _CLIP_HINT))
 
 
 def random_states(rng):
@@ -117,9 +149,10 @@ tile_indices = Task(
     where=_where_tiles,
     checks=(
         Check("random normalised states", random_states, mistakes=_TILE_MISTAKES),
-        Check("the edges 0 and 1 of the unit cube", edges, mistakes=(_NO_EXTRA_TILE, _NO_TILING_BASE)),
-        Check("states beyond [0, 1] are clipped to it", beyond_the_bounds, mistakes=(_NO_EXTRA_TILE, _NO_TILING_BASE),
-              hint="clip each x_i to [0, 1] first: the edge tiles absorb everything beyond the bounds"),
+        Check("the edges 0 and 1 of the unit cube", edges, mistakes=(_NO_EXTRA_TILE, _NO_TILING_BASE,
+                                                                     _OFFSET_IN_STATE_UNITS)),
+        Check("states beyond [0, 1] are clipped to it", beyond_the_bounds,
+              mistakes=(*_NOT_CLIPPED, _NO_EXTRA_TILE, _NO_TILING_BASE)),
     ),
 )
 
@@ -127,11 +160,12 @@ tile_indices = Task(
 # -- q_lambda_episode --------------------------------------------------------------------------------------------------
 
 
-def _replay(q, states, actions, rewards, alpha, gamma, lam, keeps_traces=None):
+def _replay(q, states, actions, rewards, alpha, gamma, lam, keeps_traces=None, bootstraps_at_the_end=False):
     """Replay a recorded episode through the library's :func:`~rlfd_teach.learners.tabular.q_lambda_update`.
 
     ``keeps_traces(q_before, q_after, next_state, next_action)``, when given, replaces
-    Watkins's rule for keeping the traces (a' greedy on Q before the step) -- how the
+    Watkins's rule for keeping the traces (a' greedy on Q before the step), and
+    ``bootstraps_at_the_end`` treats the terminal s_T as any other state: how the
     mistakes of this task are made.
     """
     q = np.array(q, dtype=np.float64)
@@ -143,6 +177,10 @@ def _replay(q, states, actions, rewards, alpha, gamma, lam, keeps_traces=None):
         state, action, next_state = int(states[t]), int(actions[t]), int(states[t + 1])
         terminal = t == n_steps - 1
         next_action = -1 if terminal else int(actions[t + 1])
+        if terminal and bootstraps_at_the_end:  # δ = r + γ max_b Q(s_T, b) − Q(s, a)
+            q_lambda_update(q, traces, prior, params, NO_PRIOR_USE, state, action, float(rewards[t]), next_state,
+                            int(np.argmax(q[next_state])), False)
+            continue
         if keeps_traces is None or terminal:
             q_lambda_update(q, traces, prior, params, NO_PRIOR_USE, state, action, float(rewards[t]), next_state,
                             next_action, terminal)
@@ -159,6 +197,21 @@ def _replay(q, states, actions, rewards, alpha, gamma, lam, keeps_traces=None):
 def q_lambda_by_the_library(q, states, actions, rewards, alpha, gamma, lam):
     """Q after Watkins's Q(λ) with replacing traces learns from one recorded episode (the library's step)."""
     return _replay(q, states, actions, rewards, alpha, gamma, lam)
+
+
+def _accumulating(q, states, actions, rewards, alpha, gamma, lam):
+    """Watkins's Q(λ) with *accumulating* traces, e(s, a) ← e(s, a) + 1 (the library has replacing ones only)."""
+    q = np.array(q, dtype=np.float64)
+    traces = np.zeros_like(q)
+    for t in range(len(actions)):
+        s, a, s_next = int(states[t]), int(actions[t]), int(states[t + 1])
+        last = t == len(actions) - 1
+        keep = not last and q[s_next, int(actions[t + 1])] == q[s_next].max()
+        delta = rewards[t] + (0.0 if last else gamma * q[s_next].max()) - q[s, a]
+        traces[s, a] += 1.0
+        q += alpha * delta * traces
+        traces = gamma * lam * traces if keep else np.zeros_like(traces)
+    return q
 
 
 _ONE_STEP = Mistake(lambda q, states, actions, rewards, alpha, gamma, lam:
@@ -179,6 +232,14 @@ _CUT_AFTER_UPDATE = Mistake(
     lambda *args: _replay(*args, keeps_traces=lambda before, after, s, a: bool(is_greedy(after[s], a))),
     "decide whether a′ is greedy on Q *before* this step's update, as a′ and a* were chosen then "
     "(Sutton & Barto, Figure 7.14)")
+_THROUGH_THE_TERMINAL = Mistake(
+    lambda *args: _replay(*args, bootstraps_at_the_end=True),
+    "s_T is terminal: the last step's target is r alone, δ = r − Q(s, a), whatever the table holds in the row of "
+    "s_T (nothing follows a terminal state)")
+_ACCUMULATING = Mistake(_accumulating, "replacing traces set e(s, a) ← 1 on a visit, not e(s, a) + 1 (accumulating "
+                                       "traces): a pair visited twice must not count double")
+_EPISODE_MISTAKES = (_THROUGH_THE_TERMINAL, _ACCUMULATING, _CUT_ON_FIRST_ARGMAX, _NEVER_CUT, _CUT_AFTER_UPDATE,
+                     _ONE_STEP, _DECAY_LAMBDA_ONLY)
 
 
 def _episode(rng, n_states, n_actions, n_steps):
@@ -211,6 +272,17 @@ def exploratory_actions(rng):
     return cases
 
 
+def terminal_row_not_zero(rng):
+    """The table's row of the terminal s_T holds non-zero numbers (as a learner's table may): the last target is r."""
+    cases = []
+    for n_steps in (4, 7, 9):
+        states, actions, rewards = _episode(rng, 5, 2, n_steps)
+        q = np.zeros((5, 2))
+        q[-1] = np.round(rng.uniform(0.5, 2.0, 2), 2)
+        cases.append((q, states, actions, rewards, 0.5, 0.9, 0.8))
+    return cases
+
+
 def self_loop_episodes(rng):
     """s₀ = s₁ with Q(s₀, ·) tied: a′ is greedy before the update of Q(s₀, a₀), which a positive δ breaks."""
     cases = []
@@ -224,7 +296,7 @@ def self_loop_episodes(rng):
 
 
 def mixed_episodes(rng):
-    """Ties and distinct values: Q₀ takes a few levels only, so some a′ tie for the max."""
+    """Ties and distinct values: Q₀ takes a few levels only, so some a′ tie for the max; revisits are frequent."""
     cases = []
     for _ in range(6):
         n_steps = int(rng.integers(5, 15))
@@ -241,8 +313,6 @@ def _where_episode(q, states, actions, rewards, alpha, gamma, lam):
 
 
 _EPISODE_TOLERANCE = Tolerance(rtol=1e-6, atol=1e-7)
-_REPLACING_HINT = ("replacing traces set e(s, a) ← 1 on a visit (not e(s, a) + 1), and the first step of an episode "
-                   "starts from e = 0")
 
 q_lambda_episode = Task(
     name="q_lambda_episode",
@@ -250,17 +320,17 @@ q_lambda_episode = Task(
     parameters=("q", "states", "actions", "rewards", "alpha", "gamma", "lam"),
     quantity="Q after the episode",
     where=_where_episode,
+    may_change=("q",),  # learning in place, as the library's learners do, is what the exercise describes
     checks=(
-        Check("Q₀ = 0: a tie is greedy, so the traces survive", zero_start,
-              mistakes=(_ONE_STEP, _DECAY_LAMBDA_ONLY, _CUT_ON_FIRST_ARGMAX), tolerance=_EPISODE_TOLERANCE,
-              hint=_REPLACING_HINT),
-        Check("exploratory actions cut the traces", exploratory_actions,
-              mistakes=(_NEVER_CUT, _ONE_STEP, _DECAY_LAMBDA_ONLY), tolerance=_EPISODE_TOLERANCE,
-              hint=_REPLACING_HINT),
-        Check("the cut is decided on Q before the step's update", self_loop_episodes,
-              mistakes=(_CUT_AFTER_UPDATE,), tolerance=_EPISODE_TOLERANCE),
-        Check("random episodes with ties and revisits", mixed_episodes,
-              mistakes=(_CUT_ON_FIRST_ARGMAX, _NEVER_CUT, _ONE_STEP, _DECAY_LAMBDA_ONLY),
-              tolerance=_EPISODE_TOLERANCE, hint=_REPLACING_HINT),
+        Check("Q₀ = 0: a tie is greedy, so the traces survive", zero_start, mistakes=_EPISODE_MISTAKES,
+              tolerance=_EPISODE_TOLERANCE),
+        Check("exploratory actions cut the traces", exploratory_actions, mistakes=_EPISODE_MISTAKES,
+              tolerance=_EPISODE_TOLERANCE),
+        Check("nothing is bootstrapped from the terminal s_T, whatever its row holds", terminal_row_not_zero,
+              mistakes=_EPISODE_MISTAKES, tolerance=_EPISODE_TOLERANCE),
+        Check("the cut is decided on Q before the step's update", self_loop_episodes, mistakes=_EPISODE_MISTAKES,
+              tolerance=_EPISODE_TOLERANCE),
+        Check("random episodes with ties and revisits", mixed_episodes, mistakes=_EPISODE_MISTAKES,
+              tolerance=_EPISODE_TOLERANCE),
     ),
 )

@@ -1,0 +1,25 @@
+"""Picks the cut of largest gain ratio instead of largest gain.
+
+Hint: C4.5 picks the threshold by *gain*
+"""
+import numpy as np
+
+
+def entropy(y):
+    _, counts = np.unique(y, return_counts=True)
+    p = counts / counts.sum()
+    return -np.sum(p * np.log2(p))
+
+
+def best_threshold(values, labels):
+    order = np.argsort(values, kind="stable")
+    x, y = values[order], labels[order]
+    n, best, threshold = len(x), -np.inf, None
+    for i in range(2, n - 1):
+        if x[i - 1] == x[i]:
+            continue
+        gain = entropy(y) - i / n * entropy(y[:i]) - (n - i) / n * entropy(y[i:])
+        ratio = gain / entropy(np.array([0] * i + [1] * (n - i)))
+        if ratio > best:
+            best, threshold = ratio, x[i - 1]
+    return threshold

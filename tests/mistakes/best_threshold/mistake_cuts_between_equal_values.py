@@ -1,0 +1,20 @@
+"""Tries a cut at every position of the sorted values, also between two equal values.
+
+Hint: a cut lies between two neighbouring *different* values only
+"""
+import numpy as np
+
+
+def entropy(y):
+    _, counts = np.unique(y, return_counts=True)
+    p = counts / counts.sum()
+    return -np.sum(p * np.log2(p))
+
+
+def best_threshold(values, labels):
+    order = np.argsort(values, kind="stable")
+    x, y = values[order], labels[order]
+    n = len(x)
+    gains = [entropy(y) - (i * entropy(y[:i]) + (n - i) * entropy(y[i:])) / n for i in range(2, n - 1)]
+    i = 2 + int(np.argmax(gains))
+    return x[i - 1]

@@ -1,0 +1,16 @@
+"""The offset is added to x before scaling, floor((x + offset) · tiles_per_dim): shifts of whole tiles.
+
+Hint: the offsets are fractions of a *tile*
+"""
+import numpy as np
+
+
+def asymmetric_offsets(n_tilings, n_dims):
+    return (np.arange(n_tilings)[:, None] * (2 * np.arange(n_dims) + 1) % n_tilings) / n_tilings
+
+
+def tile_indices(x, n_tilings, tiles_per_dim):
+    x = np.clip(np.asarray(x, dtype=float), 0.0, 1.0)
+    side = tiles_per_dim + 1
+    columns = np.floor((x + asymmetric_offsets(n_tilings, len(x))) * tiles_per_dim).astype(int)
+    return np.arange(n_tilings) * side ** len(x) + columns @ side ** np.arange(len(x))
