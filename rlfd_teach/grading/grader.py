@@ -23,15 +23,15 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field, replace
 
-from tqdm.auto import tqdm
-
 from ..checks import TaskReport
 from . import bwrap, copying, landlock
 from . import feedback as feedback_files
 from .assignment import Assignment, GradedTask, load_assignment
 from .gradebook import GRADER_ERROR, Gradebook
 from .identity import DUPLICATE, Entry, assign
+from .job import GradingJob
 from .kernel import remove_leftovers
+from .live import ClassBar
 from .runner import FLAGGED, GradingCall, Limits, SubmissionRun, well_formed
 from .submissions import SubmissionProblem, collect
 
@@ -83,6 +83,8 @@ class Summary:
     unrecorded: list = field(default_factory=list)  # (student, why) the gradebook could not take
     seconds: float = 0.0
     isolation: str = ""
+    shard: object = None  # the Shard graded, or None for the whole class
+    other_shards: int = 0  # submissions left to the other shards
 
     @property
     def n_graded(self) -> int:
@@ -101,6 +103,8 @@ class Summary:
             lines.append("mean points: " + ", ".join(
                 f"{graded.task.name} {sum(self.points[graded.task.name]) / self.n_graded:.2f}/{graded.points:g}"
                 for graded in self.assignment.tasks))
+        if self.shard is not None:
+            lines.append(f"shard {self.shard}: {self.other_shards} submission(s) belong to the other shards")
         if self.ignored:
             lines.append(f"ignored {len(self.ignored)} file(s) of other assignments or of nbgrader's own: "
                          + ", ".join(submission.origin for submission in self.ignored[:5])
@@ -157,7 +161,7 @@ async def grade_one(entry: Entry, assignment: Assignment, prepared: list, limits
     except SubmissionProblem as problem:
         return grade(problem.status, [task.not_evaluated(problem.detail) for task in prepared], [problem.detail])
     try:
-        flags = _flags(notebook, assignment, given_sources)
+        flags = list(entry.flags) + _flags(notebook, assignment, given_sources)
         calls = [GradingCall(task.task.name, task.task.function_name, task.encoded_cases) for task in prepared]
         run = await SubmissionRun(notebook, calls, limits, skip_cell=assignment.is_check_cell, **run_options).run()
         reports = [_evaluate(task, run.responses[task.task.name]) if task.task.name in run.responses
@@ -167,12 +171,17 @@ async def grade_one(entry: Entry, assignment: Assignment, prepared: list, limits
         return grade(status, reports, [str(incident) for incident in run.incidents] + flags)
     except Exception as error:  # noqa: BLE001 -- a bug or an OS failure must cost one row, not the run
         reason = f"the grader failed on this submission ({type(error).__name__}: {error}); it is retried next run"
-        return grade(GRADER_ERROR, [task.not_evaluated(reason) for task in prepared], [reason])
+        return failed_grade(entry, assignment, prepared, reason)
+
+
+def failed_grade(entry: Entry, assignment: Assignment, prepared: list, reason: str) -> Grade:
+    """The ``grader-error`` grade of a submission the grader could not grade (retried on the next run)."""
+    return _grade_of(entry, assignment, GRADER_ERROR, [task.not_evaluated(reason) for task in prepared], [reason])
 
 
 def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", jobs: int = 2, regrade: bool = False,
           seed: int | None = None, limits: Limits = Limits(), progress: bool = True,
-          unsafe_no_sandbox: bool = False, workdir=None) -> Summary:
+          unsafe_no_sandbox: bool = False, workdir=None, scheduler: str | None = None, shard=None) -> Summary:
     """Grade every submission in ``submissions`` (files, folders, zips) and write the gradebook and feedback.
 
     Parameters
@@ -185,7 +194,7 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
     feedback : path or None
         Folder for ``<student>.md`` and ``<student>.html``; ``None`` writes none.
     jobs : int
-        Submissions run at the same time (one kernel each).
+        Submissions run at the same time (one kernel each); with ``scheduler="local"``, the LocalCluster's workers.
     seed : int, optional
         Seed of the grading inputs; pass a secret one so the inputs are not those students saw.
     limits : Limits
@@ -197,24 +206,34 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
         machine without a working bubblewrap raises :class:`~rlfd_teach.grading.bwrap.SandboxUnavailable`.
     workdir : path, optional
         Where the kernels' host folders go (default: the system's temporary folder).
+    scheduler : str, optional
+        ``"local"`` (a Dask LocalCluster of ``jobs`` one-thread workers) or a Dask scheduler's address
+        (``tcp://HOST:8786``): the submissions run on its workers, each in its own sandbox
+        (:mod:`~rlfd_teach.grading.cluster`), and this process alone writes the gradebook and feedback.
+    shard : Shard, optional
+        Grade only the students of this shard (:mod:`~rlfd_teach.grading.shards`).
 
     Returns
     -------
     Summary
     """
     started = time.monotonic()
-    if not unsafe_no_sandbox and (reason := bwrap.unavailable_reason()):
+    if not unsafe_no_sandbox and scheduler is None and (reason := bwrap.unavailable_reason()):
         raise bwrap.SandboxUnavailable(f"no sandbox for the submissions: {reason}. Install it, or pass "
                                        "--unsafe-no-sandbox to run student code with your own user's rights")
     if not isinstance(assignment, Assignment):
         assignment = load_assignment(assignment)
     remove_leftovers(workdir)
-    prepared = [graded.task.prepare(seed) for graded in assignment.tasks]
-    given_sources = _given_sources(assignment)
+    job = GradingJob.of(assignment, _given_sources(assignment), seed, limits, not unsafe_no_sandbox, workdir)
     gradebook = Gradebook(out, assignment.task_names)
     entries, ignored = assign(collect(submissions), assignment.name, gradebook.files())
+    for entry in entries:  # a contested id keeps no earlier row: its claimants are refused alike
+        gradebook.remove(entry.voids)
+    elsewhere = len(entries)
+    entries = [entry for entry in entries if shard is None or shard.holds(entry.student)]
     todo = [entry for entry in entries if regrade or not gradebook.is_graded(entry.student, entry.submission.origin)]
-    summary = Summary(assignment, skipped=len(entries) - len(todo), ignored=ignored,
+    summary = Summary(assignment, skipped=len(entries) - len(todo), ignored=ignored, shard=shard,
+                      other_shards=elsewhere - len(entries),
                       isolation=describe_isolation(not unsafe_no_sandbox, limits),
                       points={name: [] for name in assignment.task_names})
 
@@ -234,25 +253,33 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
         for graded, points in zip(result.tasks, result.points):
             summary.points[graded.task.name].append(points)
 
-    async def grade_all() -> None:
+    async def grade_all(finished) -> None:
         slots: asyncio.Queue = asyncio.Queue()
         for slot in range(max(1, int(jobs))):
             slots.put_nowait(slot)
-        with tqdm(total=len(todo), desc=f"grading {assignment.name}", unit="nb", disable=not progress) as bar:
-            async def one(entry):
-                slot = await slots.get()
-                try:
-                    result = await grade_one(entry, assignment, prepared, limits, given_sources, workdir=workdir,
-                                             sandboxed=not unsafe_no_sandbox, slot=slot)
-                finally:
-                    slots.put_nowait(slot)
-                record(result)
-                bar.update()
 
-            await asyncio.gather(*(one(entry) for entry in todo))
+        async def one(entry):
+            slot = await slots.get()
+            try:
+                result = await job.grade(entry, slot)
+            finally:
+                slots.put_nowait(slot)
+            finished(result)
 
-    if todo:
-        asyncio.run(grade_all())
+        await asyncio.gather(*(one(entry) for entry in todo))
+
+    with gradebook.lock(), ClassBar(f"grading {assignment.name}", len(todo), assignment.max_points, summary.skipped,
+                                    progress) as bar:
+        def finished(result: Grade) -> None:
+            record(result)
+            bar.count(result)
+
+        if todo and scheduler is not None:
+            from .cluster import grade_on_cluster
+
+            summary.isolation = grade_on_cluster(scheduler, jobs, job, todo, finished)
+        elif todo:
+            asyncio.run(grade_all(finished))
     summary.seconds = time.monotonic() - started
     return summary
 

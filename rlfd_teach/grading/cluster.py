@@ -1,0 +1,242 @@
+"""Grading on a Dask cluster: ``rlfd-teach grade --scheduler tcp://HOST:8786`` (or ``--scheduler local``).
+
+A class of thousands is more than one machine grades in an afternoon, so the
+submissions can run on the workers of a `Dask distributed
+<https://distributed.dask.org>`_ cluster.  What travels is one task per
+submission: its :class:`~rlfd_teach.grading.identity.Entry` (the id and the
+file's bytes, read here) and the :class:`~rlfd_teach.grading.job.GradingJob`.
+The worker runs :func:`grade_on_worker`, which grades the submission exactly as
+the local path does (:meth:`GradingJob.grade
+<rlfd_teach.grading.job.GradingJob.grade>`, a sandboxed kernel of its own,
+evaluation against the reference in the worker's process) and sends back the
+:class:`~rlfd_teach.grading.grader.Grade`.
+
+This process stays the only writer of the gradebook and the feedback: each
+grade is recorded here as it arrives, atomically, so a rerun resumes as it does
+locally.  A worker that dies costs a retry: Dask runs its submissions again on
+another worker (a worker killed mid-submission loses nothing, since the
+worker writes nothing), and a submission whose workers keep dying (Dask's
+``allowed-failures``, default 3) is recorded as ``grader-error`` and retried by
+the next run.  At most :data:`IN_FLIGHT_PER_THREAD` submissions per worker
+thread are sent ahead, so neither this process nor the scheduler holds a whole
+class of notebooks at once.  A run left with no worker for ``idle_limit``
+seconds stops with :class:`ClusterUnavailable`; what was graded is kept.
+
+Before the first submission every connected worker is asked for its
+``rlfd_teach`` version and whether bubblewrap works there; a mismatch or a
+worker without a sandbox stops the run with a message naming the worker (a
+worker that joins later and has no sandbox records ``grader-error`` rows that
+say so).  Each kernel on a worker gets a kernel slot unique on its machine
+(:func:`worker_slot`), hence a uid of its own when the worker runs as root.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import functools
+import itertools
+import os
+import socket
+import threading
+import time
+import uuid
+from collections import deque
+from collections.abc import Callable
+from dataclasses import replace
+
+from . import bwrap
+from .job import GradingJob
+from .kernel import remove_leftovers
+
+#: Submissions sent ahead per worker thread (one running, one waiting).
+IN_FLIGHT_PER_THREAD = 2
+#: A worker process's kernel slots: ``pid * SLOTS_PER_PROCESS + k`` for ``0 ≤ k < SLOTS_PER_PROCESS``.
+SLOTS_PER_PROCESS = 256
+#: Seconds without any connected worker after which a run stops (the workers may be starting meanwhile).
+IDLE_LIMIT_S = 600.0
+#: How often the client looks at the cluster while it waits for results.
+POLL_S = 1.0
+
+_slot_lock = threading.Lock()
+_busy_slots: set[int] = set()
+
+
+class ClusterUnavailable(RuntimeError):
+    """The Dask cluster cannot grade: no scheduler, no workers, or workers with another ``rlfd_teach``."""
+
+
+@contextlib.contextmanager
+def worker_slot():
+    """A kernel slot no other kernel on this machine uses meanwhile: ``with worker_slot() as slot: ...``.
+
+    Slots of a worker process are ``pid * SLOTS_PER_PROCESS + k``, ``k`` the
+    lowest free one among the process's threads, so two worker processes on one
+    machine never share a slot (nor a sandbox uid, :func:`~rlfd_teach.grading.bwrap.sandbox_uid`), and
+    none equals a local grader's slots ``0 ... jobs - 1``.
+    """
+    with _slot_lock:
+        k = next(k for k in itertools.count() if k not in _busy_slots)
+        if k >= SLOTS_PER_PROCESS:
+            raise RuntimeError(f"a worker process runs at most {SLOTS_PER_PROCESS} kernels at once; start the "
+                               "Dask workers with fewer threads (--nthreads 1 is best: one kernel per process)")
+        _busy_slots.add(k)
+    try:
+        yield os.getpid() * SLOTS_PER_PROCESS + k
+    finally:
+        with _slot_lock:
+            _busy_slots.discard(k)
+
+
+@functools.cache
+def _remove_leftovers_once(workdir: str | None) -> None:
+    """Delete the sandbox folders that dead graders (e.g. a killed worker) left on this machine, once a process."""
+    remove_leftovers(workdir)
+
+
+def grade_on_worker(entry, job: GradingJob):
+    """Grade one submission on this (worker's) machine: the task each submission is on the cluster.
+
+    Parameters
+    ----------
+    entry : Entry
+        The submission and its id.
+    job : GradingJob
+        What to grade it against, and how.
+
+    Returns
+    -------
+    Grade
+        With ``tasks=()`` (the client puts its own back): tasks hold functions that need not pickle.
+    """
+    if job.sandboxed and (reason := bwrap.unavailable_reason()):
+        grade = job.failed(entry, f"the Dask worker on {socket.gethostname()} has no sandbox ({reason}); it is "
+                                  "retried next run")
+    else:
+        _remove_leftovers_once(job.workdir)
+        with worker_slot() as slot:
+            grade = asyncio.run(job.grade(entry, slot))
+    return replace(grade, tasks=())
+
+
+def worker_state(sandboxed: bool, limits) -> dict:
+    """What the client checks of each worker: its ``rlfd_teach`` version, its sandbox, the isolation it gives."""
+    import rlfd_teach
+
+    from .grader import describe_isolation
+
+    reason = bwrap.unavailable_reason() if sandboxed else None
+    return {"version": rlfd_teach.__version__, "sandbox": reason,
+            "isolation": None if reason else describe_isolation(sandboxed, limits)}
+
+
+def check_workers(client, job: GradingJob) -> str:
+    """Refuse a cluster whose workers cannot grade; return what isolation the workers give, in a few words.
+
+    Raises
+    ------
+    ClusterUnavailable
+        When a worker has another version of ``rlfd_teach``.
+    ~rlfd_teach.grading.bwrap.SandboxUnavailable
+        When a worker has no working bubblewrap (and the job is sandboxed).
+    """
+    import rlfd_teach
+
+    states = client.run(worker_state, job.sandboxed, job.limits)
+    for address, state in sorted(states.items()):
+        if state["version"] != rlfd_teach.__version__:
+            raise ClusterUnavailable(f"the Dask worker {address} has rlfd_teach {state['version']}, this grader "
+                                     f"{rlfd_teach.__version__}: install the same version on every worker")
+        if state["sandbox"]:
+            raise bwrap.SandboxUnavailable(
+                f"the Dask worker {address} has no sandbox for the submissions: {state['sandbox']}. Install "
+                "bubblewrap (≥ 0.8) there and allow it unprivileged user namespaces (or run the worker as root, "
+                "or in a privileged pod), or pass --unsafe-no-sandbox to run student code unconfined")
+    kinds = sorted({state["isolation"] for state in states.values()})
+    return f"on {len(states)} Dask worker(s) at start: " + " | ".join(kinds) if kinds else "on Dask workers"
+
+
+@contextlib.contextmanager
+def dask_client(scheduler: str, n_workers: int):
+    """A ``distributed.Client`` of ``scheduler`` (``"local"``: a LocalCluster of ``n_workers`` processes)."""
+    from ..experiments.backends import trial_backend
+
+    try:
+        with trial_backend(scheduler, n_jobs=n_workers) as backend:
+            yield backend.client
+    except OSError as error:  # distributed's connection failures and timeouts are OSErrors
+        raise ClusterUnavailable(f"cannot reach the Dask scheduler at {scheduler} ({type(error).__name__}: "
+                                 f"{error}); start one with `dask scheduler` and workers with `dask worker "
+                                 f"{scheduler} --nthreads 1`") from None
+
+
+def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, finished: Callable,
+                     idle_limit: float = IDLE_LIMIT_S) -> str:
+    """Grade ``entries`` on the cluster, calling ``finished(grade)`` here for each, as it arrives.
+
+    Parameters
+    ----------
+    scheduler : str
+        ``"local"`` or a scheduler address such as ``tcp://HOST:8786``.
+    n_workers : int
+        Worker processes of a LocalCluster (unused with an address).
+    job : GradingJob
+        What every submission is graded against.
+    entries : list of Entry
+        The submissions to grade.
+    finished : callable
+        Records one :class:`~rlfd_teach.grading.grader.Grade` (this process is the only writer).
+    idle_limit : float
+        Seconds without any worker after which the run stops.
+
+    Returns
+    -------
+    str
+        The isolation the workers reported.
+
+    Raises
+    ------
+    ClusterUnavailable
+        No scheduler, a worker of another version, or no worker for ``idle_limit`` seconds.
+    """
+    from distributed import wait
+
+    with dask_client(scheduler, n_workers) as client:
+        isolation = check_workers(client, job)
+        waiting, running = deque(entries), {}
+        idle_since = None
+        while waiting or running:
+            threads = sum(client.nthreads().values())
+            while waiting and len(running) < max(IN_FLIGHT_PER_THREAD, IN_FLIGHT_PER_THREAD * threads):
+                entry = waiting.popleft()
+                future = client.submit(grade_on_worker, entry, job, pure=False,
+                                       key=f"rlfd-grade-{entry.student}-{uuid.uuid4().hex[:12]}")
+                running[future] = entry
+            try:
+                done = wait(list(running), timeout=POLL_S, return_when="FIRST_COMPLETED").done
+            except (TimeoutError, asyncio.TimeoutError):
+                done = set()
+            for future in done:
+                finished(_result(future, running.pop(future), job))
+            if done or threads:
+                idle_since = None
+            elif idle_since is None:
+                idle_since = time.monotonic()
+            elif time.monotonic() - idle_since > idle_limit:
+                raise ClusterUnavailable(
+                    f"no Dask worker has been connected to {scheduler} for {idle_limit:g} s; "
+                    f"{len(waiting) + len(running)} submission(s) were not graded (the gradebook keeps the "
+                    "others: run the command again once workers are up)")
+    return isolation
+
+
+def _result(future, entry, job: GradingJob):
+    """The grade a finished future brings, with the job's tasks; ``grader-error`` if its task failed."""
+    try:
+        grade = replace(future.result(), tasks=job.assignment.tasks)
+    except Exception as error:  # noqa: BLE001 -- KilledWorker, a lost connection...: one row, retried next run
+        grade = job.failed(entry, f"the Dask task grading it failed ({type(error).__name__}: {error}); it is "
+                                  "retried next run")
+    finally:
+        future.release()
+    return grade
