@@ -18,7 +18,7 @@ import pytest
 
 from rlfd_teach.cli import main
 from rlfd_teach.grading.class_figure import MIN_STUDENTS, class_scores, write_class_figure
-from rlfd_teach.grading.gradebook import GRADER_ERROR, Gradebook
+from rlfd_teach.grading.gradebook import GRADER_ERROR, Gradebook, GradebookBusy
 from rlfd_teach.grading.grader import grade
 from rlfd_teach.grading.kernel import remove_leftovers
 from rlfd_teach.grading.live import ClassBar
@@ -113,6 +113,8 @@ def test_merge_refuses_conflicting_rows_and_writes_nothing(tmp_path):
     assert (tmp_path / "out.csv").read_bytes() == before
     merge_gradebooks([second], tmp_path / "out.csv")  # an existing out is one more input: its rows stay
     assert sorted(Gradebook(tmp_path / "out.csv", TASKS).rows) == ["ann", "ben", "cem", "dia"]
+    with Gradebook(tmp_path / "out.csv", TASKS).lock(), pytest.raises(GradebookBusy, match="another grader"):
+        merge_gradebooks([second], tmp_path / "out.csv")
 
 
 def test_merge_refuses_gradebooks_of_other_assignments(tmp_path):

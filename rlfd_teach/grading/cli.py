@@ -107,9 +107,14 @@ def class_progress(args: argparse.Namespace) -> int:
 
 def grade_merge(args: argparse.Namespace) -> int:
     """``rlfd-teach grade-merge GRADEBOOK... --out MERGED``: join the shards' gradebooks."""
+    from .gradebook import GradebookBusy
     from .merge import merge_gradebooks
 
-    print(merge_gradebooks(args.gradebooks, args.out))
+    try:
+        print(merge_gradebooks(args.gradebooks, args.out))
+    except GradebookBusy as error:
+        print(f"rlfd-teach grade-merge: {error}", file=sys.stderr)
+        return 2
     return 0
 
 

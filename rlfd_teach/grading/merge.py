@@ -6,7 +6,9 @@ gradebooks must have the same columns (the same assignment).  A student found
 in more than one of them is taken once when the rows agree; a ``grader-error``
 row (the grader failed, nothing was graded) gives way to a real grade from
 another gradebook; any other disagreement is a conflict, and the merge refuses
-with every conflicting student named and writes nothing.  An existing ``out``
+with every conflicting student named and writes nothing.  The merge holds
+``out``'s lock (:meth:`~rlfd_teach.grading.gradebook.Gradebook.lock`), so no
+grader writes it meanwhile.  An existing ``out``
 is one more input, so merging again after a shard was rerun brings its new rows
 in and keeps the others.
 """
@@ -91,12 +93,19 @@ def merge_gradebooks(paths, out) -> Merged:
     ------
     ValueError
         When the gradebooks have different columns, or disagree on a student (each one named).
+    ~rlfd_teach.grading.gradebook.GradebookBusy
+        When a grader is writing ``out``.
     """
     out = Path(out)
     inputs = list(dict.fromkeys(Path(path) for path in paths))
     if not inputs:
         raise ValueError("grade-merge needs at least one gradebook to merge")
     tasks = task_columns(inputs[0])
+    with Gradebook(out, tasks).lock():  # no grader writes ``out`` meanwhile
+        return _merge(inputs, out, tasks)
+
+
+def _merge(inputs: list[Path], out: Path, tasks: list[str]) -> Merged:
     existed = out.exists()
     target = Gradebook(out, tasks)
     books = ([target] if existed else []) + [Gradebook(path, tasks) for path in inputs if path != out]
