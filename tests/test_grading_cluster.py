@@ -8,6 +8,8 @@ runs a submission, and must write the gradebook and feedback the local path writ
 from __future__ import annotations
 
 import csv
+import pickle
+import shutil
 import threading
 import time
 from collections import Counter
@@ -17,14 +19,19 @@ import nbformat
 import pytest
 
 from rlfd_teach.cli import main
+from rlfd_teach.grading.assignment import load_assignment
 from rlfd_teach.grading.class_figure import MIN_STUDENTS, class_scores, write_class_figure
+from rlfd_teach.grading.cluster import grade_on_worker, shipped
 from rlfd_teach.grading.gradebook import GRADER_ERROR, Gradebook, GradebookBusy
 from rlfd_teach.grading.grader import grade
+from rlfd_teach.grading.identity import assign
+from rlfd_teach.grading.job import GradingJob
 from rlfd_teach.grading.kernel import remove_leftovers
 from rlfd_teach.grading.live import ClassBar
 from rlfd_teach.grading.merge import merge_gradebooks
 from rlfd_teach.grading.runner import Limits
 from rlfd_teach.grading.shards import Shard, shard_of
+from rlfd_teach.grading.submissions import collect
 
 pytestmark = pytest.mark.xdist_group("grading-kernels")
 
@@ -173,6 +180,19 @@ def test_the_live_bar_shows_the_class_so_far(capsys):
         assert bar.postfix() == "mean 4.0/7 | graded 2, timeout 1"
     shown = capsys.readouterr().err
     assert "grading x (2 already graded)" in shown and "3/3" in shown and "mean 4.0/7 | graded 2, timeout 1" in shown
+
+
+def test_a_worker_grades_the_bytes_the_client_read_not_the_clients_files(tmp_path):
+    hand_in(tmp_path / "class", "ann", b"")
+    hand_in(tmp_path / "class", "ben", b"{not json")
+    entries, _ = assign(collect([tmp_path / "class"]), ASSIGNMENT, {})
+    sent = [pickle.loads(pickle.dumps(shipped(entry))) for entry in entries]  # as Dask sends them
+    shutil.rmtree(tmp_path / "class")  # the worker's machine does not have the submissions
+    job = pickle.loads(pickle.dumps(GradingJob.of(load_assignment(SOLUTION), sandboxed=False)))
+    assert job.assignment.tasks == load_assignment(SOLUTION).tasks  # rebuilt from the registry, not pickled
+    grades = [grade_on_worker(entry, job) for entry in sent]
+    assert [(g.student, g.status, g.tasks) for g in grades] == [("ann", "empty", ()), ("ben", "corrupt", ())]
+    assert grade_on_worker(entries[0], job).status == "not-a-notebook"  # unread, the file is gone
 
 
 # --- a real cluster ------------------------------------------------------------------------------------------------

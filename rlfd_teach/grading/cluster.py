@@ -4,7 +4,8 @@ A class of thousands is more than one machine grades in an afternoon, so the
 submissions can run on the workers of a `Dask distributed
 <https://distributed.dask.org>`_ cluster.  What travels is one task per
 submission: its :class:`~rlfd_teach.grading.identity.Entry` (the id and the
-file's bytes, read here) and the :class:`~rlfd_teach.grading.job.GradingJob`.
+file's bytes, read here just before it is sent, :func:`shipped`, so the workers
+need no access to the submissions) and the :class:`~rlfd_teach.grading.job.GradingJob`.
 The worker runs :func:`grade_on_worker`, which grades the submission exactly as
 the local path does (:meth:`GradingJob.grade
 <rlfd_teach.grading.job.GradingJob.grade>`, a sandboxed kernel of its own,
@@ -170,6 +171,11 @@ def dask_client(scheduler: str, n_workers: int):
                                  f"{scheduler} --nthreads 1`") from None
 
 
+def shipped(entry):
+    """``entry`` with its file's bytes read here: a worker need not see this machine's files."""
+    return replace(entry, submission=entry.submission.loaded())
+
+
 def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, finished: Callable,
                      idle_limit: float = IDLE_LIMIT_S) -> str:
     """Grade ``entries`` on the cluster, calling ``finished(grade)`` here for each, as it arrives.
@@ -208,7 +214,7 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
         while waiting or running:
             threads = sum(client.nthreads().values())
             while waiting and len(running) < max(IN_FLIGHT_PER_THREAD, IN_FLIGHT_PER_THREAD * threads):
-                entry = waiting.popleft()
+                entry = shipped(waiting.popleft())
                 future = client.submit(grade_on_worker, entry, job, pure=False,
                                        key=f"rlfd-grade-{entry.student}-{uuid.uuid4().hex[:12]}")
                 running[future] = entry
