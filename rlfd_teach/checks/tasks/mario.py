@@ -153,6 +153,12 @@ def _no_enemy_at_zero(features):
     return vector
 
 
+def _integer_vector(features):
+    return np.trunc(vector_by_the_library(features))
+
+
+_TRUNCATED = Mistake(_integer_vector, "the offsets became 0 (or 1): written into an *integer* array, (dx + 10)/21 is "
+                                      "truncated; make a float array first, np.array(features, dtype=float)")
 _OVER_20 = Mistake(_over_20, "divide dx + 10 (and dy + 10) by 21, the width of the window, not by 20: 'no enemy' "
                              "(11 + 10)/21 = 1 then sits just beyond the window's far corner at 20/21")
 _NOT_SHIFTED = Mistake(_not_shifted, "shift the offsets by 10 before scaling, (dx + 10)/21, so that they lie in [0, 1]")
@@ -166,9 +172,9 @@ mario_state_vector = Task(
     quantity="vector",
     where=_where_state,
     checks=(
-        Check("an enemy in the window", enemy_states, mistakes=(_OVER_20, _NOT_SHIFTED)),
+        Check("an enemy in the window", enemy_states, mistakes=(_OVER_20, _NOT_SHIFTED, _TRUNCATED)),
         Check("no enemy: the offsets map to 1", no_enemy_states, mistakes=(_ENEMY_AT_ZERO, _OVER_20, _NOT_SHIFTED)),
-        Check("random abstract states", random_states, mistakes=(_OVER_20, _NOT_SHIFTED, _ENEMY_AT_ZERO)),
+        Check("random abstract states", random_states, mistakes=(_OVER_20, _NOT_SHIFTED, _ENEMY_AT_ZERO, _TRUNCATED)),
     ),
 )
 
@@ -222,6 +228,19 @@ def _ignoring_the_action(demo_features, demo_actions, query_features, sigma):
     return np.repeat(best[:, :1], N_ACTIONS, axis=1)
 
 
+def _raw_features(demo_features, demo_actions, query_features, sigma):
+    """Q₀ with Φᴰ's Gaussians on the raw features (the library's Φᴰ refuses states outside [0, 1])."""
+    demo, queries = np.asarray(demo_features, dtype=np.float64), np.asarray(query_features, dtype=np.float64)
+    similarity = np.exp(-((queries[:, None, :] - demo[None, :, :]) ** 2).sum(axis=2) / (2 * sigma))
+    table = np.zeros((len(queries), N_ACTIONS))
+    for action in np.unique(np.asarray(demo_actions)):
+        table[:, action] = similarity[:, np.asarray(demo_actions) == action].max(axis=1)
+    return table
+
+
+_RAW = Mistake(_raw_features, "these are similarities of the *raw* features: Φᴰ compares normalised states s̄ "
+                              "(mario_state_vector of each demonstrated and queried state), in which dx and dy lie "
+                              "in [0, 1] like the booleans")
 _NO_HALF = Mistake(lambda d, a, q, sigma: initial_q_by_the_library(d, a, q, sigma / 2),
                    "the exponent is −½ (s̄ − s̄ᵈ)ᵀ Σ⁻¹ (s̄ − s̄ᵈ): divide ‖s̄ − s̄ᵈ‖² by 2σ, not by σ")
 _SIGMA_SQUARED = Mistake(lambda d, a, q, sigma: initial_q_by_the_library(d, a, q, sigma**2),
@@ -240,7 +259,7 @@ mario_initial_q = Task(
               mistakes=(_IGNORES_ACTION,),
               symptoms=(Symptom(different_shape, "return one row per queried state and one column per action: "
                                                  "shape (len(query_features), 12)"),)),
-        Check("the paper's σ = 0.5", papers_sigma, mistakes=(_SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
-        Check("other σ", other_sigmas, mistakes=(_SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
+        Check("the paper's σ = 0.5", papers_sigma, mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
+        Check("other σ", other_sigmas, mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
     ),
 )
