@@ -385,19 +385,78 @@ def test_each_task_belongs_to_the_exercise_whose_check_cells_call_it():
     assert called == check.all_tasks().exercises
 
 
+def _row(table, exercise="Exercise 04"):
+    return next(row for row in table.rows if row.label == exercise)
+
+
 def test_progress_shows_the_last_result_of_each_task(progress_file):
     check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)  # fails on terminal transitions
     check.gaussian_similarity(correct_similarity)
-    first = check.progress()
-    row = next(row for row in first.rows if row.label == "04_demo_potential")
+    row = _row(check.progress())
     assert (row.passed, row.total) == (1, 3)
-    assert "✓ gaussian_similarity" in row.detail and "✗ shaping_reward" in row.detail
+    assert "✓ gaussian_similarity" in row.detail and "◐ shaping_reward 1/2 checks" in row.detail
     assert "· demo_potential" in row.detail
     check.shaping_reward(correct_shaping)  # the last run counts
-    row = next(row for row in check.progress().rows if row.label == "04_demo_potential")
+    row = _row(check.progress())
     assert row.passed == 2 and row.bar(width=3) == "██░"
     assert "Your progress: 2 of 30 tasks pass" in repr(check.progress())
     assert json.loads(progress_file.read_text())["tasks"]["shaping_reward"]["status"] == "passed"
+
+
+def test_a_partial_pass_shows_its_checks_and_points_and_never_the_mark_of_a_stub(progress_file):
+    def stub(*args):
+        raise NotImplementedError()
+
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)  # 1 of 2 checks: half its points
+    check.demo_potential(stub)
+    check.gaussian_similarity(lambda s, s_d, sigma: 2.0)  # runs, passes nothing
+    exercises = Path(__file__).resolve().parents[1] / "exercises"
+    table = check.progress(exercises=exercises)
+    detail = _row(table).detail
+    assert "◐ shaping_reward 1/2 checks, 1 of 2 points" in detail
+    assert "○ demo_potential (3 points)" in detail and "demo_potential 0/" not in detail
+    assert "✗ gaussian_similarity 0/3 checks, 0 of 2 points" in detail
+    assert "1 more passes some of its checks" in table.title and "of 69 points" in table.title
+    marks = {line.split()[0] for line in detail.split("  ") if line}
+    assert marks == {"◐", "○", "✗"}
+    assert check.demo_potential.run(stub).summary().startswith("○ demo_potential")
+
+
+def test_points_come_from_the_test_cells_of_the_exercise(tmp_path, progress_file):
+    import nbformat
+
+    notebook = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("check.shaping_reward(shaping_reward)")
+    cell.metadata["nbgrader"] = {"grade": True, "grade_id": "c", "points": 5, "solution": False}
+    notebook.cells.append(cell)
+    nbformat.write(notebook, tmp_path / "04_demo_potential.ipynb")
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)
+    detail = _row(check.progress(exercises=tmp_path)).detail
+    assert "◐ shaping_reward 1/2 checks, 2.5 of 5 points" in detail and "· demo_potential" in detail
+
+
+def test_a_check_run_in_a_lecture_never_marks_the_exercise(progress_file, monkeypatch):
+    from rlfd_teach.checks.progress import record
+
+    report = check.gaussian_similarity.run(correct_similarity)
+    assert record(report, notebook=Path("notebooks/00_welcome.ipynb")) is False
+    monkeypatch.setenv("JPY_SESSION_NAME", "notebooks/00_welcome.ipynb")  # what JupyterLab tells the kernel
+    check.gaussian_similarity(correct_similarity)  # lecture 00 shows this very call
+    assert "· gaussian_similarity" in _row(check.progress()).detail and not progress_file.exists()
+    monkeypatch.setenv("JPY_SESSION_NAME", "exercises/04_demo_potential.ipynb")
+    check.gaussian_similarity(correct_similarity)
+    assert "✓ gaussian_similarity" in _row(check.progress()).detail
+    assert record(report, notebook=Path("04_demo_potential-Copy1.ipynb")) is True  # a copy of the exercise counts
+
+
+def test_what_a_student_reads_names_no_file_and_no_internal_name(progress_file):
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)
+    table = check.progress()
+    shown = repr(table) + table._repr_html_()
+    assert str(progress_file) not in shown and "progress.json" not in shown and str(Path.home()) not in shown
+    assert "rlfd-teach" not in shown and str(progress_file.parent) not in shown
+    assert not any(exercise in shown for exercise in check.all_tasks().exercises.values())
+    assert "rlfd_teach" not in shown and ".py" not in shown and ".ipynb" not in shown
 
 
 def test_progress_survives_an_unreadable_or_unwritable_file(progress_file, capsys):

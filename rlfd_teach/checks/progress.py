@@ -1,13 +1,15 @@
 """Where a student stands: which tasks of which exercise pass, as a table and a bar.
 
-Every ``check.<task>(function)`` a student runs records its result (the task, its status, the checks
-passed) in a small JSON file under the user's data folder, ``$XDG_DATA_HOME/rlfd-teach/progress.json``
-(``~/.local/share/rlfd-teach/progress.json``; set ``RLFD_TEACH_PROGRESS`` to another file, e.g. one next
-to the notebooks).  The last run of a task counts.  The file is written atomically
+Every ``check.<task>(function)`` a student runs in the task's exercise records its result (the task, its
+status, the checks passed and the share of the task's points) in a small JSON file under the user's data
+folder, ``$XDG_DATA_HOME/rlfd-teach/progress.json`` (``~/.local/share/rlfd-teach/progress.json``; set
+``RLFD_TEACH_PROGRESS`` to another file, e.g. one next to the notebooks).  The last run of a task counts;
+a check run in another notebook (a lecture showing a check at work) is not recorded
+(:func:`~rlfd_teach.checks.exercises.runs_in_exercise`).  The file is written atomically
 (:mod:`rlfd_teach.atomic`); when it cannot be written (a read-only home), the check still shows its
 result and the progress is simply not kept.
 
-``check.progress()`` shows that file; :func:`gradebook_progress` shows the same view for an instructor
+``check.progress()`` shows that file, with each task's points where the exercise notebooks can be found; :func:`gradebook_progress` shows the same view for an instructor
 over a gradebook CSV of ``rlfd-teach grade`` (one row per student, one column of points per task).
 """
 
@@ -21,11 +23,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..atomic import write_text
+from .exercises import current_notebook, exercise_folders, runs_in_exercise, task_points
 from .registry import all_tasks
-from .report import PASSED, TaskReport
+from .report import NOT_IMPLEMENTED, PASSED, TaskReport
 
 BAR_WIDTH = 20
 _FORMAT_VERSION = 1
+_PARTIAL, _NOT_RUN = "partial", "not run"
+_MARKS = {PASSED: "✓", _PARTIAL: "◐", "failed": "✗", NOT_IMPLEMENTED: "○", _NOT_RUN: "·"}
+LEGEND = "✓ passes, ◐ passes some of its checks, ✗ passes none, ○ not implemented yet, · not run yet"
 
 
 def progress_path() -> Path:
@@ -48,11 +54,19 @@ def load_results(path: Path | None = None) -> dict[str, dict]:
         else {}
 
 
-def record(report: TaskReport, path: Path | None = None) -> bool:
-    """Keep ``report`` as the task's last result; return False when the file could not be written."""
+def record(report: TaskReport, path: Path | None = None, notebook: Path | None = None) -> bool:
+    """Keep ``report`` as the task's last result; return whether it was kept.
+
+    It is not kept when the check ran in another notebook than the task's exercise (``notebook``, by
+    default the one this kernel runs), or when the file could not be written.
+    """
+    notebook = current_notebook() if notebook is None else Path(notebook)
+    if not runs_in_exercise(all_tasks().exercises.get(report.task, ""), notebook):
+        return False
     path = progress_path() if path is None else Path(path)
     results = load_results(path)
-    results[report.task] = {"status": report.status, "passed_checks": report.n_passed, "checks": len(report.checks)}
+    results[report.task] = {"status": report.status, "passed_checks": report.n_passed, "checks": len(report.checks),
+                            "fraction": round(report.fraction, 6)}
     text = json.dumps({"version": _FORMAT_VERSION, "tasks": dict(sorted(results.items()))}, indent=1,
                       ensure_ascii=False)
     try:
@@ -104,28 +118,81 @@ class ProgressTable:
         return f"<div><b>{html.escape(self.title)}</b><table><tr>{head}</tr>{body}</table></div>"
 
 
-def _mark(result: dict | None) -> str:
+def _state(result: dict | None) -> str:
+    """What a recorded result means for the student: passed, partial, failed, not implemented or not run."""
     if result is None:
-        return "·"
-    return "✓" if result.get("status") == PASSED else "✗"
+        return _NOT_RUN
+    status = result.get("status")
+    if status in (PASSED, NOT_IMPLEMENTED):
+        return status
+    return _PARTIAL if _number(result.get("passed_checks")) > 0 else "failed"
 
 
-def progress(path: Path | None = None) -> ProgressTable:
-    """Which tasks of which exercise pass, from the checks you ran (✓ passed, ✗ failed, · not run yet)."""
+def _number(value) -> float:
+    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else 0.0
+
+
+def _earned_share(result: dict | None) -> float:
+    """The share of the task's points its last run earned (the passed checks' weights; k/n in old files)."""
+    if _state(result) in (_NOT_RUN, NOT_IMPLEMENTED):
+        return 0.0
+    if "fraction" in result:
+        return min(max(_number(result["fraction"]), 0.0), 1.0)
+    checks = _number(result.get("checks"))
+    return _number(result.get("passed_checks")) / checks if checks else 0.0
+
+
+def _task_text(name: str, result: dict | None, points: float | None) -> str:
+    """'◐ demo_potential 4/5 checks, 2.4 of 3 points': the mark, the checks passed, the points earned."""
+    state = _state(result)
+    parts = [f"{_MARKS[state]} {name}"]
+    if state in (PASSED, _PARTIAL, "failed"):
+        parts.append(f" {int(_number(result.get('passed_checks')))}/{int(_number(result.get('checks')))} checks")
+    if points is not None and len(parts) > 1:
+        parts.append(f", {_earned_share(result) * points:.3g} of {_points_text(points)}")
+    elif points is not None:
+        parts.append(f" ({_points_text(points)})")
+    return "".join(parts)
+
+
+def _points_text(points: float) -> str:
+    return f"{points:g} point{'' if points == 1 else 's'}"
+
+
+def exercise_label(exercise: str) -> str:
+    """'Exercise 04' for the exercise ``04_demo_potential`` (what a student calls it, not its file's name)."""
+    number = exercise.split("_", 1)[0]
+    return f"Exercise {number}" if number.isdigit() else "Other tasks"
+
+
+def progress(path: Path | None = None, exercises: Path | None = None) -> ProgressTable:
+    """Which tasks of which exercise pass, from the checks you ran in the exercises, with their points.
+
+    ``exercises`` is the folder of the exercise notebooks, whose test cells hold the points; by default
+    they are looked for next to the running notebook, in the working folder and in the course's clone.
+    """
     results, catalogue = load_results(path), all_tasks()
-    exercises: dict[str, list[str]] = {}
+    by_exercise: dict[str, list[str]] = {}
     for name in catalogue:
-        exercises.setdefault(catalogue.exercises.get(name, ""), []).append(name)
+        by_exercise.setdefault(catalogue.exercises.get(name, ""), []).append(name)
+    folders = [Path(exercises)] if exercises is not None else exercise_folders(current_notebook())
+    points = task_points(by_exercise, folders)
     rows = []
-    for exercise in sorted(exercises):
-        names = exercises[exercise]
-        passed = sum(results.get(name, {}).get("status") == PASSED for name in names)
-        rows.append(Row(exercise, passed, len(names), "  ".join(f"{_mark(results.get(name))} {name}"
-                                                                 for name in names)))
+    for exercise in sorted(by_exercise):
+        names = by_exercise[exercise]
+        passed = sum(_state(results.get(name)) == PASSED for name in names)
+        tasks = "  ".join(_task_text(name, results.get(name), points.get(name)) for name in names)
+        rows.append(Row(exercise_label(exercise), passed, len(names), tasks))
     done = sum(row.passed for row in rows)
-    return ProgressTable(f"Your progress: {done} of {sum(row.total for row in rows)} tasks pass "
-                         f"(✓ passed, ✗ failed, · not run yet; from {progress_path() if path is None else path})",
-                         ("exercise", "tasks passed", "tasks"), tuple(rows))
+    some = sum(_state(results.get(name)) == _PARTIAL for name in catalogue)
+    title = f"Your progress: {done} of {len(catalogue)} tasks pass"
+    if some:
+        title += f", {some} more pass{'es' * (some == 1)} some of {'its' if some == 1 else 'their'} checks"
+    if points:
+        earned = sum(_earned_share(results.get(name)) * value for name, value in points.items())
+        title += f"; {earned:.3g} of {_points_text(sum(points.values()))}"
+    return ProgressTable(f"{title} ({LEGEND})", ("exercise", "tasks passed", "tasks: checks passed, points"),
+                         tuple(rows))
 
 
 def gradebook_progress(gradebook, max_points: dict[str, float]) -> ProgressTable:

@@ -70,12 +70,12 @@ class TaskReport:
         return sum(check.passed for check in self.checks)
 
     def summary(self) -> str:
-        """One line: '✓ gaussian_similarity: all 3 checks passed' or what went wrong."""
+        """One line: '✓ gaussian_similarity: all 3 checks passed', '○ …: not implemented yet' or what went wrong."""
         if self.passed:
             count = {1: "the check", 2: "both checks"}.get(len(self.checks), f"all {len(self.checks)} checks")
             return f"✓ {self.task}: {count} passed"
         if self.message:
-            return f"✗ {self.task}: {self.message}"
+            return f"{'○' if self.status == NOT_IMPLEMENTED else '✗'} {self.task}: {self.message}"
         return f"✗ {self.task}: {self.n_passed} of {len(self.checks)} checks passed"
 
     def text(self) -> str:
@@ -106,7 +106,7 @@ class TaskReport:
 
     def html(self) -> str:
         """HTML, for notebooks and feedback files."""
-        colour = _GREEN if self.passed else _RED
+        colour = _GREEN if self.passed else _GREY if self.status == NOT_IMPLEMENTED else _RED
         parts = [f'<div class="rlfd-check"><div style="color:{colour};font-weight:bold">'
                  f"{html.escape(self.summary())}</div>"]
         if not self.message:
