@@ -9,7 +9,8 @@ a check run in another notebook (a lecture showing a check at work) is not recor
 (:mod:`rlfd_teach.atomic`); when it cannot be written (a read-only home), the check still shows its
 result and the progress is simply not kept.
 
-``check.progress()`` shows that file, with each task's points where the exercise notebooks can be found; :func:`gradebook_progress` shows the same view for an instructor
+``check.progress()`` shows that file, with each task's points where the exercise notebooks can be
+found; :func:`gradebook_progress` shows the same view for an instructor
 over a gradebook CSV of ``rlfd-teach grade`` (one row per student, one column of points per task).
 """
 
@@ -86,6 +87,7 @@ class Row:
     detail: str
 
     def bar(self, width: int = BAR_WIDTH) -> str:
+        """The share ``passed / total`` as a bar of ``width`` blocks."""
         filled = round(width * self.passed / self.total) if self.total else 0
         return "█" * filled + "░" * (width - filled)
 
@@ -99,6 +101,7 @@ class ProgressTable:
     rows: tuple[Row, ...]
 
     def text(self) -> str:
+        """The table as plain text: the title, the header and one line per row."""
         width = max([len(self.header[0]), *(len(row.label) for row in self.rows)])
         lines = [self.title, f"{self.header[0].ljust(width)}  {self.header[1].ljust(BAR_WIDTH + 7)}  {self.header[2]}"]
         lines += [f"{row.label.ljust(width)}  {row.bar()} {row.passed:>2}/{row.total:<3}  {row.detail}"

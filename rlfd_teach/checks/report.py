@@ -33,6 +33,8 @@ class Diagnosis:
 
 @dataclass(frozen=True)
 class CheckResult:
+    """Whether one check passed, its weight, and the diagnosis of its first wrong input when it did not."""
+
     name: str
     weight: float
     passed: bool
@@ -57,6 +59,7 @@ class TaskReport:
 
     @property
     def passed(self) -> bool:
+        """Whether every check passed."""
         return self.status == PASSED
 
     @property
@@ -67,6 +70,7 @@ class TaskReport:
 
     @property
     def n_passed(self) -> int:
+        """The number of checks passed."""
         return sum(check.passed for check in self.checks)
 
     def summary(self) -> str:

@@ -33,8 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .compare import WRONG_VALUE, Tolerance, format_pair, format_value
-from .report import (FAILED, MISSING, NOT_EVALUATED, NOT_IMPLEMENTED, PASSED, CheckResult, Diagnosis,
-                     TaskReport)
+from .report import FAILED, MISSING, NOT_EVALUATED, NOT_IMPLEMENTED, PASSED, CheckResult, Diagnosis, TaskReport
 from .wire import ChangedInputs, Raised, WireError, call_cases, decode, encode, read_outcomes
 
 #: The seed of the inputs students see; graders may pass a secret one instead.
@@ -82,6 +81,7 @@ class Symptom:
     hint: str
 
     def shown_by(self, received, expected, args: tuple) -> bool:
+        """Whether ``received`` shows the symptom (False when its test raises)."""
         try:
             return bool(self.test(received, expected, *args))
         except Exception:  # a symptom test must not turn a diagnosis into a crash (a str where an array was due)
@@ -163,6 +163,7 @@ class Task:
 
     @property
     def function_name(self) -> str:
+        """The name of the student's function: ``function``, else the task's name."""
         return self.function or self.name
 
     def prepare(self, seed: int | None = None) -> PreparedTask:
@@ -175,8 +176,9 @@ class Task:
         return prepared.evaluate(call_cases(function, prepared.encoded_cases))
 
     def __call__(self, function, seed: int | None = None, points: float | None = None) -> float | None:
-        """Check ``function``, show the result (a green pass, or what is wrong and why) and record it for
-        ``check.progress()``.
+        """Check ``function``, show the result and record it for ``check.progress()``.
+
+        The result is a green pass, or what is wrong and why.
 
         With ``points`` (a test cell's value in nbgrader's partial-credit mode:
         ``check.gaussian_similarity(gaussian_similarity, points=2)``), return

@@ -15,11 +15,19 @@ import math
 
 import numpy as np
 
-from ...c45.criteria import added_errors, estimated_errors, gain, gain_ratio as library_gain_ratio, info, split_info
+from ...c45.criteria import added_errors, estimated_errors, gain, info, split_info
+from ...c45.criteria import gain_ratio as library_gain_ratio
 from ...c45.golf import GOLF_ATTRIBUTES, golf_data
 from ...c45.grow import grow_tree as library_grow_tree
-from ...c45.splits import (admissible_cuts, best_split, branch_class_weights, continuous_split, make_search_space,
-                           minimum_split_weight, reported_threshold)
+from ...c45.splits import (
+    admissible_cuts,
+    best_split,
+    branch_class_weights,
+    continuous_split,
+    make_search_space,
+    minimum_split_weight,
+    reported_threshold,
+)
 from ..task import Check, Mistake, Symptom, Task, different_shape
 
 #: The exercise (solutions/<name>.ipynb) whose check cells call this module's tasks.
@@ -80,6 +88,7 @@ _ENTROPY_NAN = Symptom(_nan_with_absent_class(lambda labels: [labels]), _ZERO_LO
 
 
 def golf_labels(rng):
+    """The 14 classes of Quinlan's golf data (9 Play, 5 Don't Play)."""
     return [(golf_data()[1],)]
 
 
@@ -163,7 +172,7 @@ _SUBSET_NAN = Symptom(_nan_with_absent_class(_subsets), _ZERO_LOG_ZERO.replace("
 
 
 def golf_nominal(rng):
-    """outlook (gain 0.247) and windy (gain 0.048)."""
+    """The golf data's outlook (gain 0.247) and windy (gain 0.048)."""
     X, y = golf_data()
     return [(X[:, 0].astype(np.int64), y), (X[:, 3].astype(np.int64), y)]
 
@@ -176,6 +185,7 @@ def telling_and_useless(rng):
 
 
 def random_attributes(rng):
+    """Random nominal attributes in which every value occurs, with 2 or 3 classes."""
     cases = []
     for n_values, n_classes, n in ((2, 2, 12), (3, 2, 20), (4, 3, 25), (3, 3, 9)):
         values = np.append(np.arange(n_values), rng.integers(0, n_values, n - n_values))  # every value occurs
@@ -212,7 +222,7 @@ def _split_info(values, labels):
 
 
 def gain_ratio_by_the_library(values, labels):
-    """gain ratio(X) = gain(X) / split info(X), 0 when split info is 0 (:func:`rlfd_teach.c45.criteria.gain_ratio`)."""
+    """The gain ratio, gain(X) / split info(X), 0 when split info is 0 (:func:`rlfd_teach.c45.criteria.gain_ratio`)."""
     return float(library_gain_ratio(information_gain_by_the_library(values, labels), _split_info(values, labels)))
 
 
@@ -239,6 +249,7 @@ _RATIO_MISTAKES = (_RETURNED_GAIN, _BY_CLASS_ENTROPY, _BY_LOG_OF_VALUES, _MIXED_
 
 
 def golf_outlook(rng):
+    """Outlook on Quinlan's golf data: gain ratio 0.156."""
     X, y = golf_data()
     return [(X[:, 0].astype(np.int64), y)]
 
@@ -250,6 +261,7 @@ def identifiers(rng):
 
 
 def single_value(rng):
+    """An attribute with one value, which does not split the cases."""
     return [(np.zeros(6, dtype=np.int64), rng.integers(0, 2, 6))]
 
 
@@ -435,7 +447,8 @@ def edges_and_ties(rng):
     n = 12
     values = np.round(np.sort(rng.uniform(0, 10, n)), 2)
     cases = [(values, np.array([0, 0] + [1] * (n - 2))), (values, np.array([0] * (n - 2) + [1, 1])),
-             (values, np.array([0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0])), (values, np.array([1, 1, 1] + [0] * 6 + [1] * 3))]
+             (values, np.array([0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0])),
+             (values, np.array([1, 1, 1] + [0] * 6 + [1] * 3))]
     shuffled = []
     for x, y in cases:
         order = rng.permutation(n)
@@ -563,6 +576,7 @@ def _concept_data(rng, n, n_features, n_classes):
 
 
 def small_trees(rng):
+    """Noisy two-threshold concepts of 25 to 40 cases, grown from all of them."""
     cases = []
     for n, n_features, n_classes in ((30, 2, 2), (40, 3, 3), (25, 2, 2)):
         X, y = _concept_data(rng, n, n_features, n_classes)
@@ -627,6 +641,7 @@ def quinlans_leaves(rng):
 
 
 def leaves_with_errors(rng):
+    """Leaves of 5 to 99 cases with 2 or more errors (below half of them)."""
     cases = []
     for _ in range(8):
         n = int(rng.integers(5, 100))
@@ -712,6 +727,7 @@ def quinlans_subtree(rng):
 
 
 def random_subtrees(rng):
+    """Subtrees of 2 to 4 leaves, each leaf with a clear majority class."""
     cases = []
     for n_leaves, n_classes in ((2, 2), (3, 2), (4, 3), (3, 3)):
         counts = rng.integers(0, 12, (n_leaves, n_classes))
@@ -733,6 +749,7 @@ pruning_errors = Task(
     checks=(
         Check("Quinlan's example: 3.273 errors as a subtree", quinlans_subtree,
               mistakes=(_TRAINING_ONLY, _RATES, _LEAF_AS_RATE, _SUMMED_LEAF_ERRORS)),
-        Check("random subtrees", random_subtrees, mistakes=(_TRAINING_ONLY, _RATES, _LEAF_AS_RATE, _SUMMED_LEAF_ERRORS)),
+        Check("random subtrees", random_subtrees,
+              mistakes=(_TRAINING_ONLY, _RATES, _LEAF_AS_RATE, _SUMMED_LEAF_ERRORS)),
     ),
 )

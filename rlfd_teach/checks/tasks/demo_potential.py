@@ -34,11 +34,12 @@ def potential_by_the_library(s, a, demo_states, demo_actions, sigma):
 # -- gaussian_similarity ---------------------------------------------------------------------------
 
 def identical_states(rng):
+    """S = sᵈ in 1, 2 and 4 dimensions, with random σ: g = 1."""
     return [(state, state.copy(), round(rng.uniform(0.05, 1.0), 2)) for state in (rng.random(n) for n in (1, 2, 4))]
 
 
 def several_distances(rng):
-    """s and sᵈ at distances 1, 0.4, 0.3 and 1.2 in a random direction, with Cart Pole's σ = 0.2 and a large one.
+    """States s and sᵈ at distances 1, 0.4, 0.3 and 1.2 in a random direction, with Cart Pole's σ = 0.2 and a large one.
 
     At distance 1 alone ‖s − sᵈ‖ = ‖s − sᵈ‖², so an un-squared norm would pass; the pairs are chosen so that
     every mistake below gives its own value (σ = 0.5 would make σ² = σ/2, distance 0.5 make d/2 = d²).
@@ -51,6 +52,7 @@ def several_distances(rng):
 
 
 def random_state_pairs(rng):
+    """Random normalised 4-D states and σ."""
     return [(rng.random(4), rng.random(4), round(rng.uniform(0.05, 1.0), 2)) for _ in range(20)]
 
 

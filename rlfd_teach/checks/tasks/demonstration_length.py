@@ -52,6 +52,7 @@ def few_trials(rng):
 
 
 def other_level(rng):
+    """8 trials at the 90% level."""
     return [(_learning_curves(rng, 8, 25), 0.9)]
 
 
@@ -102,6 +103,7 @@ average_performance = Task(
 
 
 def smallest_by_the_library(lengths, values, threshold):
+    """The smallest length whose value reaches (≥) the threshold, the claims' smallest_length."""
     return smallest_length(lengths, values, threshold)
 
 
@@ -141,6 +143,7 @@ def lengths_of_any_kind(rng):
 
 
 def figure2_like(rng):
+    """Values rising with the length as in Figure 2, with the threshold at 90% of the best."""
     cases = []
     for _ in range(4):
         values = _rising(rng)
@@ -198,7 +201,7 @@ smallest_sufficient_length = Task(
 
 
 def p_by_the_library(a, b):
-    """p of the one-sided Welch t-test of H₁: mean(a) > mean(b)."""
+    """The p-value of the one-sided Welch t-test of H₁: mean(a) > mean(b)."""
     return welch_greater(a, b)["p"]
 
 
@@ -238,7 +241,7 @@ def _pooled_df(a, b):
 
 
 def one_sided(rng):
-    """a is better than b by a little: the one-sided p is half the two-sided one."""
+    """Trials a better than b by a little: the one-sided p is half the two-sided one."""
     return [(np.round(rng.normal(470.0, 30.0, 12), 1), np.round(rng.normal(450.0, 30.0, 12), 1)) for _ in range(2)]
 
 

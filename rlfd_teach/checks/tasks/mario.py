@@ -45,6 +45,7 @@ def _without_enemy(rng) -> list[int]:
 
 
 def no_enemy_states(rng):
+    """Random booleans with no enemy in the window (dx = dy = 11)."""
     return [(_without_enemy(rng),) for _ in range(4)]
 
 
@@ -64,6 +65,7 @@ def corner_states(rng):
 
 
 def random_states(rng):
+    """Random abstract states, 70% of them with an enemy in the window."""
     return [((_with_enemy if rng.random() < 0.7 else _without_enemy)(rng),) for _ in range(20)]
 
 

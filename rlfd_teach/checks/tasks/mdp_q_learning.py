@@ -186,6 +186,7 @@ def _transition(rng, n_states=4, n_actions=2, terminal=False):
 
 
 def non_terminal_steps(rng):
+    """Random tables of 3 to 5 states and 2 or 3 actions, a transition s → s′ ≠ s that does not end the episode."""
     return [_transition(rng, n_states=int(rng.integers(3, 6)), n_actions=int(rng.integers(2, 4))) for _ in range(8)]
 
 
@@ -289,10 +290,12 @@ def _random_mdp(rng, n_states, n_actions, n_terminal):
 
 
 def random_mdps(rng):
+    """Random MDPs of 3 to 5 states and 2 or 3 actions without terminal states."""
     return [_random_mdp(rng, int(rng.integers(3, 6)), int(rng.integers(2, 4)), 0) for _ in range(4)]
 
 
 def mdps_with_terminal_states(rng):
+    """Random MDPs with 1 or 2 terminal states whose rows of T and R are not empty."""
     return [_random_mdp(rng, int(rng.integers(3, 6)), 2, int(rng.integers(1, 3))) for _ in range(4)]
 
 

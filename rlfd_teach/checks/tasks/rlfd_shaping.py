@@ -100,7 +100,7 @@ N_STATES = 5
 
 
 def target_by_the_library(q, phi, s, a, r, s_next, a_next, terminal, gamma, greedy_shaping=False):
-    """r + F + γ max_b Q(s′, b): the learners' shaped target (section 2.1 and 2.2)."""
+    """The target r + F + γ max_b Q(s′, b): the learners' shaped target (section 2.1 and 2.2)."""
     q, phi = np.ascontiguousarray(q, dtype=np.float64), np.ascontiguousarray(phi, dtype=np.float64)
     use = prior_use(initialise=False, shape=True, next_action="greedy" if greedy_shaping else "taken")
     best = 0 if terminal else target_action(q[s_next], int(a_next))

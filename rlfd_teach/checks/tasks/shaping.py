@@ -82,6 +82,7 @@ def _reward_table(rng, n_states, n_actions):
 
 
 def without_terminal_states(rng):
+    """Random reward tables and potentials of 3 to 5 states, none terminal."""
     cases = []
     for n_states, gamma in ((3, 0.9), (4, 0.99), (5, 0.5)):
         potential = np.round(rng.uniform(-1.0, 1.0, n_states), 2)
@@ -165,6 +166,7 @@ def _walk(rng, n_states, n_actions, n_steps):
 
 
 def random_episodes(rng):
+    """Random episodes of 4 to 8 steps with γ from 0.5 to 1."""
     cases = []
     for n_steps, gamma in ((4, 0.9), (6, 1.0), (8, 0.99), (5, 0.5)):
         potential = np.round(rng.uniform(0.0, 1.0, (5, 3)), 2)
