@@ -18,11 +18,13 @@ DEFAULT = study.DEFAULT
 
 
 def fake_claims(held: list[bool], gain: float = 0.0) -> list[Claim]:
-    """Six claims; claim 1's evidence carries the relative gain of shaping over RL."""
+    """Six claims; claim 1's test and effect carry the relative gain of shaping over RL."""
     claims = []
     for number, verdict in zip(study.CLAIM_NUMBERS, held):
-        evidence = {"test": {"difference": gain * 100, "mean_b": 100.0, "p": 0.01}} if number == 1 else {}
-        claims.append(Claim(number, f"claim {number}", "criterion", verdict, evidence))
+        test = {"difference": gain * 100, "mean_b": 100.0, "p": 0.01, "p_holm": 0.02}
+        claims.append(Claim(number, f"claim {number}", "criterion", verdict,
+                            tests={"test": test} if number == 1 else {},
+                            effect={"estimate": gain * 100, "ci95": [gain * 100 - 1, gain * 100 + 1]}))
     return claims
 
 
@@ -172,23 +174,55 @@ def test_the_shipped_sweep_holds_every_reading_of_its_summary():
     labels = {key.split("/")[0] for key in shipped if key not in ("meta", "lengths")}
     assert "default" in labels and len(labels) >= len(study.single_readings())
     n_trials = shipped["meta"]["scale"]["n_trials"]
-    for label in labels:
+    for label in labels:  # every reading's per-length numbers, the default's included (it once had only 128's)
         assert shipped[f"{label}/RL/average"].shape == (n_trials,)
-        assert shipped[f"{label}/{study.SHAPING}/final"].shape == (len(study.LENGTHS), n_trials)
+        for arm in (study.SHAPING, study.HAT, study.LFD):
+            for kind in ("average", "final"):
+                assert shipped[f"{label}/{arm}/{kind}"].shape == (len(study.LENGTHS), n_trials), (label, arm, kind)
     assert shipped["default/RL/mean_curve"].ndim == 1
-    # The verdicts ship with the arrays (notebook 10 shows them): one per reading, consistent with the arrays.
+    # The verdicts ship with the arrays (notebook 10 shows them): exactly what the arrays give, judged again.
     readings = {reading["label"]: reading for reading in shipped["meta"]["readings"]}
     assert set(readings) == labels
+    again = study.readings_summary(study.reanalyse(shipped))
+    assert json.loads(json.dumps(again)) == shipped["meta"]["readings"]
     at_128 = study.LENGTHS.index(study.FIGURE1_LENGTH)
     for label, reading in readings.items():
         claims = reading["claims"]
         assert reading["claims held"] == sum(claim["held"] for claim in claims.values())
         rl_mean = shipped[f"{label}/RL/average"].astype(float).mean()
-        shaping = shipped[f"{label}/{study.SHAPING}/average"].astype(float)  # readings with curves: length 128 only
-        shaping_mean = (shaping[at_128] if shaping.ndim == 2 else shaping).mean()
+        shaping_mean = shipped[f"{label}/{study.SHAPING}/average"][at_128].astype(float).mean()
         assert claims["1"]["effect"] == pytest.approx((shaping_mean - rl_mean) / rl_mean, rel=1e-4, abs=1e-6), label
+        assert claims["1"]["ci95"][0] <= claims["1"]["effect"] <= claims["1"]["ci95"][1]
+        assert all(c["p_holm"] is None or c["p_holm"] >= c["p"] for c in claims.values())
     for label in shipped["meta"]["smallest readings where all claims hold"]:
         assert readings[label]["claims held"] == len(study.CLAIM_NUMBERS)
+
+
+def test_the_default_readings_per_length_numbers_are_figure_2s():
+    """The default reading runs Figure 2's trials, so its per-length averages (repaired in the digest without a
+    rerun: they had been overwritten by Figure 1's curves' averages) and finals must be Figure 2's, exactly."""
+    from rlfd_teach.reproduce.shipped import load
+
+    sweep, figure2 = load("cartpole-sensitivity"), load("cartpole-fig2")
+    at = [list(figure2["lengths"]).index(length) for length in study.LENGTHS]
+    for arm in (study.SHAPING, study.HAT, study.LFD):
+        for kind in ("average", "final"):
+            np.testing.assert_array_equal(sweep[f"default/{arm}/{kind}"], figure2[f"{arm}/{kind}"][at])
+
+
+def test_compact_keeps_a_per_length_average_beside_figure_1s_curves():
+    """The digest bug: a reading's Figure 1 curves must not overwrite its per-length averages."""
+    from rlfd_teach.reproduce.shipped import compact
+
+    curves = np.random.default_rng(0).random((len(study.LENGTHS), 20, 7))
+    arrays = {f"default/{study.SHAPING}/average": curves.mean(axis=-1), f"default/{study.SHAPING}/curves": curves[2]}
+    small = compact(arrays, {"scale": {"n_demos": 10, "n_trials": 20}})
+    assert small[f"default/{study.SHAPING}/average"].shape == (len(study.LENGTHS), 20)
+    assert small[f"default/{study.SHAPING}/mean_curve"].shape == (7,)
+    per_demonstration = np.stack([curves[2][d::10].mean(axis=0) for d in range(10)])
+    half = small[f"default/{study.SHAPING}/ci_high"] - small[f"default/{study.SHAPING}/mean_curve"]
+    expected = 2.2621571627409915 * per_demonstration.std(axis=0, ddof=1) / np.sqrt(10)  # t(0.975, 9): 10 demos
+    np.testing.assert_allclose(half, expected, rtol=1e-5)
 
 
 def test_the_docs_table_is_the_shipped_runs():
@@ -287,9 +321,11 @@ def test_the_heat_map_says_held_or_not_without_colour():
     import matplotlib.pyplot as plt
     from matplotlib.colors import to_rgb
 
-    readings = [{"label": "a", "claims": {str(n): {"held": n % 2 == 0, "effect": 0.1 * n, "p": 0.01}
+    readings = [{"label": "a", "claims": {str(n): {"held": n % 2 == 0, "effect": 0.1 * n, "ci95": [0.0, 0.2 * n],
+                                                   "p": 0.01, "p_holm": 0.04}
                                           for n in study.CLAIM_NUMBERS}},
-                {"label": "b", "claims": {str(n): {"held": n == 1, "effect": float("nan"), "p": None}
+                {"label": "b", "claims": {str(n): {"held": n == 1, "effect": float("nan"), "ci95": None, "p": None,
+                                                   "p_holm": None}
                                           for n in study.CLAIM_NUMBERS}}]
     figure = study.claims_heat_map(readings)
     texts = [text.get_text() for text in figure.axes[0].texts]
@@ -297,5 +333,6 @@ def test_the_heat_map_says_held_or_not_without_colour():
     expected = [("✓" if claim["held"] else "✗") for reading in readings for claim in reading["claims"].values()]
     assert [text[0] for text in texts] == expected
     assert texts[len(study.CLAIM_NUMBERS)] == "✓ –"  # reading b, claim 1: held, no effect size
+    assert texts[0] == "✗ +10.0%\n[+0.0%, +20.0%]\nHolm p=0.04"  # effect, its interval, the adjusted p
     not_held, held = (to_rgb(colour) for colour in study.HELD_COLOURS.colors)
     assert held[2] > held[0] and not_held[0] > not_held[2]  # blue against orange, never red against green

@@ -1,9 +1,11 @@
-"""Write the sensitivity study's table and heat map into docs/ from the shipped digest.
+"""Write docs/reproduction.md's generated tables and the sensitivity heat map from the shipped digests.
 
-Run after ``rlfd-teach reproduce cartpole-sensitivity --ship``: it rewrites the table between the
-markers of docs/reproduction.md and docs/figures/cartpole-sensitivity.png.  ``tests/test_sensitivity.py``
-fails while the docs' table is not the shipped run's.  The prose around the table is written by hand
-(its numbers are checked by the same tests).
+Run after any ``rlfd-teach reproduce NAME --ship``: it rewrites, between their markers in
+docs/reproduction.md, the sensitivity table, the per-claim table, the power table, and the Figure 1 and ablation tables
+(every claim judged per demonstration, :mod:`rlfd_teach.reproduce.verdicts`), and
+docs/figures/cartpole-sensitivity.png.  ``tests/test_sensitivity.py`` and ``tests/test_verdicts.py`` fail
+while a table in the docs is not the shipped data's.  The prose around the tables is written by hand (its
+numbers are checked by the same tests).
 """
 
 from __future__ import annotations
@@ -15,21 +17,38 @@ from rlfd_teach.atomic import write_text
 from rlfd_teach.reproduce import shipped
 from rlfd_teach.reproduce.outputs import write_figure
 from rlfd_teach.reproduce.sensitivity import DOCS_BLOCK, claims_heat_map, docs_block
+from rlfd_teach.reproduce.verdicts import (
+    BLOCKS,
+    ablation_block,
+    claims_block,
+    figure1_block,
+    power_block,
+    shipped_claims,
+)
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "reproduction.md"
 FIGURE = DOCS.parent / "figures" / "cartpole-sensitivity.png"
 
 
-def main() -> int:
-    text = DOCS.read_text(encoding="utf-8")
-    start, end = text.find(DOCS_BLOCK[0]), text.find(DOCS_BLOCK[1])
+def replace_block(text: str, markers: tuple[str, str], block: str) -> str:
+    """``text`` with everything from the first marker to the second replaced by ``block`` (which carries both)."""
+    start, end = text.find(markers[0]), text.find(markers[1])
     if start < 0 or end < start:
-        print(f"{DOCS} has no sensitivity table between {DOCS_BLOCK[0]} and {DOCS_BLOCK[1]}", file=sys.stderr)
-        return 1
+        raise SystemExit(f"{DOCS} has no block between {markers[0]} and {markers[1]}")
+    return text[:start] + block + text[end + len(markers[1]):]
+
+
+def main() -> int:
     meta = shipped.load("cartpole-sensitivity")["meta"]
-    write_text(DOCS, text[:start] + docs_block(meta) + text[end + len(DOCS_BLOCK[1]):])
+    claims = shipped_claims()
+    text = DOCS.read_text(encoding="utf-8")
+    for markers, block in ((DOCS_BLOCK, docs_block(meta)), (BLOCKS["claims"], claims_block(claims)),
+                           (BLOCKS["power"], power_block(claims)), (BLOCKS["ablation"], ablation_block()),
+                           (BLOCKS["figure1"], figure1_block())):
+        text = replace_block(text, markers, block)
+    write_text(DOCS, text)
     write_figure(claims_heat_map(meta["readings"]), FIGURE.with_suffix(""), suffixes=(".png",))
-    print(f"wrote the sensitivity table of {DOCS} and {FIGURE}")
+    print(f"wrote the generated tables of {DOCS} and {FIGURE}")
     return 0
 
 

@@ -102,8 +102,11 @@ def _effect(name: str, t: dict) -> dict:
             "trial_level_ci95": list(t["trial_level"]["ci95"])}
 
 
-def ablation_table(arms: dict, n_demos: int = 10) -> list[str]:
-    """docs/reproduction.md's ablation table: per variant, mean [95% CI per demonstration] of each measure."""
+def measures_table(arms: dict, n_demos: int = 10) -> list[str]:
+    """A table of Figure 1's set-up (docs/reproduction.md): per arm, mean [95% CI per demonstration] of each measure.
+
+    ``arms[label]`` has per-trial ``"average"``, ``"final"`` and ``"final_explore"``; RL's interval is over its trials.
+    """
     table = ["| variant | average over learning | greedy final | final with ε = 0.05 |", "|---|---|---|---|"]
     for label, numbers in arms.items():
         cells = [ci_summary(arm_sample(label, numbers[kind], n_demos, SOURCE))
@@ -129,7 +132,7 @@ def ablation(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
             for label, r in results.items()}
     identical = bool(np.array_equal(results["init"].curves, results["shape + look-ahead"].curves))
     claims = ablation_claims(arms, identical, scale.demos_used)
-    table = ablation_table(arms, scale.demos_used)
+    table = measures_table(arms, scale.demos_used)
     summary = {"figure": "cartpole-ablation", "scale": scale.__dict__, "demonstration_length": FIGURE1_LENGTH,
                "variants": {label: {kind: ci_summary(arm_sample(label, values, scale.demos_used, SOURCE))
                                     for kind, values in numbers.items()} for label, numbers in arms.items()}}

@@ -92,16 +92,25 @@ def decide(claims: list[Claim]) -> list[Claim]:
     """Holm-adjust every test of one family of claims; a claim holds when all its tests and conditions do.
 
     Sets each test's ``p_holm`` and ``significant`` and each claim's ``held`` (claims with neither
-    tests nor conditions keep theirs).  Returns ``claims``.
+    tests nor conditions keep theirs).  Tests with identical numbers (the same arms' data, e.g. LfD's
+    under every reading that does not change LfD) are one hypothesis and counted once.  Returns ``claims``.
     """
     tests = [t for claim in claims for t in claim.tests.values()]
-    for t, adjusted in zip(tests, holm([t["p"] for t in tests]) if tests else []):
-        t["p_holm"], t["significant"] = float(adjusted), bool(adjusted < ALPHA)
+    distinct = {_hypothesis(t): None for t in tests}  # one test of the same data under two readings: one hypothesis
+    adjusted = dict(zip(distinct, holm([dict(key)["p"] for key in distinct]))) if distinct else {}
+    for t in tests:
+        p = adjusted[_hypothesis(t)]
+        t["p_holm"], t["significant"] = float(p), bool(p < ALPHA)
     for claim in claims:
         if claim.tests or claim.conditions:
             claim.held = (all(t["significant"] for t in claim.tests.values())
                           and all(bool(v) for v in claim.conditions.values()))
     return claims
+
+
+def _hypothesis(t: dict) -> tuple:
+    """What identifies a test's hypothesis and data: its numbers (not its name)."""
+    return tuple((key, t[key]) for key in ("p", "difference", "mean_a", "mean_b") if key in t)
 
 
 def welch_greater(a, b) -> dict:

@@ -319,9 +319,10 @@ def claims_heat_map(readings: list[dict]):
     for row, reading in enumerate(readings):
         for column, number in enumerate(CLAIM_NUMBERS):
             claim = reading["claims"][str(number)]
-            text = (("✓ " if claim["held"] else "✗ ") + _effect_text(number, claim["effect"])
-                    + f"\n{_interval_text(number, claim.get('ci95'))}"
-                    + ("" if claim.get("p_holm") is None else f"\nHolm p={claim['p_holm']:.2g}"))
+            lines = [("✓ " if claim["held"] else "✗ ") + _effect_text(number, claim["effect"]),
+                     _interval_text(number, claim.get("ci95")),
+                     "" if claim.get("p_holm") is None else f"Holm p={claim['p_holm']:.2g}"]
+            text = "\n".join(line for line in lines if line)
             ax.text(column, row, text, ha="center", va="center", fontsize=6,
                     color="white" if claim["held"] else "black")
     ax.set_xticks(range(len(CLAIM_NUMBERS)), [f"claim {n}" for n in CLAIM_NUMBERS])

@@ -121,14 +121,18 @@ def contrast(a: Sample, b: Sample | None = None, *, ratio: float = 1.0, shift: f
     dict
         ``mean_a``, ``mean_b``, ``difference`` (mean_a − mean_b) and its two-sided ``ci95``
         (same pairing and degrees of freedom), ``t``, ``df``, one-sided ``p``, ``clusters`` (per arm),
-        ``paired``.  With no variance at all, p is 0 or 1 by the sign of the contrast.
+        ``paired``.  With no variance at all, p is 0 or 1 by the sign of the contrast; with a single
+        cluster in an arm (one demonstration) p is 1 and the interval unbounded: nothing can be shown.
     """
     if alternative not in ("greater", "less"):
         raise ValueError(f"alternative must be 'greater' or 'less' (got {alternative!r})")
-    for name, sample in (("a", a), ("b", b)):
-        if sample is not None and (sample.means().size < 2):
-            raise ValueError(f"{name} has {sample.means().size} cluster: a t-test needs at least 2 "
-                             "(run at least 2 trials)")
+    mean_b = float(b.mean) if b is not None else shift
+    clusters = [int(a.means().size), int(b.means().size) if b is not None else 0]
+    if min(clusters[:2 if b is not None else 1]) < 2:
+        # One demonstration (e.g. a single human's): no test at the demonstration level can reject.
+        difference = a.mean - mean_b
+        return {"mean_a": a.mean, "mean_b": mean_b, "difference": difference, "ci95": [-np.inf, np.inf],
+                "t": float("nan"), "df": 0.0, "p": 1.0, "clusters": clusters, "paired": _paired(a, b)}
     estimate, se, df = _t_parts(a, b, ratio, shift)
     difference, diff_se, diff_df = _t_parts(a, b, 1.0, shift if b is None else 0.0)
     sign = 1.0 if alternative == "greater" else -1.0
@@ -139,11 +143,9 @@ def contrast(a: Sample, b: Sample | None = None, *, ratio: float = 1.0, shift: f
         t = estimate / se
         p = float(stats.t.sf(sign * t, df))
     half = 0.0 if diff_se == 0 else float(stats.t.ppf(1 - ALPHA / 2, diff_df) * diff_se)
-    mean_b = float(b.mean) if b is not None else shift
     return {"mean_a": a.mean, "mean_b": mean_b, "difference": difference,
             "ci95": [difference - half, difference + half], "t": float(t), "df": float(df), "p": p,
-            "clusters": [int(a.means().size), int(b.means().size) if b is not None else 0],
-            "paired": _paired(a, b)}
+            "clusters": clusters, "paired": _paired(a, b)}
 
 
 def trial_level(a: Sample, b: Sample | None = None, **contrast_args) -> dict:

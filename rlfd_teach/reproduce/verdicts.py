@@ -4,7 +4,7 @@
 functions as the reproductions (per demonstration, Holm within the figure); :func:`claims_block`
 writes docs/reproduction.md's per-claim table from them, with the sensitivity readings under which
 each Cart Pole claim holds; :func:`power_block` says how many distinct demonstrations would give each
-test 80% power.  ``tools/reproduction_docs.py`` writes both into the docs and a test compares them.
+test 80% power.  ``tools/sensitivity_docs.py`` writes both into the docs and a test compares them.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from scipy import stats
 
 from ..experiments.results import Results
 from . import shipped
-from .ablation import ablation_claims
+from .ablation import ablation_claims, measures_table
 from .cartpole_claims import figure1_claims, figure2_claims
 from .claims import ALPHA, EQUIVALENCE_MARGIN, MUCH, SESOI_CAP_FRACTION
 from .mario_claims import figure3_claims, figure4_claims
@@ -27,10 +27,14 @@ SHAPING, LOOK_AHEAD, HAT, LFD = "RLfD (shaping)", "RLfD (shaping, look-ahead)", 
 #: The power the design should have, and the largest number of demonstrations the search tries.
 POWER, MAX_DEMOS = 0.8, 10_000
 BLOCKS = {
-    "claims": ("<!-- per-claim table: written by tools/reproduction_docs.py from the shipped digests -->",
+    "claims": ("<!-- per-claim table: written by tools/sensitivity_docs.py from the shipped digests -->",
                "<!-- end of the per-claim table -->"),
-    "power": ("<!-- power table: written by tools/reproduction_docs.py from the shipped digests -->",
+    "power": ("<!-- power table: written by tools/sensitivity_docs.py from the shipped digests -->",
               "<!-- end of the power table -->"),
+    "ablation": ("<!-- ablation table: written by tools/sensitivity_docs.py from the shipped digest -->",
+                 "<!-- end of the ablation table -->"),
+    "figure1": ("<!-- Figure 1 table: written by tools/sensitivity_docs.py from the shipped digest -->",
+                "<!-- end of the Figure 1 table -->"),
 }
 
 
@@ -73,6 +77,28 @@ def shipped_claims() -> dict:
         _arms(figure4, ["RL"])["RL"],
         {t: np.asarray(figure4[f"demonstrator/{t}/points"], dtype=float) for t in order})
     return out
+
+
+def ablation_block() -> str:
+    """docs/reproduction.md's ablation table from the shipped digest: mean [95% CI per demonstration] per variant."""
+    data = shipped.load("cartpole-ablation")
+    labels = list(dict.fromkeys(key.rsplit("/", 1)[0] for key in sorted(data) if key != "meta"))
+    order = sorted(labels, key=lambda label: (label != "RL", ABLATION_ORDER.index(label) if label in ABLATION_ORDER
+                                              else len(ABLATION_ORDER)))
+    table = measures_table(_arms(data, order, ("average", "final", "final_explore")))
+    return "\n".join([BLOCKS["ablation"][0], *table, BLOCKS["ablation"][1]])
+
+
+def figure1_block() -> str:
+    """docs/reproduction.md's Figure 1 table from the shipped digest: mean [95% CI per demonstration] per method."""
+    data = shipped.load("cartpole-fig1")
+    table = measures_table(_arms(data, ("RL", SHAPING, LOOK_AHEAD, HAT, LFD), ("average", "final", "final_explore")))
+    return "\n".join([BLOCKS["figure1"][0], table[0].replace("variant", "method"), *table[1:], BLOCKS["figure1"][1]])
+
+
+#: The ablation table's rows in the order of :func:`rlfd_teach.reproduce.ablation.variants`.
+ABLATION_ORDER = ("RL", "init", "shape, a' taken", "shape, a' greedy", "shape + look-ahead",
+                  "init + shape, a' taken (paper)", "init + shape, a' greedy", "init + shape + look-ahead")
 
 
 def holding_readings() -> dict:
