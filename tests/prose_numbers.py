@@ -54,6 +54,11 @@ RULES: list[tuple[str, re.Pattern]] = [
     # a citation's year: "Brys et al., IJCAI 2015", "[Karakovskiy and Togelius, 2012]", "Machado et al. 2009"
     ("a year in a citation",
      re.compile(r"(?:et al\.|[A-Z][A-Za-z&\-]+),?\s+\(?(?:19|20)\d\d[a-z]?\b")),
+    # a bibliography's identifiers, pages, volumes and years ("[doi:10.1613/jair.1190]", "pp. 3352–3358",
+    # "JAIR 19, 2003", "Autonomous Systems 57(5), 2009", "*Title.* 2015,"): where to find a paper, not a result
+    ("a bibliographic identifier, page range, volume or year",
+     re.compile(r"\[(?:doi|arXiv|ijcai\.org)[^\]]*\]|\bpp?\.\s*\d+[–-]\d+|\bpages\s+\d+[–-]\d+|"
+                r"\b[A-Z][A-Za-z]*\s+\d+(?:\(\d+\))?,\s*(?:19|20)\d\d\b|\.\*\s+(?:19|20)\d\d\b")),
     # the paper's own words, quoted: its numbers are the paper's, not ours ("Mario can take 12 distinct ...")
     ("the paper quoted", re.compile(r"\"[^\"\n]*\"|“[^”]*”")),
     # LaTeX: definitions, parameters and the arithmetic of a formula, which the reader can redo by hand
@@ -66,16 +71,22 @@ RULES: list[tuple[str, re.Pattern]] = [
     # a duration in minutes or hours is the authors' estimate of study or run time (a measured duration is what
     # a cell prints, never typed): "about 45 minutes", "40 (+20 optional) min", "30–45 minutes", "15 hours"
     ("a study- or run-time estimate",
-     re.compile(r"\d+(?:\s*(?:[–+-]|\(\+)\s*\d+(?:–\d+)?(?: optional)?\)?)*\s*(?:min(?:utes?)?|hours?|h)\b")),
+     re.compile(r"\d+(?:\s*(?:[–+-]|\(\+)\s*\d+(?:–\d+)?(?: optional)?\)?)*\s*(?:min(?:utes?)?|hours?|h|seconds?)\b")),
     # the level of every confidence interval of the course (95%, a convention stated in notebook 01)
     ("the confidence level", re.compile(r"95\s?%")),
+    # the significance level of every test of the course (α = 0.05, stated in notebook 05's section 0)
+    ("the significance level", re.compile(r"(?:α\s*=\s*|p\s*[<>≤≥]\s*|level of\s+)0\.05\b")),
+    # the criterion for "much", fixed before the paper-scale runs (rlfd_teach.reproduce.claims.MUCH)
+    ("the criterion for 'much'", re.compile(r"\+10\s?%|\b10\s?%(?=\s+(?:margin|of RL|above))")),
+    # the rewards that define the domains: Cart Pole's −1 on failure, MiniMario's −1 per tick
+    ("a reward in a domain's definition", re.compile(r"[−-]1\s+(?:on failure|per (?:tick|step))")),
     # the settings of the paper's experiments and of the course's live runs, named by their unit: Cart Pole's
     # 500-step cap, Figure 1's 128-step demonstrations with 5% random moves, the paper's 100 trials (10
     # demonstrations x 10 trials) of 1000 episodes, the live runs' 10 trials of 300 episodes, Mario's 12 actions
     ("an experiment's setting (the paper's or a live run's), named by its unit",
-     re.compile(r"\b(?:500(?:-step| steps)|128(?:-step| steps| samples)|5\s?% (?:random|exploration|exploratory)|"
-                r"100 (?:trials|runs)|1000 (?:learning )?episodes|10 (?:distinct )?(?:demonstrations|trials)|"
-                r"300 episodes|12 (?:distinct composite )?actions?)\b")),
+     re.compile(r"\b(?:500(?:-step|\s+steps)|(?<=of )500\b|128(?:-step|\s+steps|\s+samples)|"
+                r"5\s?%\s+(?:random|exploration|exploratory)|100\s+(?:trials|runs)|1000\s+(?:learning\s+)?episodes|10\s+(?:distinct\s+)?"
+                r"(?:demonstrations|trials)|300\s+episodes|12\s+(?:distinct\s+composite\s+)?actions?)\b")),
     # 0 and 1 standing alone are the bounds and units of the course's definitions far more often than results
     # (HAT's B = 1 and C = 0 "for the others", [0, 1], "1 apart", episode 1, Q(terminal) = 0); a result that is 0
     # or 1 is still rendered in the notebooks that compute it

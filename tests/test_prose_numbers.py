@@ -23,6 +23,26 @@ FOLDERS = ("notebooks", "solutions", "exercises")
 
 #: notebook (its name, without the folder: an exercise shares its solution's list) -> {number: why it is typed}
 REVIEWED: dict[str, dict[str, str]] = {
+    "05_rlfd_shaping_on_cartpole": {
+        "450": "a parameter of section 0's made-up example (the baseline's mean), which the next cell draws",
+        "1": "a parameter of section 0's made-up example (a method 1% better)",
+        "12": "a parameter of section 0's made-up example (a method 12% better)",
+        "80": "a parameter of section 0's made-up example (a method 80 steps worse)",
+        "50": "a setting: the windows of the first and the last 50 episodes that section 3's cell compares",
+        "51": "a setting: the window of episodes 51-100 that section 4's cell compares",
+        "200": "a setting: the window of the last 200 episodes that section 4's cell compares",
+        "1000": "a setting: the 1000 fresh teacher states of section 5's cell",
+        "10": "a setting: each final policy is measured over 10 episodes; the recorder's fewest steps (10)",
+        "5": "the smallest difference that matters, 1% of the step cap (5 steps), stated in section 0",
+        "100": "section 0's made-up 100 \"trials\"; the window of episodes 51-100 that section 4's cell compares",
+    },
+    "07_hat": {
+        "0.5": "a definition: the normalised value of θ̇ = 0",
+        "2000": "a setting: the 2000 fresh teacher states of section 1's cell",
+        "0.01": "a setting: the values of B that section 3's cell runs (0.01 and 2)",
+        "2": "a setting: the values of B that section 3's cell runs (0.01 and 2)",
+        "4096": "Figure 2's longest demonstration (the paper's setting), named in the link to notebook 08",
+    },
     "09_mario": {
         "962": "the paper's points of its suboptimal RL demonstrator (section 5.2), in the column 'paper's points'",
         "1250.4": "the paper's points of its hand-coded demonstrator (section 5.2)",
@@ -31,7 +51,6 @@ REVIEWED: dict[str, dict[str, str]] = {
         "80": "MiniMario's level size (80 x 15 tiles), a definition of the domain",
         "15": "MiniMario's level size (80 x 15 tiles), a definition of the domain",
         "21": "the paper's 21x21 enemy window, a definition of the abstraction",
-        "−1": "MiniMario's reward of -1 per tick, a definition of the domain",
         "8": "a definition: MiniMario's most points per tick for running right; the simulated human reacts every 4 "
              "to 8 ticks; the human player's 2, 4 or 8 ticks per press",
         "4": "a definition: the simulated human's reaction time (4 to 8 ticks) and the player's 2, 4 or 8 ticks",
@@ -50,7 +69,7 @@ REVIEWED: dict[str, dict[str, str]] = {
 PENDING = {
     "notebooks/00_welcome", "notebooks/01_mdps_and_q_learning", "notebooks/02_tile_coding_and_q_lambda",
     "notebooks/03_reward_shaping", "notebooks/04_demonstrations_and_the_gaussian_potential",
-    "notebooks/05_rlfd_shaping_on_cartpole", "notebooks/06_c45_decision_trees", "notebooks/07_hat",
+    "notebooks/06_c45_decision_trees",
     "notebooks/08_how_much_demonstration", "notebooks/10_beyond_the_paper",
     *(f"{folder}/{name}" for folder in ("solutions", "exercises") for name in (
         "01_mdps_and_q_learning", "02_tile_coding_and_q_lambda", "03_reward_shaping", "04_demo_potential",

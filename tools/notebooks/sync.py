@@ -64,8 +64,9 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 VOLATILE_CELL_METADATA = ("autoscroll", "collapsed", "scrolled", "trusted", "execution", "ExecuteTime")
 #: cell metadata of a rendered markdown cell: {"template": its source's text, "values": {field: rendered text}}
 PROSE_KEY = "prose"
-#: a placeholder in markdown: ``{{ field }}`` on one line, the field being an f-string's replacement field
-PLACEHOLDER = re.compile(r"\{\{(.+?)\}\}")
+#: a placeholder in markdown: ``{{ field }}`` on one line, spaces inside the braces (LaTeX's ``}}`` is not one),
+#: the field being an f-string's replacement field
+PLACEHOLDER = re.compile(r"\{\{\s(.+?)\s\}\}")
 
 
 @dataclass(frozen=True)
@@ -98,7 +99,8 @@ def all_pairs(root: Path = REPO) -> list[Pair]:
     for folder, source_folder in SOURCE_FOLDERS.items():
         names = {path.stem for path in (root / folder).glob("*.ipynb")}
         names |= {path.stem for path in (root / source_folder).glob("*.py")}
-        pairs += [Pair(root, Path(folder, f"{name}.ipynb"), Path(source_folder, f"{name}.py")) for name in sorted(names)]
+        pairs += [Pair(root, Path(folder, f"{name}.ipynb"), Path(source_folder, f"{name}.py"))
+                  for name in sorted(names)]
     return pairs
 
 
@@ -126,10 +128,10 @@ def fields(text: str) -> list[str]:
 
 
 def check_template(text: str, where: str) -> list[str]:
-    """The fields of ``text``; a stray ``{{`` or ``}}``, or an empty field, is a :class:`PlaceholderError`."""
+    """The fields of ``text``; an opening ``{{ `` without its `` }}``, or an empty field, is a
+    :class:`PlaceholderError`."""
     for line in text.splitlines():
-        rest = PLACEHOLDER.sub("", line)
-        if "{{" in rest or "}}" in rest:
+        if re.search(r"\{\{\s", PLACEHOLDER.sub("", line)):
             raise PlaceholderError(f"{where}: a placeholder is not closed on its line (write {{{{ field }}}} on one "
                                    f"line): {line.strip()!r}")
     found = fields(text)

@@ -31,7 +31,7 @@
 # 1. sets up Figure 1: ten 128-step demonstrations by the paper's kind of teacher;
 # 2. puts $\Phi^D$ into Q(λ): initialising by **Q-value reuse**, the shaped TD error, $\Phi^D(\text{terminal}) = 0$;
 # 3. runs RL against RLfD (shaping) live at a small scale;
-# 4. reads the paper-scale results: the paper's recipe **plateaus below plain Q(λ)**;
+# 4. reads the paper-scale results: the paper's recipe **falls behind plain Q(λ)**;
 # 5. takes the recipe apart (initialise, shape, both; $a'$ taken or greedy; acting on $Q$ or on $Q + \Phi^D$) and
 #    finds why: with state-action potentials, shaping keeps the optimal policy only for an agent that acts on
 #    $Q + \Phi^D$, Wiewiora's **look-ahead advice**;
@@ -44,7 +44,7 @@
 #
 # | | |
 # |---|---|
-# | **You will be able to** | say how $\Phi^D$ enters Q(λ) (Q-value reuse and the shaped TD error); read a claim report (criterion, Welch test, p, margin); explain why the paper's recipe plateaus and why look-ahead advice removes the plateau |
+# | **You will be able to** | say how $\Phi^D$ enters Q(λ) (Q-value reuse and the shaped TD error); read a claim report (criterion, Welch test, p, margin); explain why the paper's recipe falls behind RL and why look-ahead advice removes the shortfall |
 # | **Prerequisites** | [02](02_tile_coding_and_q_lambda.ipynb) (Q(λ) with tile coding), [03](03_reward_shaping.ipynb) sections 5 and 6 (state-action potentials, look-ahead advice), [04](04_demonstrations_and_the_gaussian_potential.ipynb) ($\Phi^D$); a two-sample t-test at the level of an introductory statistics course |
 # | **Study time** | about 60 minutes of reading and running, plus about 60 minutes for [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb) |
 
@@ -88,10 +88,16 @@ TABLE_HEADER = (f"{'':34s} {'average over learning':>22s}   {'greedy final':>20s
 # * **The criteria are fixed in advance.** Each claim's test was written down (in `rlfd_teach/reproduce/claims.py`
 #   and `cartpole_claims.py`) before the paper-scale numbers were looked at, and it is the same at every scale and
 #   for every variant. A criterion chosen *after* seeing the numbers can be bent to make any claim hold.
-# * **"Faster" is a one-sided Welch t-test.** Each trial gives one number (here: steps balanced per episode,
+# * **"Faster" is a one-sided t-test.** Each trial gives one number (here: steps balanced per episode,
 #   averaged over all its learning episodes). "A learns faster than B" holds when A's mean is greater than B's by a
-#   **one-sided** test (the claim says *greater*, not *different*) that does not assume equal variances
-#   (**Welch's** t-test: one method can be far more variable than the other), at α = 0.05: p < 0.05.
+#   **one-sided** test (the claim says *greater*, not *different*) at α = 0.05: p < 0.05. Below, on made-up
+#   numbers, it is **Welch's** t-test, which does not assume equal variances (one method can be far more variable
+#   than the other).
+# * **The unit is a demonstration, not a trial.** At the paper's scale each of the 10 demonstrations is used in 10
+#   trials, and trials that share a demonstration are not independent. So the claim reports first average the
+#   trials of each demonstration and test those means (paired by demonstration when both methods learned from the
+#   same ones), and they correct the p-values for testing several claims on one figure (Holm's method). A
+#   "faster" also has to clear the smallest difference that matters, 1% of the step cap (5 steps).
 # * **What p = 1 means.** p is the probability of a difference at least as large in A's favour if A were in truth
 #   no better than B. When A's mean lies far *below* B's, the one-sided p is all but 1 (printed as 1): there is no
 #   evidence at all that A is greater. It is not evidence that the two are equal; the sign of the difference says
@@ -244,17 +250,20 @@ for label, results in live_results.items():
     print(f"{label:16s} first 50 episodes: {results.curves[:, first].mean():5.1f} steps;  "
           f"last 50: {results.curves[:, last].mean():5.1f}")
 plain, shaped = live_results["RL"], live_results["RLfD (shaping)"]
-# the next paragraph's statements, with margins that a different learning trajectory respects
-assert 100 < shaped.curves[:, first].mean() - plain.curves[:, first].mean() < 200, "a head start of about 150"
+head_start = shaped.curves[:, first].mean() - plain.curves[:, first].mean()
+# the next paragraph's statements
+assert head_start > 50, "a head start"
 assert plain.curves[:, last].mean() > shaped.curves[:, last].mean(), "RL has gone past by the last 50"
-assert shaped.final.mean() > 480 and 350 < shaped.final_explore.mean() < 450, "balances greedily, ~400 with ε"
+assert shaped.final.mean() > 0.96 * PAPER.max_steps, "the greedy policies balance (almost) the whole 500 steps"
+assert shaped.final_explore.mean() < shaped.final.mean() - 50, "... and fall far sooner with the random moves"
 assert plain.final_explore.mean() > plain.final.mean() - 30, "RL barely notices the random moves"
 
 # %% [markdown]
-# Shaping gives a head start: in the first 50 episodes the demonstration is worth about 150 steps per
-# episode. But by the last 50 episodes plain RL has caught up and gone past it, and the columns on the right say
-# something odd: the shaped agents' final *greedy* policies balance (almost) the whole 500 steps, yet the same
-# policies with 5% random moves, the way the agent behaves while it learns, last only about 400. RL's final policy
+# Shaping gives a head start: in the first 50 episodes the demonstration is worth about {{ head_start:.0f }} steps
+# per episode. But by the last 50 episodes plain RL has caught up and gone past it, and the columns on the right say
+# something odd: the shaped agents' final *greedy* policies balance (almost) the whole 500 steps
+# ({{ shaped.final.mean():.0f }} on average), yet the same policies with 5% random moves, the way the agent behaves
+# while it learns, last only about {{ shaped.final_explore.mean():.0f }}. RL's final policy
 # barely notices the random moves. Ten trials of 300 episodes are a small sample; the paper's scale settles it.
 #
 # ## 4 · The paper's scale: the claim does not hold
@@ -298,8 +307,14 @@ for label in ("RL", "RLfD (shaping)"):
     print(summary_row(label, figure1[f"{label}/average"], figure1[f"{label}/final"],
                       figure1[f"{label}/final_explore"]))
 shortfall = figure1["RL/average"].mean() - figure1["RLfD (shaping)/average"].mean()
-assert 70 < shortfall < 90, "about 80 steps per episode fewer than RL"  # the shipped data: the same on every machine
 print(f"\nthe paper's recipe balances {shortfall:.0f} steps per episode fewer than RL, averaged over learning")
+recipe, baseline = figure1["RLfD (shaping)/mean_curve"], figure1["RL/mean_curve"]
+overtaken = int(np.flatnonzero(recipe >= baseline)[-1]) + 2  # the first episode from which RL stays ahead
+print(f"RL's mean curve is above the recipe's from episode {overtaken} on; the recipe's mean: "
+      f"{recipe[50:100].mean():.0f} steps in episodes 51-100, {recipe[-200:].mean():.0f} in the last 200")
+# the paragraph below: fewer steps than RL over learning; overtaken early, then a slow decline
+assert shortfall > 0 and overtaken < 200 and recipe[-200:].mean() < recipe[50:100].mean() - 20
+assert figure1["RLfD (shaping)/final_explore"].mean() < figure1["RLfD (shaping)/final"].mean() - 50
 
 
 def as_results(data, label):
@@ -312,13 +327,17 @@ figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (
 claim_1 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 1]
 report = claims_markdown("Figure 1, claim 1, as the paper describes RLfD (shaping)", claim_1, heading_level=3)
 display(Markdown(report))  # an H3 heading: a report inside this notebook's section 4
+assert not claim_1[0].held  # "the claim fails", below
 
 # %% [markdown]
-# At the paper's scale the head start is still there, but after about a hundred episodes the paper's recipe
-# **plateaus below plain Q(λ)**: averaged over the 1000 episodes it balances about 80 steps per episode *fewer*
-# than RL, and the claim fails by the criterion fixed before the run (`rlfd_teach/reproduce/claims.py`; the
+# At the paper's scale the head start is still there, but from episode {{ overtaken }} on plain Q(λ) stays ahead,
+# and the paper's recipe **slowly declines below it** (from {{ recipe[50:100].mean():.0f }} steps per episode in
+# episodes 51–100 to {{ recipe[-200:].mean():.0f }} in the last 200): averaged over the 1000 episodes it balances
+# about {{ shortfall:.0f }} steps per episode *fewer* than RL, and the claim fails by the criterion fixed before
+# the run (`rlfd_teach/reproduce/claims.py`; the
 # `summary.md` of the reproduction states it). The two right-hand columns repeat the live observation with 100
-# trials: a greedy policy that balances 500 steps out of 500 but falls far sooner with the 5% exploratory moves.
+# trials: a greedy policy that balances {{ figure1['RLfD (shaping)/final'].mean():.0f }} steps out of 500 but falls
+# far sooner with the 5% exploratory moves ({{ figure1['RLfD (shaping)/final_explore'].mean():.0f }}).
 # `docs/reproduction.md` discusses everything the paper leaves open; the next section shows the cause.
 #
 # ## 5 · Taking the recipe apart
@@ -420,7 +439,8 @@ assert agrees["init + shape + look-ahead"] > agrees["init + shape, a' taken (pap
 
 # %% [markdown]
 # After learning, the paper's agent (acting on $Q \approx Q^* - \Phi^D$) chooses the teacher's action in about half
-# of the teacher's states, no better than a coin: the advice it was given has been subtracted from its values. The
+# of the teacher's states ({{ agrees["init + shape, a' taken (paper)"]:.0% }}), no better than a coin: the advice it
+# was given has been subtracted from its values. The
 # look-ahead agent (acting on $Q + \Phi^D \approx Q^*$) agrees with the teacher much more often. Both balance when
 # nothing disturbs them, because in Cart Pole many policies do; only one of them keeps the pole in the middle where
 # a random push does no harm.
@@ -435,9 +455,9 @@ for label in ablation:
                       ablation_results[f"{label}/final_explore"]))
 over_learning = {label: ablation_results[f"{label}/average"].mean() for label in ablation}
 look_ahead_rows = ("init", "shape + look-ahead", "init + shape + look-ahead")
-# the numbers the next paragraph quotes (shipped data: the same on every machine)
-assert all(round(over_learning[label]) == 493 for label in look_ahead_rows) and round(over_learning["RL"]) == 464
-assert round(500 - over_learning["RL"]) == 36 and round(500 - over_learning["init + shape + look-ahead"]) == 7
+# the next paragraph: the three look-ahead rows reach about the same level, above RL's
+assert max(over_learning[label] for label in look_ahead_rows) - min(over_learning[label] for label in look_ahead_rows) < 2
+assert min(over_learning[label] for label in look_ahead_rows) > over_learning["RL"]
 
 fig, ax = plt.subplots(figsize=(8, 4.2))
 styles = {"RL": dict(color=colour("RL")), "init + shape, a' taken (paper)": dict(color=colour("RLfD (shaping)")),
@@ -455,9 +475,11 @@ plt.show()
 # %% [markdown]
 # The full ablation says the same with 100 trials and 1000 episodes, and a little more:
 #
-# * initialising alone, shaping with look-ahead, and both with look-ahead all reach about 493 steps per episode
-#   over learning, against RL's 464: **with look-ahead advice, RLfD (shaping) does learn faster than RL**, and its
-#   shortfall from the 500-step cap shrinks from 36 to 7 steps per episode;
+# * initialising alone, shaping with look-ahead, and both with look-ahead all reach about
+#   {{ over_learning['init + shape + look-ahead']:.0f }} steps per episode over learning, against RL's
+#   {{ over_learning['RL']:.0f }}: **with look-ahead advice, RLfD (shaping) does learn faster than RL**, and its
+#   shortfall from the 500-step cap shrinks from {{ PAPER.max_steps - over_learning['RL']:.0f }} to
+#   {{ PAPER.max_steps - over_learning['init + shape + look-ahead']:.0f }} steps per episode;
 # * which $a'$ enters $F^D$ (taken or greedy) matters little; whether the agent acts on $Q + \Phi^D$ matters a lot.
 #
 # Figure 1's first claim once more, with the same fixed criterion, now with the look-ahead variant (the
@@ -468,12 +490,17 @@ figure1_results[LOOK_AHEAD] = as_results(figure1, LOOK_AHEAD)
 claim_1 = [claim for claim in figure1_claims(figure1_results, LOOK_AHEAD) if claim.number == 1]
 display(Markdown(claims_markdown("Figure 1, claim 1, with look-ahead advice", claim_1,
                                   heading_level=3)))
-faster = claim_1[0].evidence["shaping vs RL (average steps per episode)"]
-assert faster["significant"] and not claim_1[0].held and round(faster["mean_b"] / PAPER.max_steps, 2) == 0.93
+faster = claim_1[0].tests["shaping > 1.1 × RL (average)"]  # its difference and interval: look-ahead minus RL
+rl_share = figure1["RL/average"].mean() / PAPER.max_steps
+# the paragraph below: faster (the interval over the demonstrations is above 0), not "much", and "much" (10% more)
+# would take RL's mean above the cap
+assert faster["ci95"][0] > 0 and not claim_1[0].held and 1.10 * rl_share > 1
 
 # %% [markdown]
-# Significantly faster, but not *much* faster by the 10% margin fixed for "much" (section 0): RL already averages
-# 93% of the cap, because $Q_0 = 0$ is the largest value any state can have under a reward of 0 per step and −1 on failure.
+# Faster, by {{ faster['difference']:.0f }} steps per episode (95% interval over the demonstrations
+# [{{ faster['ci95'][0]:.0f }}, {{ faster['ci95'][1]:.0f }}]), but not *much* faster by the 10% margin fixed for
+# "much" (section 0): RL already averages {{ rl_share:.0% }} of the cap, so a 10% gain is out of reach, because
+# $Q_0 = 0$ is the largest value any state can have under a reward of 0 per step and −1 on failure.
 # The baseline is optimistically initialised, and optimism is systematic exploration.
 #
 # The paper's default stays the library's default (`rlfd_shaping(0.2)`): the paper does not say that it acted on
@@ -532,12 +559,12 @@ plt.show()
 # * The paper's RLfD (shaping) is Q(λ) with $\Phi^D$ as initial values, realised by Q-value reuse
 #   $Q = \theta^\top\phi + \Phi^D$ with $\theta_0 = 0$, and as shaping reward
 #   $F^D = \gamma\Phi^D(s', a') - \Phi^D(s, a)$ in the TD error, with $\Phi^D(\text{terminal}) = 0$.
-# * With a 128-step demonstration it starts faster than RL, but at the paper's scale the recipe plateaus below
-#   plain Q(λ): Figure 1's claim does not hold as the paper describes the method.
+# * With a 128-step demonstration it starts faster than RL, but at the paper's scale the recipe falls behind
+#   plain Q(λ) and slowly declines: Figure 1's claim does not hold as the paper describes the method.
 # * The cause is policy invariance with state-action potentials: shaped values converge to $Q^* - \Phi^D$, so an
 #   agent acting on $Q$ is pushed away from the demonstrated actions; in Cart Pole, where $Q^* \approx 0$, the bias
 #   dominates and the greedy policy balances but is fragile to exploratory moves.
-# * Acting on $Q + \Phi^D$ (look-ahead advice) removes the plateau; initialising alone is the same algorithm as
+# * Acting on $Q + \Phi^D$ (look-ahead advice) removes the shortfall; initialising alone is the same algorithm as
 #   shaping with look-ahead. With it, RLfD (shaping) learns faster than RL, though not by much, since RL with
 #   $Q_0 = 0$ is already optimistic.
 #

@@ -106,6 +106,7 @@ demo_states = CARTPOLE.normalise(demo.states)
 tree = C45Classifier().fit(demo_states, demo.actions)
 print(tree.export_text(feature_names=list(STATE_NAMES), class_names=ACTION_NAMES))
 print(f"it reproduces {np.mean(tree.predict(demo_states) == demo.actions):.0%} of the 128 demonstrated actions")
+assert tree.n_leaves_ == 2 and "theta_dot" in tree.export_text(feature_names=list(STATE_NAMES))  # "a single test"
 
 # %% [markdown]
 # From 128 steps C4.5 keeps a single test: push in the direction in which the pole is turning, $\dot\theta$ (0.5 is
@@ -120,8 +121,8 @@ print(f"it reproduces {np.mean(tree.predict(demo_states) == demo.actions):.0%} o
 #
 # <details><summary>Answer (open after you have run the next cell)</summary>
 #
-# No. Both agree with the teacher in about four states of five, but in charge of the cart the tree balances about
-# 150 of the 500 steps and the nearest-sample rule more than twice as long. What counts is *where* a rule
+# No. Both agree with the teacher in most states, but in charge of the cart the tree balances less than half as
+# long as the nearest-sample rule (the numbers follow the next cell). What counts is *where* a rule
 # disagrees: the tree's one threshold is wrong in whole regions that the pole, once it drifts there, keeps
 # visiting; the nearest sample errs in scattered states.
 # </details>
@@ -154,14 +155,19 @@ for name, steps in (("C4.5 tree (LfD)", lfd_results.curves.mean(axis=1)), ("near
     print(f"  {name:16s} {mean:5.0f} [{low:3.0f}, {high:3.0f}]")
     in_charge[name] = mean
 agreement = {name: np.mean(choices == fresh.actions) for name, choices in rules.items()}
-# the prose: about equal agreement (within 5 points), the tree about 150 steps, the nearest sample over twice that
+# the prose: both agree in most states, about equally often (within 5 points); the nearest sample balances over
+# twice as long as the tree
+assert min(agreement.values()) > 0.5
 assert abs(agreement["C4.5 tree (global)"] - agreement["nearest sample, argmax Φᴰ (local)"]) < 0.05
-assert 100 <= in_charge["C4.5 tree (LfD)"] <= 200 and in_charge["nearest sample"] > 2 * in_charge["C4.5 tree (LfD)"]
+assert in_charge["nearest sample"] > 2 * in_charge["C4.5 tree (LfD)"]
 
 # %% [markdown]
-# The tree agrees with the teacher about as often as the nearest-sample rule, but agreeing in most states is not
-# the same as balancing: in charge of the cart, the tree keeps the pole up for about 150 of the 500 steps, the
-# nearest-sample rule for more than twice as long. The tree's poor balance is the paper's observation: "the
+# The tree agrees with the teacher about as often as the nearest-sample rule
+# ({{ agreement['C4.5 tree (global)']:.0% }} against {{ agreement['nearest sample, argmax Φᴰ (local)']:.0% }} of the
+# states), but agreeing in most states is not the same as balancing: in charge of the cart, the tree keeps the pole
+# up for about {{ in_charge['C4.5 tree (LfD)']:.0f }} of the 500 steps, the nearest-sample rule for
+# {{ in_charge['nearest sample']:.0f }}, more than twice as long. The tree's poor balance is the paper's
+# observation: "the
 # demonstration is not sufficient to derive a meaningful classifier that summarizes the demonstrator's policy, as
 # shown by the LfD performance in the graph" (section 5.1).
 #
@@ -218,7 +224,8 @@ for state, b, phi in zip(some_states, prior.values(some_states), nearest.values(
 #
 # Slower, far slower, and $B$ hardly matters. In Cart Pole the true values of the two pushes are both close to 0
 # and nearly equal wherever the pole can still be saved, so *any* bonus makes the tree's action the greedy one,
-# and the agent follows a tree that balances about 150 steps until failures have driven the bonus down state by
+# and the agent follows a tree that balances about {{ in_charge['C4.5 tree (LfD)']:.0f }} steps until failures have
+# driven the bonus down state by
 # state. The next list says more.
 # </details>
 
@@ -239,7 +246,8 @@ assert abs(speed["HAT, B = C = 1 (no advice)"] - speed["RL"]) < 40 and speed["Φ
 
 # %% [markdown]
 # * **HAT at the paper's setting learns far more slowly than plain RL.** The agent starts by following the tree,
-#   which balances for about 150 steps, and has to unlearn its advice state by state.
+#   which balances for about {{ in_charge['C4.5 tree (LfD)']:.0f }} steps, and has to unlearn its advice state by
+#   state.
 # * **$B$ hardly matters**, from 0.01 to 2. In Cart Pole the true values of the two actions are both close to 0
 #   and nearly equal wherever the pole can still be saved (notebook 05, section 2), so *any* bonus makes the
 #   tree's action the greedy one until failures drive its value down.
@@ -311,22 +319,30 @@ def as_results(data, label):
 figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
 claim_2 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 2]
 display(Markdown(claims_markdown("Figure 1, claim 2", claim_2, heading_level=3)))
-# the paragraph below: claim 2 holds; LfD about 150 steps; HAT's greedy final the weakest learner's (417), below RL;
-# and HAT's behaviour while learning (ε = 0.05) ahead of the paper's RLfD (shaping) at the end
+hat_gap = claim_2[0].tests["shaping > HAT + SESOI (average)"]  # shaping - HAT, over the demonstrations
+# the paragraph below: claim 2 fails on its first half only (shaping ahead of HAT, but not significantly over the
+# demonstrations), LfD poor; HAT's greedy final the weakest learner's, HAT below RL; and HAT's behaviour while
+# learning (ε = 0.05) ahead of the paper's RLfD (shaping) at the end
 shipped_mean = {label: {key: figure1[f"{label}/{key}"].mean() for key in ("average", "final", "final_explore")}
                 for label in ("RL", "RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)", "LfD")}
-assert claim_2[0].held and 140 <= shipped_mean["LfD"]["average"] <= 160
-assert round(shipped_mean["RLfD (HAT)"]["final"]) == 417
+assert not claim_2[0].held and claim_2[0].tests["LfD < cap / 2"]["significant"]
+assert hat_gap["difference"] > 0 and not hat_gap["significant"] and hat_gap["ci95"][0] < 0 < hat_gap["ci95"][1]
 learners_final = [shipped_mean[label]["final"] for label in shipped_mean if label != "LfD"]
 assert shipped_mean["RLfD (HAT)"]["final"] == min(learners_final)
 assert shipped_mean["RLfD (HAT)"]["average"] < shipped_mean["RL"]["average"]
 assert shipped_mean["RLfD (HAT)"]["final_explore"] > shipped_mean["RLfD (shaping)"]["final_explore"]
 
 # %% [markdown]
-# The paper's second claim holds at its scale: HAT learns more slowly than RLfD (shaping), and LfD alone balances
-# only about 150 of the 500 steps. HAT also falls well below plain RL, here and live, a comparison the paper's
-# Figure 1 does not comment on, and its final greedy policies are the weakest of the learners after 1000 episodes
-# (417 of 500): the advice of a poor tree costs more than it gives when the learner trusts it wherever its own
+# The paper's second claim does **not** hold at its scale by the criterion fixed before the run, though its
+# direction is right: HAT learns more slowly than RLfD (shaping), by {{ hat_gap['difference']:.0f }} steps per
+# episode on average, but the test counts the {{ figure1['meta']['scale']['n_demos'] }} demonstrations, not
+# the trials that reuse them, and over so few the difference's 95% interval, [{{ hat_gap['ci95'][0]:.0f }},
+# {{ hat_gap['ci95'][1]:.0f }}], still includes 0 (Holm-adjusted p = {{ hat_gap['p_holm']:.2f }}). Its other half
+# holds: LfD alone balances only about {{ shipped_mean['LfD']['average']:.0f }} of the 500 steps. HAT also falls
+# well below plain RL, here and
+# live, a comparison the paper's Figure 1 does not comment on, and its final greedy policies are the weakest of the
+# learners after 1000 episodes ({{ shipped_mean['RLfD (HAT)']['final']:.0f }} of 500): the advice of a poor tree
+# costs more than it gives when the learner trusts it wherever its own
 # values are undecided. HAT does keep improving, though; it is policy-invariant, and by the last few hundred
 # episodes its behaviour while learning has overtaken the paper's RLfD (shaping), whose fragile policy notebook 05
 # explained.
@@ -339,7 +355,8 @@ assert shipped_mean["RLfD (HAT)"]["final_explore"] > shipped_mean["RLfD (shaping
 # ## What you should now understand
 #
 # * LfD in the paper is a C4.5 tree fitted to the demonstrated (normalised) states and actions and executed as a
-#   policy; from 128 steps the tree is one test on $\dot\theta$, and it balances about 150 of 500 steps.
+#   policy; from 128 steps the tree is one test on $\dot\theta$, and it balances about
+#   {{ shipped_mean['LfD']['average']:.0f }} of 500 steps.
 # * Value-based HAT initialises Q with $b(s, a) = B\,[a = \pi_{\text{tree}}(s)] + C\,[a \neq \pi_{\text{tree}}(s)]$
 #   by Q-value reuse. $B = 1$ is the suggested action's value; the paper's $C = 0$ switches off HAT's phase of
 #   exclusive tree execution, and the library reads $C$ as the other actions' value, which coincides at the
@@ -348,7 +365,8 @@ assert shipped_mean["RLfD (HAT)"]["final_explore"] > shipped_mean["RLfD (shaping
 #   any bonus makes the learner follow the tree, and a poor tree slows learning below plain RL. $B$ hardly
 #   matters; $C = B$ removes the advice.
 # * Figure 1 complete: RL, RLfD (shaping) with and without look-ahead, RLfD (HAT) and LfD with 95% intervals over
-#   100 trials; the paper's claim 2 (HAT worse than shaping, LfD poor) holds.
+#   100 trials; the paper's claim 2 (HAT worse than shaping, LfD poor) points the right way, but its first half is
+#   not significant over the {{ figure1['meta']['scale']['n_demos'] }} demonstrations.
 #
 # **Now:** write the HAT prior and the t interval yourself in [exercises/07_hat](../exercises/07_hat.ipynb).
 # **Next:** [08 · How much demonstration is enough?](08_how_much_demonstration.ipynb), Figure 2: demonstrations from
