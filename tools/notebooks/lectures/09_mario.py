@@ -378,8 +378,10 @@ assert len(hat_later) <= 5 and np.all(np.diff(hat_later) > 1)  # a few, none of 
 #   rest is a slow approach
 #   of the same level; the greedy policies after 1000 episodes are not significantly different.
 # * **HAT's "small initial improvement" lasts {{ hat_lead }} episodes, and then HAT is worse than RL.** HAT's mean
-#   curve is above RL's in episodes 1 to {{ hat_lead }} ({{ hat_curve[0]:.0f }} against {{ rl_curve[0]:.0f }} points in
-#   episode 1) and below it from episode {{ hat_lead + 1 }} on, in all but {{ len(hat_later) }} isolated episodes; over
+#   curve is above RL's in episodes 1 to {{ hat_lead }} ({{ hat_curve[0]:.0f }} against {{ rl_curve[0]:.0f }} points
+#   in
+#   episode 1) and below it from episode {{ hat_lead + 1 }} on, in all but {{ len(hat_later) }} isolated episodes;
+#   over
 #   the 1000 episodes it is significantly below RL, not "statistically the same". A
 #   likely reason: its prior gives $B = 1$ to one action per state and 0 to the other eleven; the game's rewards are
 #   mostly positive, so once tried the suggested action's value grows, and the agent keeps following the tree while
