@@ -257,27 +257,47 @@ def test_the_docs_answer_states_the_shipped_numbers():
 
     readings = {reading["label"]: reading for reading in sweep["meta"]["readings"]}
 
-    def claim_6(label):
-        claim = readings[label]["claims"]["6"]
-        return f"{claim['effect']:+.1%}, p = {claim['p']:.2g}"
+    def gain(label, number, digits=0):
+        claim = readings[label]["claims"][number]
+        low, high = claim["ci95"]
+        return f"{claim['effect']:+.{digits}%} [{low:+.{digits}%}, {high:+.{digits}%}]"
+
+    def holm(label, number):
+        return f"Holm p = {readings[label]['claims'][number]['p_holm']:.2g}"
 
     pessimistic, alive = "initial_q = pessimistic", "reward = alive"
     look_ahead, short_cap = "acting = Q + Φ; initial_q = pessimistic", "cap = 200; initial_q = pessimistic"
+    stage1 = {reading: claims for reading, claims in study.reanalyse(sweep).items() if len(reading.changes()) <= 1}
+    would_combine = [reading.label for reading in study.promising(study.decide_readings(stage1))]
+    sigma_gains = sorted(readings[f"sigma = {sigma}"]["claims"]["1"]["effect"] for sigma in (0.05, 0.1, 0.5))
+    assert not any(readings[f"sigma = {sigma}"]["claims"]["1"]["held"] for sigma in (0.05, 0.1, 0.5))
     stated = [
         f"it averages {mean(pessimistic, 'RL'):.0f} steps per episode over the 1000 episodes instead of "
         f"{mean('default', 'RL'):.0f}",
-        f"shaping {mean(pessimistic, study.SHAPING):.0f} steps per episode",
+        f"shaping {mean(pessimistic, study.SHAPING):.0f} steps per episode, {gain(pessimistic, '1')}, "
+        f"{holm(pessimistic, '1')}",
+        f"Claim 2 does not survive the correction across the readings ({holm(look_ahead, '2')})",
         f"shaping's final policy balances every episode ({final(look_ahead, study.SHAPING):.1f}), and HAT "
         f"({final(look_ahead, study.HAT):.1f}) and LfD ({final(look_ahead, study.LFD):.1f}) cannot beat it",
         f"({mean(short_cap, study.LFD):.0f} steps per episode, more than half the 200-step cap)",
-        f"(HAT {final(short_cap, study.HAT):.1f} and LfD {final(short_cap, study.LFD):.1f} against shaping's "
-        f"{final(short_cap, study.SHAPING):.1f}, {claim_6(short_cap)})",
+        f"HAT {final(short_cap, study.HAT):.1f} and LfD {final(short_cap, study.LFD):.1f} against shaping's "
+        f"{final(short_cap, study.SHAPING):.1f} ({gain(short_cap, '6', 1)}, {holm(short_cap, '6')})",
+        f"claims 1 and 2 hold ({gain('cap = 10000', '1')} over RL)",
         f"balances for {final('cap = 10000', study.SHAPING):,.0f} steps",
-        f"HAT ({final(alive, study.HAT):.1f}) and LfD ({final(alive, study.LFD):.1f}) end above shaping "
-        f"({final(alive, study.SHAPING):.1f}), {claim_6(alive).replace(', ', ' for the smaller of the two, ')}",
+        f"at 2048 steps HAT ({final(alive, study.HAT):.1f}) and LfD ({final(alive, study.LFD):.1f}) end above shaping "
+        f"({final(alive, study.SHAPING):.1f}), but the smaller gain, {gain(alive, '6', 1)}, is not significant "
+        f"({holm(alive, '6')})",
+        f"Nor does claim 1 ({gain(alive, '1')} over RL, {holm(alive, '1')})",
         f"RL averages {mean(alive, 'RL'):.0f} steps per episode instead of {mean('default', 'RL'):.0f}",
         f"HAT ({mean(alive, study.HAT):.0f}) now beats shaping ({mean(alive, study.SHAPING):.0f})",
+        f"would have combined {', '.join(would_combine[:-1])} and {would_combine[-1]}",
+        f"σ never makes claim 1 hold on its own ({sigma_gains[0]:.0%} to {sigma_gains[-1]:.0%})".replace("-", "−"),
     ]
+    held = {n: [label for label, r in readings.items() if r["claims"][n]["held"]] for n in "123456"}
+    assert held["2"] == ["cap = 10000"] and held["6"] == []  # "Claim 2 holds under one reading only ... 6 under none"
+    most = max(r["claims held"] for r in readings.values())
+    assert most == 4 and [label for label, r in readings.items() if r["claims held"] == most] == [look_ahead, short_cap]
+    assert not readings[alive]["claims"]["6"]["held"] and not readings[alive]["claims"]["1"]["held"]
     assert [phrase for phrase in stated if phrase not in docs] == []
     assert final(look_ahead, study.SHAPING) == 500.0  # "balances every episode"
 
