@@ -157,6 +157,16 @@ _SUM = Mistake(lambda *args: float(np.sum(_each_sample(*args))),
                "Φᴰ(s, a) is the max over the same-action samples, not their sum")
 _MEAN = Mistake(lambda *args: float(np.mean(_each_sample(*args))) if _each_sample(*args) else 0.0,
                 "Φᴰ(s, a) is the max over the same-action samples, not their mean")
+
+
+def _unsquared(s, a, demo_states, demo_actions, sigma):
+    """The max over the same-action samples of exp(−‖s − sᵈ‖ / (2σ)): the library's g with σ·‖s − sᵈ‖ for σ."""
+    return max((similarity_by_the_library(s, s_d, sigma * max(np.linalg.norm(s - s_d), 1e-300))
+                for s_d, a_d in zip(demo_states, demo_actions) if a_d == a), default=0.0)
+
+
+_POTENTIAL_UNSQUARED = Mistake(_unsquared, "the exponent holds the *squared* distance: g = exp(−‖s − sᵈ‖² / (2σ)), "
+                                           "e.g. np.sum((s - s_d) ** 2), not np.linalg.norm(s - s_d)")
 _POTENTIAL_SIGMA = Mistake(lambda s, a, states, actions, sigma: potential_by_the_library(s, a, states, actions,
                                                                                      sigma**2),
                            SIGMA_IS_A_VARIANCE)
@@ -180,11 +190,11 @@ demo_potential = Task(
         Check("only samples with the same action count", other_action_pairs,
               mistakes=(_IGNORES_ACTION, _POTENTIAL_SIGMA)),
         Check("Φᴰ is the max over same-action samples", between_same_action_samples,
-              mistakes=(_SUM, _MEAN, _IGNORES_ACTION, _POTENTIAL_SIGMA)),
+              mistakes=(_SUM, _MEAN, _IGNORES_ACTION, _POTENTIAL_SIGMA, _POTENTIAL_UNSQUARED)),
         Check("an action never demonstrated has potential 0", never_demonstrated_action,
               mistakes=(_IGNORES_ACTION,), hint=_NEVER_DEMONSTRATED_HINT),
         Check("random Cart Pole-like demonstrations (σ = 0.2)", random_cartpole_like,
-              mistakes=(_POTENTIAL_SIGMA, _IGNORES_ACTION, _SUM, _MEAN)),
+              mistakes=(_POTENTIAL_SIGMA, _POTENTIAL_UNSQUARED, _IGNORES_ACTION, _SUM, _MEAN)),
     ),
 )
 

@@ -230,19 +230,31 @@ def _ignoring_the_action(demo_features, demo_actions, query_features, sigma):
     return np.repeat(best[:, :1], N_ACTIONS, axis=1)
 
 
-def _raw_features(demo_features, demo_actions, query_features, sigma):
-    """Q₀ with Φᴰ's Gaussians on the raw features (the library's Φᴰ refuses states outside [0, 1])."""
-    demo, queries = np.asarray(demo_features, dtype=np.float64), np.asarray(query_features, dtype=np.float64)
-    similarity = np.exp(-((queries[:, None, :] - demo[None, :, :]) ** 2).sum(axis=2) / (2 * sigma))
-    table = np.zeros((len(queries), N_ACTIONS))
+def _q0_by_formula(demo_vectors, demo_actions, query_vectors, sigma, distance):
+    """Q₀ = max over same-action samples of exp(−distance / (2σ)), for the mistakes the library's Φᴰ refuses."""
+    gaps = np.asarray(query_vectors, dtype=np.float64)[:, None, :] - np.asarray(demo_vectors, dtype=np.float64)[None]
+    similarity = np.exp(-distance((gaps**2).sum(axis=2)) / (2 * sigma))
+    table = np.zeros((len(query_vectors), N_ACTIONS))
     for action in np.unique(np.asarray(demo_actions)):
         table[:, action] = similarity[:, np.asarray(demo_actions) == action].max(axis=1)
     return table
 
 
+def _raw_features(demo_features, demo_actions, query_features, sigma):
+    """Q₀ with Φᴰ's Gaussians on the raw features (the library's Φᴰ refuses states outside [0, 1])."""
+    return _q0_by_formula(demo_features, demo_actions, query_features, sigma, lambda squared: squared)
+
+
+def _unsquared_distance(demo_features, demo_actions, query_features, sigma):
+    demo, queries = (normalise(np.asarray(f, dtype=np.float64)) for f in (demo_features, query_features))
+    return _q0_by_formula(demo, demo_actions, queries, sigma, np.sqrt)
+
+
 _RAW = Mistake(_raw_features, "these are similarities of the *raw* features: Φᴰ compares normalised states s̄ "
                               "(mario_state_vector of each demonstrated and queried state), in which dx and dy lie "
                               "in [0, 1] like the booleans")
+_UNSQUARED = Mistake(_unsquared_distance, "the exponent holds the *squared* distance: exp(−‖s̄ − s̄ᵈ‖² / (2σ)), "
+                                          "not exp(−‖s̄ − s̄ᵈ‖ / (2σ))")
 _NO_HALF = Mistake(lambda d, a, q, sigma: initial_q_by_the_library(d, a, q, sigma / 2),
                    "the exponent is −½ (s̄ − s̄ᵈ)ᵀ Σ⁻¹ (s̄ − s̄ᵈ): divide ‖s̄ − s̄ᵈ‖² by 2σ, not by σ")
 _SIGMA_SQUARED = Mistake(lambda d, a, q, sigma: initial_q_by_the_library(d, a, q, sigma**2),
@@ -261,7 +273,8 @@ mario_initial_q = Task(
               mistakes=(_IGNORES_ACTION,),
               symptoms=(Symptom(different_shape, "return one row per queried state and one column per action: "
                                                  "shape (len(query_features), 12)"),)),
-        Check("the paper's σ = 0.5", papers_sigma, mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
-        Check("other σ", other_sigmas, mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
+        Check("the paper's σ = 0.5", papers_sigma,
+              mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _UNSQUARED, _IGNORES_ACTION)),
+        Check("other σ", other_sigmas, mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _UNSQUARED, _IGNORES_ACTION)),
     ),
 )
