@@ -472,9 +472,7 @@ best_threshold = Task(
     checks=(
         Check("Quinlan's sunny days: humidity ≤ 70, temperature ≤ 75", golf_sunny_days,
               mistakes=(_MIDPOINT, _VALUE_ABOVE)),
-        Check("t is the data value just below the best cut", spread_values, mistakes=_THRESHOLD_MISTAKES,
-              hint="sort the values, try every cut between two neighbouring distinct values, and keep the one of "
-                   "largest gain (the first one on ties)"),
+        Check("t is the data value just below the best cut", spread_values, mistakes=_THRESHOLD_MISTAKES),
         Check("the cut of largest gain, not of largest gain ratio", gain_not_ratio, mistakes=(_BY_RATIO,)),
         Check("repeated values are never separated", repeated_values,
               mistakes=(_BETWEEN_EQUAL_VALUES, _MIDPOINT, _VALUE_ABOVE)),
@@ -561,8 +559,9 @@ def _leaves_of_all_cases(X, y, rows):
 _GLOBAL_MAJORITY = Mistake(_leaves_of_all_cases,
                            "a leaf predicts the majority class of *its own* cases, np.bincount(y[rows]), not of all "
                            "the cases in y")
-_TREE_HINT = ("make a leaf exactly when choose_split returns None, send a case left when X[row, feature] ≤ "
-              "threshold, and grow both sides from their own rows")
+_TREE_HINT = ("with choose_split given, a tree differs only by these rules: make a leaf exactly when choose_split "
+              "returns None, with the majority class of its own rows; send a case left when X[row, feature] ≤ "
+              "threshold; grow both sides from their own rows, the ≤ side first")
 _OTHER_SIZE = Symptom(different_shape, f"a tree of another size: {_TREE_HINT}")
 
 

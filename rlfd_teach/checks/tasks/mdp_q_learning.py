@@ -308,6 +308,24 @@ def gridworlds(rng):
     return cases
 
 
+_Q_TOLERANCE = Tolerance(1e-6, 1e-7)
+
+
+def _not_a_fixed_point(received, expected, transition, reward, gamma, terminal):
+    """Whether one more sweep of the Bellman optimality backup moves the received table (beyond the tolerance)."""
+    q, terminal = np.asarray(received, dtype=np.float64), np.asarray(terminal, dtype=bool)
+    v = np.where(terminal, 0.0, q.max(axis=1))
+    swept = np.einsum("sat,sat->sa", transition, np.asarray(reward) + gamma * v)
+    swept[terminal] = 0.0
+    return q.shape == swept.shape and not _Q_TOLERANCE.matches(swept, q)
+
+
+_NOT_A_FIXED_POINT = Symptom(_not_a_fixed_point,
+                             "one more sweep of the backup Q(s, a) ← Σ_s′ T[s, a, s′] (R[s, a, s′] + γ max_a′ "
+                             "Q(s′, a′)) changes your table, so it is not yet its fixed point Q*: sweep until the "
+                             "largest change is below 1e-10")
+
+
 def _where_mdp(transition, reward, gamma, terminal):
     n_states, n_actions = np.shape(transition)[:2]
     n_terminal = int(np.count_nonzero(terminal))
@@ -322,12 +340,11 @@ value_iteration_task = Task(
     quantity="Q*",
     where=_where_mdp,
     checks=(
-        Check("random MDPs", random_mdps, mistakes=(_REWARD_UNWEIGHTED, _MEAN_NOT_MAX), tolerance=Tolerance(1e-6, 1e-7),
-              hint="repeat the backup Q(s, a) ← Σ_s′ T[s, a, s′] (R[s, a, s′] + γ max_a′ Q(s′, a′)) until the "
-                   "largest change of a sweep is below 1e-10"),
+        Check("random MDPs", random_mdps, mistakes=(_REWARD_UNWEIGHTED, _MEAN_NOT_MAX), tolerance=_Q_TOLERANCE,
+              symptoms=(_NOT_A_FIXED_POINT,)),
         Check("terminal states have value 0", mdps_with_terminal_states, mistakes=_VALUE_MISTAKES,
-              tolerance=Tolerance(1e-6, 1e-7)),
+              tolerance=_Q_TOLERANCE, symptoms=(_NOT_A_FIXED_POINT,)),
         Check("gridworlds: the corridor and FrozenLake", gridworlds, mistakes=(_REWARD_UNWEIGHTED, _MEAN_NOT_MAX),
-              tolerance=Tolerance(1e-6, 1e-7)),
+              tolerance=_Q_TOLERANCE, symptoms=(_NOT_A_FIXED_POINT,)),
     ),
 )

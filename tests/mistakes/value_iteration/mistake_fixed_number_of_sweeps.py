@@ -1,6 +1,6 @@
 """Fifty sweeps instead of iterating to convergence: for γ = 0.9 the error is still about 0.9⁵⁰ ≈ 0.005.
 
-Hint: repeat the backup
+Hint: one more sweep of the backup
 """
 import numpy as np
 
