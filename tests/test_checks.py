@@ -113,6 +113,40 @@ def test_each_call_gets_fresh_inputs():
     assert decode(cases[0])[0].tolist() == [0.0, 0.0]
 
 
+def test_the_wire_says_which_arguments_a_function_wrote_into():
+    def scales_in_place(x, factor):
+        x *= factor
+        return x
+
+    response = json.loads(json.dumps(call_cases(scales_in_place, [encode((np.ones(2), 3.0))])))
+    assert response["outcomes"][0]["changed"] == [0]
+    (outcome,) = read_outcomes(response, 1)
+    assert outcome.arguments == (0,) and outcome.returned.tolist() == [3.0, 3.0]
+    clean = call_cases(lambda x, factor: x * factor, [encode((np.ones(2), 3.0))])
+    assert "changed" not in clean["outcomes"][0]  # a clean function's reply is what it always was
+    for bad in ([], ["0"], [True], [99]):
+        with pytest.raises(WireError):
+            read_outcomes({"defined": True, "callable": True, "outcomes": [{"returned": 1.0, "changed": bad}]}, 1)
+
+
+def test_writing_into_an_argument_fails_unless_the_exercise_allows_it():
+    def reference(x, factor):
+        return np.asarray(x) * factor
+
+    def scales_in_place(x, factor):
+        x *= factor
+        return x
+
+    checks = (Check("scales", lambda rng: [(np.ones(3), 2.0)]),)
+    strict = Task("strict", reference=reference, parameters=("x", "factor"), checks=checks)
+    report = strict.run(scales_in_place)
+    assert not report.passed
+    assert "changed the contents of its argument `x`" in report.checks[0].diagnosis.explanation
+    assert report.checks[0].diagnosis.received == "[2, 2, 2]"  # what it returned, which is right
+    allowed = Task("allowed", reference=reference, parameters=("x", "factor"), checks=checks, may_change=("x",))
+    assert allowed.run(scales_in_place).passed
+
+
 # -- diagnoses ---------------------------------------------------------------------------------------------
 
 def test_a_correct_function_passes_every_check():

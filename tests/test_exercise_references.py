@@ -1,4 +1,4 @@
-"""The references of the stage 01, 02, 03 and 06 exercise tasks, against outside truth.
+"""The references of the stage 01, 02, 03 and 06 tasks (and mistakes written as loops), against outside truth.
 
 Where a reference wraps library code in a few lines of its own (ε-greedy's
 distribution, a Q(λ) replay, shaping a whole reward table, C4.5 on a label vector),
@@ -118,3 +118,20 @@ def test_choose_split_matches_the_root_of_the_grown_tree():
     feature, threshold = choose_split(X, y, rows)
     assert (tree[0, 0], tree[0, 1]) == (feature, threshold)
     assert feature == 1
+
+
+def test_q_lambda_mistakes_written_from_scratch_agree_with_the_reference_where_they_should():
+    """The accumulating-trace variant is its own loop: without revisits it is Q(λ) itself, with one it is not;
+    bootstrapping through s_T differs from the reference only when the table's row of s_T is not zero."""
+    from rlfd_teach.checks.tasks.tile_coding import _ACCUMULATING, _THROUGH_THE_TERMINAL
+
+    q = np.zeros((5, 2))
+    q[-1] = [0.7, 1.3]
+    straight = (q, np.arange(5), np.array([0, 1, 0, 1]), np.array([0.2, -0.1, 0.0, 1.0]), 0.5, 0.9, 0.8)
+    revisit = (q, np.array([0, 1, 0, 2, 4]), np.array([0, 1, 0, 1]), np.array([0.2, -0.1, 0.0, 1.0]), 0.5, 0.9, 0.8)
+    reference = check.q_lambda_episode.reference
+    np.testing.assert_allclose(_ACCUMULATING.variant(*straight), reference(*straight))
+    assert not np.allclose(_ACCUMULATING.variant(*revisit), reference(*revisit))
+    zero_row = (np.zeros((5, 2)), *straight[1:])
+    np.testing.assert_allclose(_THROUGH_THE_TERMINAL.variant(*zero_row), reference(*zero_row))
+    assert not np.allclose(_THROUGH_THE_TERMINAL.variant(*straight), reference(*straight))
