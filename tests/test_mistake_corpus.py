@@ -3,7 +3,9 @@
 Each folder holds plain Python files, written the way a student writes the task's function (from scratch,
 not as a variant of the reference): ``mistake_*.py`` files, each a wrong answer, and ``correct_*.py`` files,
 each a right answer written differently from the reference.  A file's docstring says what it does and, on
-lines ``Hint: <text>``, what the diagnosis must say.
+lines ``Hint: <text>``, what the diagnosis must say.  As in the notebook, where a task says "use your
+``entropy``", the functions of the exercise's earlier tasks are defined before a file runs (:data:`EARLIER`,
+taken from their own first correct answer); a file may define its own instead.
 
 Every file is submitted through the same path as ``check.<task>(function)`` in a notebook (the inputs go
 through the JSON wire, the function is called on fresh copies, the outcomes are compared with the reference):
@@ -25,6 +27,20 @@ from rlfd_teach import checks as check
 
 CORPUS = Path(__file__).parent / "mistakes"
 MIN_MISTAKES = 3
+#: Task → the earlier tasks whose functions the exercise tells the student to use in it.
+EARLIER = {"tile_indices": ("asymmetric_offsets",), "demo_potential": ("gaussian_similarity",),
+           "information_gain": ("entropy",), "gain_ratio": ("entropy", "information_gain"),
+           "best_threshold": ("entropy",), "pruning_errors": ("pessimistic_error",),
+           "mario_initial_q": ("mario_state_vector",)}
+
+
+def _earlier_functions(task_name: str) -> dict:
+    """The student's correct functions of the tasks before ``task_name``, as a notebook has defined them."""
+    functions = {}
+    for name in EARLIER.get(task_name, ()):
+        correct = sorted((CORPUS / name).glob("correct_*.py"))[0]
+        functions[name] = runpy.run_path(str(correct), init_globals=_earlier_functions(name))[name]
+    return functions
 
 
 def _submissions(prefix: str) -> list[Path]:
@@ -43,7 +59,7 @@ def _hints(path: Path) -> list[str]:
 
 def _submit(path: Path):
     task = check.get_task(path.parent.name)
-    namespace = runpy.run_path(str(path), run_name=f"corpus_{path.stem}")
+    namespace = runpy.run_path(str(path), init_globals=_earlier_functions(task.name), run_name=f"corpus_{path.stem}")
     assert task.function_name in namespace, f"{path.name} defines no function {task.function_name!r}"
     return task, task.run(namespace[task.function_name])
 

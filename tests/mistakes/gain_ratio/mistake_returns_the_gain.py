@@ -2,13 +2,11 @@
 
 Hint: this is the gain itself
 """
+# `entropy` is the student's own correct function of an earlier task of the exercise, which the
+# test defines first, as the notebook does.
+# ruff: noqa: F821
+
 import numpy as np
-
-
-def entropy(labels):
-    _, counts = np.unique(labels, return_counts=True)
-    p = counts / counts.sum()
-    return -np.sum(p * np.log2(p))
 
 
 def gain_ratio(values, labels):

@@ -2,13 +2,11 @@
 
 Hint: the exponent holds the *squared* distance
 """
+# `mario_state_vector` is the student's own correct function of an earlier task of the exercise, which the
+# test defines first, as the notebook does.
+# ruff: noqa: F821
+
 import numpy as np
-
-
-def mario_state_vector(features):
-    v = np.array(features, dtype=float)
-    v[4:] = (v[4:] + 10) / 21
-    return v
 
 
 def mario_initial_q(demo_features, demo_actions, query_features, sigma):

@@ -2,21 +2,12 @@
 
 Hint: add up predicted error *counts*
 """
-import math
-from statistics import NormalDist
+# `pessimistic_error` is the student's own correct function of an earlier task of the exercise, which the
+# test defines first, as the notebook does.
+# ruff: noqa: F821
+
 
 import numpy as np
-
-
-def pessimistic_error(n_cases, n_errors, confidence_factor):
-    n = n_cases
-    if n_errors == 0:
-        return 1.0 - confidence_factor ** (1.0 / n)
-    if n_errors + 0.5 >= n:
-        return 1.0
-    z = NormalDist().inv_cdf(1.0 - confidence_factor)
-    f = (n_errors + 0.5) / n
-    return (f + z * z / (2 * n) + z * math.sqrt(f / n - f * f / n + z * z / (4 * n * n))) / (1 + z * z / n)
 
 
 def pruning_errors(leaf_class_counts, confidence_factor):

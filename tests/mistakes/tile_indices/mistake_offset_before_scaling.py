@@ -2,11 +2,11 @@
 
 Hint: the offsets are fractions of a *tile*
 """
+# `asymmetric_offsets` is the student's own correct function of an earlier task of the exercise, which the
+# test defines first, as the notebook does.
+# ruff: noqa: F821
+
 import numpy as np
-
-
-def asymmetric_offsets(n_tilings, n_dims):
-    return (np.arange(n_tilings)[:, None] * (2 * np.arange(n_dims) + 1) % n_tilings) / n_tilings
 
 
 def tile_indices(x, n_tilings, tiles_per_dim):
