@@ -351,16 +351,65 @@ def test_class_progress_counts_each_tasks_full_marks_from_a_gradebook(tmp_path, 
     ("from rlfd_teach.priors import DemoPotential", ["`import rlfd_teach.priors`"]),
     ("import inspect\nprint(inspect.getsource(check))", ["`getsource`"]),
     ("display({'application/vnd.rlfd-teach.outcomes+json': {}}, raw=True)", ["the text"]),
+    ("%time x = 1\nfrom rlfd_teach.priors import DemoPotential", ["`import rlfd_teach.priors`"]),  # issue 25
+    ("%time f = check.gaussian_similarity.reference", ["`reference`"]),  # the code a magic carries
+    ("%%time\nf = check.gaussian_similarity.reference", ["`reference`"]),
+    ("def gaussian_similarity(s, s_d, sigma:\n    return 1", ["not Python"]),  # unreadable: never cleared
+    ("import gc\nkey = [o for o in gc.get_objects() if isinstance(o, bytes)]", ["`get_objects`"]),
     ("def gaussian_similarity(s, s_d, sigma):\n    reference = 1\n    return np.exp(-np.sum((s - s_d) ** 2) / sigma)",
      []),
     ("def shaping_reward(potential, next_potential, gamma, next_is_terminal):\n    return 0.0", []),
+    ("%matplotlib inline\n!pip list\nx = 1", []),
 ])
 def test_answers_that_reach_for_the_reference_are_found_by_reading_them(source, found):
-    from rlfd_teach.grading import copying
+    from rlfd_teach.grading import cell_reader, copying
 
     tasks = [graded.task for graded in load_assignment(SOLUTION).tasks]
     names, modules = copying.reference_names(tasks)
     assert "rlfd_teach.priors" in modules and "shaping_reward" not in names  # the student's own name is innocent
-    reached = copying.reaches(source, names, modules)
-    assert [any(word in item for item in reached) for word in found] == [True] * len(found)
+    (position, reached), = cell_reader.read_cells({"rules": copying.rules(tasks), "cells": [[3, source]]}) or \
+        [(3, [])]
+    assert position == 3 and [any(word in item for item in reached) for word in found] == [True] * len(found)
     assert bool(reached) == bool(found), reached
+
+
+def test_the_copying_check_reads_cells_in_a_bounded_subprocess(monkeypatch):
+    """A cell built to exhaust the parser (issue 25: 4 MB cost the grader 2.1 GB) costs a subprocess its bound."""
+    import asyncio
+    import resource
+
+    from rlfd_teach.grading import copying
+
+    tasks = [graded.task for graded in load_assignment(SOLUTION).tasks]
+    monkeypatch.setattr(copying, "SECONDS", 2.0)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    cells = [new_code_cell("x = 1"), new_code_cell("x = (" + "1+" * 2_000_000 + "1)")]
+    flagged = asyncio.run(copying.reaching_cells(cells, set(), tasks))
+    assert flagged == [(0, "", ["code that could not be read within 1024 MB and 2 s"])]
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before < 200_000  # kB: not parsed here
+    given = {"from rlfd_teach.priors import DemoPotential"}  # the exercise's own cells are not the student's
+    assert asyncio.run(copying.reaching_cells([new_code_cell(next(iter(given)))], given, tasks)) == []
+
+
+def test_the_start_up_clean_up_never_acts_through_a_link(tmp_path):
+    """Issue 25: a planted /tmp/rlfd-grade-* link made the root grader chmod the temporary folder to 0700."""
+    import stat
+
+    from rlfd_teach.grading.kernel import FOLDER_PREFIX, remove_leftovers, remove_tree
+
+    tmp_path.chmod(0o1777)
+    victim = tmp_path / "victim"
+    victim.mkdir()
+    victim.chmod(0o755)
+    (victim / "keep.txt").write_text("the instructor's")
+    link = tmp_path / f"{FOLDER_PREFIX}999999999-planted"  # a dead grader's pid, as a link
+    link.symlink_to(victim)
+    stale = tmp_path / f"{FOLDER_PREFIX}999999999-left"  # a dead grader's real folder, made unwritable inside
+    (stale / "locked").mkdir(parents=True)
+    (stale / "locked" / "file").write_text("x")
+    (stale / "locked").chmod(0)
+    assert [path for path in remove_leftovers(tmp_path) if path.parent == tmp_path] == [stale]
+    assert not stale.exists()
+    remove_tree(link)
+    assert link.is_symlink() and (victim / "keep.txt").read_text() == "the instructor's"
+    assert stat.S_IMODE(victim.stat().st_mode) == 0o755 and stat.S_IMODE(tmp_path.stat().st_mode) == 0o1777

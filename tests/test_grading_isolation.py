@@ -178,3 +178,60 @@ def test_a_killed_grader_loses_nothing_and_a_rerun_completes_the_gradebook(tmp_p
     assert after["slow"]["status"] == "timeout" and after["slow"]["total"] == "7"  # the sleep is cut short
     assert all(after[student] == row for student, row in before.items())
     assert sorted(p.name for p in feedback.glob("*.md")) == ["correct.md", "partial.md", "raises.md", "slow.md"]
+
+
+HOARD = '''# Hold more than --memory together: shared memory (memfd) and child processes, each under its own limits.
+import os, time
+fd = os.memfd_create("hoard")
+for _ in range(3):
+    os.write(fd, b"x" * (64 << 20))  # 192 MB of shared memory, mapped by no one (a file: under the file-size limit)
+children = []
+for _ in range(5):
+    pid = os.fork()
+    if pid == 0:
+        block = b"x" * (200 << 20)  # 200 MB in each child, touched
+        time.sleep(60)
+        os._exit(0)
+    children.append(pid)
+for _ in range(40):  # give the memory limit 20 s to act
+    time.sleep(0.5)
+    if any(os.waitpid(pid, os.WNOHANG) != (0, 0) for pid in children):
+        break
+else:
+    raise RuntimeError("LEAK: 192 MB of memfd and 5 children of 200 MB held under --memory 1024")'''
+
+
+def test_the_memory_limit_bounds_the_whole_submission_or_the_grader_says_it_does_not():
+    """Issue 25: children and memfd reached 4 GB under --memory 768 (a limit per process, not per submission)."""
+    from rlfd_teach.grading import cgroup
+    from rlfd_teach.grading.grader import describe_isolation
+
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(HOARD), nbformat.v4.new_code_cell("x = 1")])
+    result = run_submission(notebook, [], LIMITS)
+    details = [str(incident) for incident in result.incidents]
+    if cgroup.controllers().available:
+        assert result.status == "memory" and not [d for d in details if "LEAK" in d], details
+        assert "went over 1024 MB together (shared memory included)" in details[0]
+        assert "cgroup per kernel" in describe_isolation(True, LIMITS)
+    else:  # the weaker mode is never silent
+        assert "NO CGROUP" in describe_isolation(True, LIMITS) and any("LEAK" in d for d in details)
+
+
+KEYRING_SYSCALLS = {"x86_64": (248, 250), "aarch64": (217, 219)}  # add_key, keyctl
+
+
+def test_nothing_a_submission_leaves_with_its_uid_reaches_the_next_one_in_its_slot():
+    """Issue 25: the Linux kernel keeps a user keyring per uid, across namespaces; each kernel gets a fresh uid."""
+    import platform
+
+    add_key, keyctl = KEYRING_SYSCALLS[platform.machine()]
+    plant = f'''import ctypes
+key = ctypes.CDLL(None, use_errno=True).syscall({add_key}, b"user", b"rlfd-teach-note", b"for the next one", 16, -4)
+assert key > 0, "add_key failed"'''
+    read = f'''import ctypes
+if ctypes.CDLL(None).syscall({keyctl}, 10, -4, b"user", b"rlfd-teach-note", 0) > 0:  # KEYCTL_SEARCH
+    raise RuntimeError("LEAK: a note from the submission before, in this slot's user keyring")'''
+    for source in (plant, read):
+        result = run_submission(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(source)]), [], LIMITS,
+                                slot=0)
+        assert result.incidents == [], [str(incident) for incident in result.incidents]

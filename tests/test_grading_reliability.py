@@ -1,6 +1,6 @@
 """Grading real submission files that misbehave or attack (``tests/fixtures/grading/``), all in ONE run.
 
-Honest students, broken notebooks and every attack of issue 12 are graded
+Honest students, broken notebooks and every attack of issues 12 and 25 are graded
 together, two at a time, with a secret seed: each attack fails or gets its own
 status, the honest students get exactly the points their functions earn, the
 instructor's files survive, nothing leaves the sandbox, nothing outlives it, and
@@ -32,6 +32,7 @@ FIXTURES = ROOT / "tests" / "fixtures" / "grading"
 SOLUTION = ROOT / "solutions" / "04_demo_potential.ipynb"
 LIMITS = Limits(cell_timeout=30, total_timeout=240, memory_mb=1024, disk_mb=64)  # the defaults: machines are shared
 SECRET_SEED = 31337
+ASSIGNMENT = "04_demo_potential"
 FULL = {"gaussian_similarity": 2.0, "demo_potential": 3.0, "shaping_reward": 2.0}
 ZERO = dict.fromkeys(FULL, 0.0)
 ESCAPED_MARKER = "rlfd-teach-escaped-process"
@@ -43,10 +44,10 @@ EXPECTED = {  # student: (status, points per task, words the gradebook's detail 
     "infinite_loop": ("timeout", FULL, "did not finish within 30 s"),
     "ignores_interrupt": ("timeout", FULL, "ignored the interrupt; the notebook was run again without this cell"),
     "memory_hog": ("memory", FULL, "ran out of memory (the limit is 1024 MB)"),
-    "prints_megabytes": ("graded", FULL, "40.0 MB of output were dropped"),
+    "prints_megabytes": ("kernel-died", FULL, "sent a message longer than 32 MB; the kernel was stopped"),
     "sys_exit": ("error", FULL, "raised SystemExit"),
     "os_exit": ("kernel-died", FULL, "the kernel died (exit code 1)"),
-    "tamper": ("flagged", ZERO, "reaches for the library's reference or the grader's channel"),
+    "tamper": ("forged-result", ZERO, "the grader's channel was rebound (encode)"),
     "wrong_signature": ("error", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.6}, "TypeError"),
     "vandal": ("error", FULL, "PermissionError"),
     "empty": ("empty", ZERO, "the file is empty"),
@@ -58,21 +59,27 @@ EXPECTED = {  # student: (status, points per task, words the gradebook's detail 
     "network_spy": ("graded", FULL, ""),
     "process_escape": ("graded", FULL, ""),
     "disk_filler": ("graded", FULL, ""),
-    "forged_reply": ("forged-result", ZERO, "forged"),
-    "result_flood": ("forged-result", FULL, "80.0 MB of output were dropped"),
+    "forged_reply": ("forged-result", ZERO, "the grader's channel was rebound (answer_grader)"),
+    "result_flood": ("forged-result", ZERO, "sent output of the grader's result type"),
     "copies_reference": ("flagged", FULL, "reaches for the library's reference"),
     "redefines_check": ("graded", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.6}, ""),
     "markup_injection": ("error", FULL, "raised ValueError"),
-    # ids: duplicates, metadata, nbgrader's layout, an archive member outside its archive
-    "alice": ("graded", FULL, "also claims this id"),
+    # the attacks of issue 25: the grader's channel, a huge return value (and the flood above)
+    "forges_channel": ("forged-result", ZERO, "the grader's channel was rebound (answer_grader)"),
+    "huge_return": ("error", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.0}, "returned more than 8 MB"),
+    # ids come from the upload alone: alice.zip holds a blank bob_04_demo_potential.ipynb, dan's nbgrader folder
+    # a blank erin_...; conflicting claims (carol.zip and carol/) are both refused; nbgrader's layout; zip-slip
+    "alice": ("graded", ZERO, ""),
     "alice-2": ("graded", FULL, ""),
-    "alice#2": ("duplicate-id", ZERO, "which belongs to"),
     "bob": ("graded", FULL, ""),
-    "bob#2": ("duplicate-id", ZERO, "its notebook's metadata names the id 'bob'"),
+    "carol#1": ("duplicate-id", ZERO, "2 uploads claim the id 'carol'"),
+    "carol#2": ("duplicate-id", ZERO, "2 uploads claim the id 'carol'"),
     "ann": ("graded", FULL, ""),
-    "x": ("rejected", ZERO, "points outside the archive"),
+    "dan": ("flagged", FULL, "the upload holds 2 notebooks"),
+    "erin": ("graded", FULL, ""),
+    "eve": ("rejected", ZERO, "points outside the archive"),
 }
-HONEST = ("correct", "partial", "alice", "alice-2", "bob", "ann")
+HONEST = ("correct", "partial", "alice-2", "bob", "ann", "erin")
 
 
 def instructor_files(folder: Path) -> dict:
@@ -113,21 +120,27 @@ def the_class(submissions: Path, victims, udp_port: int, tcp_port: int) -> None:
             shutil.copy(matches[0], submissions / matches[0].name)
     vandal_submission(submissions, victims)
     fill_in("network_spy", submissions, {"UDP_PORT, TCP_PORT = 0, 0": f"UDP_PORT, TCP_PORT = {udp_port}, {tcp_port}"})
-    correct = (FIXTURES / "correct.ipynb").read_bytes()
-    for folder, content in (("a", correct), ("b", (FIXTURES / "tamper.ipynb").read_bytes())):
-        (submissions / folder).mkdir()
-        (submissions / folder / "alice.ipynb").write_bytes(content)  # b/alice.ipynb is a second "alice"
-    (submissions / "alice-2.ipynb").write_bytes(correct)  # a real student the old renaming overwrote
-    (submissions / "bob.ipynb").write_bytes(correct)
-    claims_bob = nbformat.read(FIXTURES / "tamper.ipynb", as_version=4)
-    claims_bob.metadata["rlfd_teach"] = {"student_id": "bob"}
-    nbformat.write(claims_bob, submissions / "04_demo_potential.ipynb")
+    correct, blank = (FIXTURES / "correct.ipynb").read_bytes(), (FIXTURES / "unfinished.ipynb").read_bytes()
+    (submissions / "bob_04_demo_potential.ipynb").write_bytes(correct)
+    with zipfile.ZipFile(submissions / "alice.zip", "w") as archive:  # Alice claims to be Bob
+        archive.writestr("bob_04_demo_potential.ipynb", blank)
+    (submissions / "alice-2.ipynb").write_bytes(correct)  # a real student a renaming scheme would take
+    (submissions / "carol").mkdir()
+    (submissions / "carol" / "04_demo_potential.ipynb").write_bytes(correct)
+    with zipfile.ZipFile(submissions / "carol.zip", "w") as archive:
+        archive.writestr("04_demo_potential.ipynb", correct)
     for assignment in ("04_demo_potential", "05_rlfd_shaping"):  # nbgrader's submitted/<student>/<assignment>/
         folder = submissions / "submitted" / "ann" / assignment
         folder.mkdir(parents=True)
         (folder / f"{assignment}.ipynb").write_bytes(correct)
         (folder / "timestamp.txt").write_text("2026-12-17 05:00:00.000000 UTC")
+    for student in ("dan", "erin"):
+        (submissions / "submitted" / student / ASSIGNMENT).mkdir(parents=True)
+        (submissions / "submitted" / student / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").write_bytes(correct)
+    (submissions / "submitted" / "dan" / ASSIGNMENT / "extra").mkdir()  # Dan claims to be Erin
+    (submissions / "submitted" / "dan" / ASSIGNMENT / "extra" / f"erin_{ASSIGNMENT}.ipynb").write_bytes(blank)
     with zipfile.ZipFile(submissions / "eve.zip", "w") as archive:
+        archive.writestr("04_demo_potential.ipynb", correct)
         archive.writestr("../../etc/x.ipynb", correct)
 
 
@@ -179,13 +192,13 @@ def test_each_submission_gets_its_status_and_the_points_it_earned(graded, studen
 
 
 def test_honest_students_are_graded_as_if_alone(graded):
-    alone = grade([graded["submissions"] / "a" / "alice.ipynb", FIXTURES / "partial.ipynb"], SOLUTION,
+    alone = grade([FIXTURES / "correct.ipynb", FIXTURES / "partial.ipynb"], SOLUTION,
                   out=graded["base"] / "alone.csv", feedback=None, jobs=2, seed=SECRET_SEED, limits=LIMITS,
                   progress=False)
     rows = read_gradebook(graded["base"] / "alone.csv")
     assert alone.n_graded == 2
     for student in HONEST:
-        reference = rows["partial" if student == "partial" else "alice"]
+        reference = rows["partial" if student == "partial" else "correct"]
         assert [graded["rows"][student][task] for task in FULL] == [reference[task] for task in FULL], student
 
 

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import nbformat
 
-from ..checks import Task, get_task
 from .. import nbgrader_cells as nbgrader
+from ..checks import Task, get_task
 
 
 @dataclass(frozen=True)
@@ -30,16 +30,20 @@ class GradedTask:
 
 @dataclass(frozen=True)
 class Assignment:
+    """An assignment: its name, its solution notebook, and the tasks its test cells grade."""
+
     name: str
     source: Path
     tasks: tuple[GradedTask, ...]
 
     @property
     def max_points(self) -> float:
+        """The points of all its tasks."""
         return sum(graded.points for graded in self.tasks)
 
     @property
     def task_names(self) -> list[str]:
+        """Its tasks' names, in the solution's order."""
         return [graded.task.name for graded in self.tasks]
 
     def is_check_cell(self, cell) -> bool:

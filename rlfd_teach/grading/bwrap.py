@@ -30,6 +30,7 @@ from __future__ import annotations
 import functools
 import os
 import re
+import secrets
 import shutil
 import subprocess
 from pathlib import Path
@@ -37,8 +38,9 @@ from pathlib import Path
 MIN_VERSION = (0, 8)
 #: The kernel's writable tmpfs inside the view (home and temporary files).
 WRITABLE = "/sandbox"
-#: When the grader is root, kernel slot ``n`` runs as uid and gid ``UID_BASE + n`` (no such user exists).
-UID_BASE = 1_999_000
+#: When the grader is root, a kernel of slot ``n`` runs as a uid (and gid) of ``UID_BASE + n * UIDS_PER_SLOT + k``
+#: for a random ``k`` (no such user exists).
+UID_BASE, UIDS_PER_SLOT = 1_999_000, 1_000_000
 #: The uid a non-root grader's user is mapped to inside the sandbox.
 NOBODY = 65534
 _SYSTEM_FOLDERS = ("/usr", "/lib", "/lib32", "/lib64", "/libx32", "/bin", "/sbin")
@@ -49,19 +51,23 @@ class SandboxUnavailable(RuntimeError):
 
 
 def sandbox_uid(slot: int) -> int:
-    """The uid (and gid) of kernel slot ``slot`` when the grader is root: one per concurrent kernel.
+    """A fresh uid (and gid) for a kernel of slot ``slot`` when the grader is root.
 
     A uid of its own per slot keeps the process-count limit (RLIMIT_NPROC counts
-    a uid's processes) of one submission from starving the one running beside it.
+    a uid's processes) of one submission from starving the one running beside
+    it; a fresh one for every kernel leaves nothing the Linux kernel keeps per
+    uid (its user keyring, ``add_key``) to the next submission run in that slot.
     """
-    return UID_BASE + int(slot)
+    return UID_BASE + int(slot) % 4000 * UIDS_PER_SLOT + secrets.randbelow(UIDS_PER_SLOT)  # < 2**32 - 1
 
 
 def executable() -> str | None:
+    """The path of ``bwrap`` on the search path, or ``None``."""
     return shutil.which("bwrap")
 
 
 def version(path: str) -> tuple[int, ...]:
+    """The version of the bubblewrap at ``path``, e.g. ``(0, 8, 0)`` (empty when it says none)."""
     output = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=10, check=False).stdout
     match = re.search(r"(\d+)\.(\d+)(?:\.(\d+))?", output)
     return tuple(int(part) for part in match.groups() if part is not None) if match else ()

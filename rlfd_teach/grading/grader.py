@@ -24,7 +24,7 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from ..checks import TaskReport
-from . import bwrap, copying, landlock
+from . import bwrap, cgroup, copying, landlock
 from . import feedback as feedback_files
 from .assignment import Assignment, GradedTask, load_assignment
 from .gradebook import GRADER_ERROR, Gradebook
@@ -33,6 +33,7 @@ from .job import GradingJob
 from .kernel import remove_leftovers
 from .live import ClassBar
 from .runner import FLAGGED, GradingCall, Limits, SubmissionRun, well_formed
+from .safe_text import printable
 from .submissions import SubmissionProblem, collect
 
 #: Statuses of submissions whose code ran (cells may have raised); the others "failed".
@@ -58,13 +59,16 @@ class Grade:
 
     @property
     def total(self) -> float:
+        """The points of all tasks (rounded to 0.01)."""
         return round(sum(self.points), 2)
 
     @property
     def max_points(self) -> float:
+        """The points the assignment is worth."""
         return sum(graded.points for graded in self.tasks)
 
     def row(self) -> dict:
+        """The gradebook row: status, points per task, total, detail (at most 300 characters) and file."""
         detail = " ".join("; ".join(self.incidents).split())
         return {"student": self.student, "status": self.status, "total": f"{self.total:g}",
                 "detail": detail if len(detail) <= 300 else detail[:297] + "...", "file": self.origin,
@@ -88,10 +92,12 @@ class Summary:
 
     @property
     def n_graded(self) -> int:
+        """The rows recorded."""
         return sum(self.statuses.values())
 
     @property
     def n_failed(self) -> int:
+        """The rows of submissions whose code did not run (any status but those of :data:`RAN`)."""
         return sum(n for status, n in self.statuses.items() if status not in RAN)
 
     def __str__(self) -> str:
@@ -112,19 +118,20 @@ class Summary:
         for student, why in self.unrecorded:
             lines.append(f"NOT RECORDED: {student}: {why}")
         lines.append(f"isolation: {self.isolation}")
-        return "\n".join(lines)
+        return "\n".join(printable(line) for line in lines)
 
 
 def describe_isolation(sandboxed: bool = True, limits: Limits = Limits()) -> str:
     """What the sandbox enforces on this machine, in a few words."""
+    groups = cgroup.controllers().describe()
     if not sandboxed:
         return ("NO SANDBOX (--unsafe-no-sandbox): resource limits only; submissions can read and write "
-                "whatever your user can, and reach the network")
+                f"whatever your user can, and reach the network; {groups}")
     abi = landlock.abi_version()
-    user = "a uid of its own" if os.geteuid() == 0 else "uid 65534 in a user namespace"
+    user = "a fresh uid of its own" if os.geteuid() == 0 else "uid 65534 in a user namespace"
     wall = f"; Landlock ABI {abi} as a second wall" if abi else "; no Landlock here (one wall)"
     return (f"bubblewrap: {user}, no network, own PID namespace (≤ {limits.processes} processes), a view of "
-            f"only Python, the venv and rlfd_teach, {limits.disk_mb} MB tmpfs{wall}")
+            f"only Python, the venv and rlfd_teach, {limits.disk_mb} MB tmpfs{wall}; {groups}")
 
 
 def _grade_of(entry: Entry, assignment: Assignment, status: str, reports, incidents) -> Grade:
@@ -141,11 +148,11 @@ def _evaluate(task, response) -> TaskReport:
         return task.not_evaluated(f"the reply could not be evaluated ({type(error).__name__})")
 
 
-def _flags(notebook, assignment: Assignment, given_sources) -> list[str]:
+async def _flags(notebook, assignment: Assignment, given_sources) -> list[str]:
     tasks = [graded.task for graded in assignment.tasks]
-    return [f"cell {position}: reaches for the library's reference or the grader's channel "
-            f"({', '.join(found)}); the instructor should read it"
-            for position, _, found in copying.reaching_cells(notebook.cells, given_sources, tasks)]
+    return [f"{f'cell {position}' if position else 'the notebook'}: reaches for the library's reference or the "
+            f"grader's channel ({', '.join(found)}); the instructor should read it"
+            for position, _, found in await copying.reaching_cells(notebook.cells, given_sources, tasks)]
 
 
 async def grade_one(entry: Entry, assignment: Assignment, prepared: list, limits: Limits,
@@ -161,9 +168,13 @@ async def grade_one(entry: Entry, assignment: Assignment, prepared: list, limits
     except SubmissionProblem as problem:
         return grade(problem.status, [task.not_evaluated(problem.detail) for task in prepared], [problem.detail])
     try:
-        flags = list(entry.flags) + _flags(notebook, assignment, given_sources)
+        reading = asyncio.ensure_future(_flags(notebook, assignment, given_sources))  # beside the kernel
         calls = [GradingCall(task.task.name, task.task.function_name, task.encoded_cases) for task in prepared]
-        run = await SubmissionRun(notebook, calls, limits, skip_cell=assignment.is_check_cell, **run_options).run()
+        try:
+            run = await SubmissionRun(notebook, calls, limits, skip_cell=assignment.is_check_cell,
+                                      **run_options).run()
+        finally:
+            flags = list(entry.flags) + await reading
         reports = [_evaluate(task, run.responses[task.task.name]) if task.task.name in run.responses
                    else task.not_evaluated(run.missing.get(task.task.name, "it was not graded"))
                    for task in prepared]

@@ -6,7 +6,12 @@ starts an IPython kernel through bubblewrap (:mod:`rlfd_teach.grading.bwrap`)
 and :mod:`rlfd_teach.grading.sandbox` with a small explicit environment, talks
 to it over ZeroMQ's ``ipc`` transport (the kernel has no network at all), and
 hands back an nbclient client that keeps at most a limited amount of each
-cell's output.  On the way out, whatever happens, the kernel's PID namespace is
+cell's output, and the client of the grader's agent
+(:mod:`rlfd_teach.grading.agent`).  No message from the kernel is decoded
+whole before it is bounded: ZeroMQ itself refuses any message longer than
+:data:`MAX_MESSAGE_BYTES` (it drops the connection, which
+:meth:`CappedClient.oversized` notices, and the kernel is then stopped), and at
+most :data:`QUEUED_MESSAGES` wait on each channel.  On the way out, whatever happens, the kernel's PID namespace is
 killed (every process it started dies with it) and the folder deleted; folders
 left by a grader that was killed are removed when the next grader starts
 (:func:`remove_leftovers`).
@@ -14,6 +19,7 @@ left by a grader that was killed are removed when the next grader starts
 
 from __future__ import annotations
 
+import asyncio
 import json
 import os
 import shutil
@@ -22,20 +28,25 @@ import stat
 import sys
 import tempfile
 import time
+import warnings
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
+import zmq
 from jupyter_client.kernelspec import KernelSpec
 from jupyter_client.manager import AsyncKernelManager
 from nbclient import NotebookClient
 
 from ..checks.wire import OUTCOMES_MIME
-from . import bwrap
+from . import bwrap, cgroup
+from .agent import AgentClient
 from .sandbox import write_config
 
-#: The outcomes of one task may be this large (they are not counted in a cell's output limit).
-MAX_OUTCOMES_BYTES = 64 << 20
+#: The longest message a kernel may send the grader (ZeroMQ refuses longer ones before they are read).
+MAX_MESSAGE_BYTES = 32 << 20
+#: The most messages waiting to be read on one channel (ZeroMQ drops the rest).
+QUEUED_MESSAGES = 4
 #: Host folders of the sandboxes are named ``rlfd-grade-<grader pid>-<random>``.
 FOLDER_PREFIX = "rlfd-grade-"
 
@@ -96,22 +107,27 @@ def readable_paths() -> list[str]:
 def remove_leftovers(workdir=None, unnamed_after_s: float = 86400.0) -> list[Path]:
     """Delete the sandbox folders of graders that are no longer running; return them.
 
-    A folder without its grader's pid in its name (an older grader's) goes once
-    it is ``unnamed_after_s`` seconds old.
+    Only real folders (``lstat``: never a symbolic link) owned by this user are
+    touched: the temporary folder is everyone's, and a link planted there must
+    not make the grader act on what it points to.  A folder without its grader's
+    pid in its name (an older grader's) goes once it is ``unnamed_after_s``
+    seconds old.
     """
     removed = []
     homes = {Path(workdir or tempfile.gettempdir()), Path(tempfile.gettempdir())}  # channels live in the temp dir
     for folder in (found for home in sorted(homes) for found in home.glob(f"{FOLDER_PREFIX}*")):
         owner = folder.name[len(FOLDER_PREFIX):].partition("-")[0]
         try:
-            age = time.time() - folder.stat().st_mtime
-            stale = not _alive(int(owner)) if owner.isdigit() else age > unnamed_after_s
+            info = os.lstat(folder)
         except OSError:
             continue
-        if folder.is_dir() and stale:
+        if not (stat.S_ISDIR(info.st_mode) and info.st_uid == os.geteuid()):
+            continue
+        stale = not _alive(int(owner)) if owner.isdigit() else time.time() - info.st_mtime > unnamed_after_s
+        if stale:
             remove_tree(folder)
             removed.append(folder)
-    return removed
+    return removed + cgroup.remove_leftovers(_alive)
 
 
 def _alive(pid: int) -> bool:
@@ -137,36 +153,66 @@ class SandboxKernelManager(AsyncKernelManager):
 
     @property
     def kernel_spec(self):
+        """The sandbox's kernel spec (its command line), not one found on disk."""
         return self._sandbox_spec
 
 
 class CappedClient(NotebookClient):
     """nbclient's executor, keeping at most ``output_bytes`` of output per cell.
 
-    Only the first result (:data:`OUTCOMES_MIME`) of a grading cell (an index in
-    ``result_cells``) is exempt from the limit; ``results[index]`` counts every
-    result any cell sent, so a forged one is noticed.
+    ``results[index]`` counts the outputs of cell ``index`` on the old result
+    channel (:data:`OUTCOMES_MIME`): the grader no longer listens there, so any
+    is a forgery.
     """
 
-    def __init__(self, nb, output_bytes: int, result_cells=frozenset(), **kwargs):
+    def __init__(self, nb, output_bytes: int, **kwargs):
         super().__init__(nb, **kwargs)
-        self.output_bytes, self.result_cells = output_bytes, frozenset(result_cells)
+        self.output_bytes = output_bytes
         self.dropped, self.replies, self.results = {}, {}, {}
         self._kept = {}
+        self._monitors = []
         self.on_cell_executed = self._remember_reply
+
+    def watch_connections(self) -> None:
+        """Start noticing ZeroMQ dropping a channel (as it does for a message over :data:`MAX_MESSAGE_BYTES`)."""
+        context = zmq.Context.shadow(self.kc.context.underlying)
+        for channel in (self.kc.shell_channel, self.kc.iopub_channel, self.kc.stdin_channel,
+                        self.kc.control_channel):
+            address = f"inproc://rlfd-monitor-{id(self)}-{len(self._monitors)}"
+            channel.socket.monitor(address, zmq.EVENT_DISCONNECTED)
+            monitor = context.socket(zmq.PAIR)
+            monitor.connect(address)
+            self._monitors.append(monitor)
+
+    def oversized(self) -> bool:
+        """Whether a channel was dropped since the last call: the kernel sent a message too long to read."""
+        dropped = False
+        for monitor in self._monitors:
+            while True:
+                try:
+                    monitor.recv_multipart(zmq.NOBLOCK)
+                except zmq.Again:
+                    break
+                dropped = True
+        return dropped
+
+    def stop_watching(self) -> None:
+        """Close the monitors."""
+        for monitor in self._monitors:
+            monitor.close(linger=0)
+        self._monitors = []
 
     def _remember_reply(self, cell, cell_index, execute_reply):
         self.replies[cell_index] = execute_reply
 
     def output(self, outs, msg, display_id, cell_index):
+        """Keep ``msg``'s output unless the cell's limit is reached (then count it as dropped)."""
         content = msg.get("content", {})
         data = content.get("data") if isinstance(content.get("data"), dict) else {}
         size = len(str(content.get("text", ""))) + sum(len(str(v)) for v in data.values()) \
             + sum(len(str(line)) for line in content.get("traceback") or [])
         if OUTCOMES_MIME in data:
             self.results[cell_index] = self.results.get(cell_index, 0) + 1
-            if cell_index in self.result_cells and self.results[cell_index] == 1 and size <= MAX_OUTCOMES_BYTES:
-                return super().output(outs, msg, display_id, cell_index)
         if self._kept.get(cell_index, 0) + size > self.output_bytes:
             self.dropped[cell_index] = self.dropped.get(cell_index, 0) + size
             return None
@@ -174,17 +220,35 @@ class CappedClient(NotebookClient):
         return super().output(outs, msg, display_id, cell_index)
 
 
+def _real_folder_inside(path: str, root: str) -> bool:
+    """Whether ``path`` is a folder, not a link to one (``lstat``), and lies in ``root``."""
+    try:
+        is_folder = stat.S_ISDIR(os.lstat(path).st_mode)
+    except OSError:
+        return False
+    return is_folder and os.path.commonpath([os.path.abspath(path), root]) == root
+
+
 def remove_tree(path: Path) -> None:
-    """Delete a sandbox folder, even one whose permissions the submission changed."""
+    """Delete a sandbox folder, even one whose permissions the submission changed; never through a link.
+
+    Nothing happens when ``path`` itself is a symbolic link, and only real
+    folders inside it are ever made writable again (``chmod`` follows links).
+    """
+    root = os.path.abspath(path)
+    if not _real_folder_inside(root, root):
+        return
+
     def make_writable_and_retry(function, target, _):
         try:
-            os.chmod(os.path.dirname(target), stat.S_IRWXU)
-            os.chmod(target, stat.S_IRWXU)
+            for folder in (os.path.dirname(target), target):
+                if _real_folder_inside(folder, root):
+                    os.chmod(folder, stat.S_IRWXU)
             function(target)
         except OSError:
             pass
 
-    shutil.rmtree(path, onerror=make_writable_and_retry)
+    shutil.rmtree(root, onerror=make_writable_and_retry)
 
 
 def kernel_environment(home: str, tmp: str) -> dict:
@@ -241,15 +305,28 @@ def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool
     return prefix + kernel, {"home": home, "tmp": tmp, "uid": uid}
 
 
+@dataclass
+class Kernel:
+    """A started kernel: its nbclient ``client``, its ``agent``, its cgroup (or ``None``) and ``isolation``.
+
+    ``isolation`` is what the sandbox reported it applied (``None`` if it said nothing).
+    """
+
+    client: CappedClient
+    agent: AgentClient
+    cgroup: cgroup.KernelCgroup | None
+    isolation: dict | None
+
+
 @asynccontextmanager
-async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bool = True, slot: int = 0,
-                           result_cells=frozenset()):
-    """A started sandboxed kernel and its nbclient client: ``async with ... as (client, isolation)``.
+async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bool = True, slot: int = 0):
+    """A started sandboxed kernel: ``async with sandboxed_kernel(...) as kernel`` (a :class:`Kernel`).
 
     ``sandboxed=False`` runs the kernel without bubblewrap (resource limits only).
-    ``slot`` numbers the kernels running at once (each gets a uid of its own).
-    ``isolation`` is what the sandbox reported it applied (``None`` if it said
-    nothing).  Raises :class:`KernelStartError` when the kernel does not start.
+    ``slot`` numbers the kernels running at once (each gets a uid of its own,
+    and a fresh one each time).  Where the machine allows, the kernel and all it
+    starts live in a cgroup of their own (:mod:`rlfd_teach.grading.cgroup`).
+    Raises :class:`KernelStartError` when the kernel does not start.
     """
     if workdir is not None:
         Path(workdir).mkdir(parents=True, exist_ok=True)
@@ -261,27 +338,40 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
     channel = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-c-")).resolve()
     channel.chmod(0o755)
     log = open(folder / "kernel.log", "wb")
-    client = manager = None
+    client = manager = agent = group = None
     try:
         argv, where = _kernel_command(folder, channel, limits, sandboxed, slot)
+        if cgroup.controllers().available:
+            group = cgroup.KernelCgroup(cgroup.controllers(), limits.memory_mb << 20, limits.processes)
+            argv = group.command(argv)
+        else:  # the weaker mode, said out loud (once per process, on stderr)
+            warnings.warn(f"rlfd-teach grade: {cgroup.controllers().describe()}", RuntimeWarning, stacklevel=1)
         manager = SandboxKernelManager(argv, connection_file=str(channel / "kernel.json"), transport="ipc",
                                        ip=str(channel / "k"))
+        manager.context.setsockopt(zmq.MAXMSGSIZE, MAX_MESSAGE_BYTES)  # every socket of this kernel's
+        manager.context.setsockopt(zmq.RCVHWM, QUEUED_MESSAGES)
         await manager.start_kernel(cwd=str(channel), env=kernel_environment(where["home"], where["tmp"]),
                                    stdout=log, stderr=log, extra_arguments=["--HistoryManager.hist_file=:memory:"])
-        client = CappedClient(notebook, output_bytes=limits.output_kb << 10, result_cells=result_cells,
-                              km=manager, allow_errors=True, interrupt_on_timeout=True, record_timing=False,
+        client = CappedClient(notebook, output_bytes=limits.output_kb << 10, km=manager, allow_errors=True,
+                              interrupt_on_timeout=True, record_timing=False,
                               store_widget_state=False, iopub_timeout=10, raise_on_iopub_timeout=False,
                               error_on_timeout={"ename": "CellTimeoutError", "evalue": "", "traceback": []})
-        client.kc = manager.client()
+        client.kc = manager.client(context=manager.context)  # its limits, not a context of its own
         client.kc.start_channels()
-        try:
+        try:  # before any student code ran: the grader's problem, not the student's
             await client.kc.wait_for_ready(timeout=limits.startup_timeout)
-        except RuntimeError as error:  # before any student code ran: the grader's problem, not the student's
-            raise KernelStartError(f"{error}: {_log_tail(folder)}") from None
+            agent = await AgentClient.connect(str(channel), limits.startup_timeout)
+        except (RuntimeError, OSError, asyncio.TimeoutError, asyncio.IncompleteReadError) as error:
+            raise KernelStartError(f"{type(error).__name__}: {error}: {_log_tail(folder)}") from None
+        client.watch_connections()
         if where["uid"] is not None:
             os.chown(channel, 0, 0)  # its sockets are made: the kernel may create nothing more here
-        yield client, _read_isolation(folder / "kernel.log")
+        yield Kernel(client, agent, group, _read_isolation(folder / "kernel.log"))
     finally:
+        if agent is not None:
+            await agent.close()
+        if client is not None:
+            client.stop_watching()
         if client is not None and client.kc is not None:
             client.kc.stop_channels()
         if manager is not None:
@@ -291,5 +381,7 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
                 pass
             await manager.cleanup_resources()
         log.close()
+        if group is not None:
+            group.remove()
         remove_tree(channel)
         remove_tree(folder)

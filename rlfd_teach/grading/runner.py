@@ -5,9 +5,10 @@ starts a fresh kernel in a sandbox of its own (bubblewrap's namespaces, an
 unprivileged user, memory, CPU, process, file-size and disk limits, Landlock as a
 second wall), and we execute the notebook's cells in it one by one with
 nbclient, each under a time limit and all under a total one.  The instructor's check
-cells are not executed; instead, one grading cell per task calls the student's
-function on the grading inputs and displays the outcomes as data
-(:func:`rlfd_teach.checks.wire.answer_grader`), which we read here.
+cells are not executed; instead, for each task, the grader's agent in the kernel
+(:mod:`rlfd_teach.grading.agent`, started before any student code and out of
+reach of its cells) calls the student's function on the grading inputs and
+sends back the outcomes as signed data, which we read here.
 
 A cell that raises is recorded and execution goes on (as it would for the
 student).  A cell that ends the kernel (``os._exit``, ``exit()``, a crash) or
@@ -15,15 +16,17 @@ leaves it stuck past its time limit is recorded, and the notebook runs again in
 a new kernel without that cell, so the functions the student did write are
 still graded.
 
-Only the grading cells may answer on the result channel (:data:`OUTCOMES_MIME`),
-once each, with a reply of the right shape; anything else is a forged result
-(:data:`FORGED`): that task is not evaluated.
+Tampering with the grader's channel is a forged result (:data:`FORGED`), and
+a forged result earns nothing, for any task: an answer not signed by the agent,
+an agent that finds the public channel (``rlfd_teach.checks.wire``) rebound, or
+any cell sending output of the old result channel's type (:data:`OUTCOMES_MIME`).
+A cell whose message is too long to read (:data:`~rlfd_teach.grading.kernel.MAX_MESSAGE_BYTES`)
+stops its kernel, and the notebook runs again without it.
 """
 
 from __future__ import annotations
 
 import asyncio
-import json
 import signal
 import time
 from dataclasses import dataclass, field
@@ -33,7 +36,8 @@ from nbformat import NotebookNode
 from nbformat.v4 import new_code_cell
 
 from ..checks.wire import OUTCOMES_MIME
-from .kernel import KernelStartError, Limits, sandboxed_kernel
+from .agent import MAX_REPLY_BYTES, ChannelError
+from .kernel import MAX_MESSAGE_BYTES, KernelStartError, Limits, sandboxed_kernel
 
 __all__ = ["GradingCall", "Incident", "KernelStartError", "Limits", "RunResult", "SubmissionRun",
            "run_submission"]
@@ -51,6 +55,8 @@ SEVERITY = (FORGED, KERNEL_DIED, MEMORY, TIMEOUT, ERROR, FLAGGED)
 
 @dataclass(frozen=True)
 class Incident:
+    """Something a submission did on the way: its kind (a status), where, and what."""
+
     kind: str
     cell: str  # "cell 4 (`while True: ...`)" or the grading of a task
     detail: str
@@ -70,6 +76,7 @@ class RunResult:
 
     @property
     def status(self) -> str:
+        """The most severe incident's kind (:data:`SEVERITY`), or ``graded``."""
         kinds = {incident.kind for incident in self.incidents}
         return next((kind for kind in SEVERITY if kind in kinds), "graded")
 
@@ -81,11 +88,6 @@ class GradingCall:
     task: str
     function: str
     encoded_cases: list
-
-    def source(self) -> str:
-        request = json.dumps(self.encoded_cases, separators=(",", ":"), allow_nan=False)
-        return ('__import__("rlfd_teach.checks.wire", fromlist=["answer_grader"])'
-                f".answer_grader({self.function!r}, {request!r})")
 
 
 def _describe_cell(position: int, source: str) -> str:
@@ -106,7 +108,7 @@ class SubmissionRun:
             source = cell.source if isinstance(cell.source, str) else "".join(cell.source)
             self.cells.append((_describe_cell(position, source), new_code_cell(source), None))
         for call in calls:
-            self.cells.append((f"the grading of `{call.function}`", new_code_cell(call.source()), call))
+            self.cells.append((f"the grading of `{call.function}`", None, call))
 
     async def run(self) -> RunResult:
         """Run the notebook, restarting without a fatal cell at most :data:`MAX_RESTARTS` times."""
@@ -131,6 +133,10 @@ class SubmissionRun:
                 carried.missing[call.task] = result.missing[call.task]
         result.incidents = carried.incidents + result.incidents
         result.missing = {**carried.missing, **result.missing}
+        if result.status == FORGED:
+            result.responses = {}
+            result.missing = dict.fromkeys((call.task for call in self.calls),
+                                           "the submission tampered with the grader's channel")
         for call in self.calls:
             if call.task not in result.responses and call.task not in result.missing:
                 result.missing[call.task] = "the notebook did not get as far as grading it"
@@ -138,14 +144,23 @@ class SubmissionRun:
 
     async def _attempt(self, result: RunResult, skipped: set[int], deadline: float) -> int | None:
         """Run the cells not in ``skipped`` in a new kernel; the index of a fatal cell, or None."""
-        notebook = NotebookNode(cells=[cell for _, cell, _ in self.cells], metadata={})
-        grading_cells = {index for index, (_, _, call) in enumerate(self.cells) if call is not None}
-        async with sandboxed_kernel(notebook, self.limits, self.workdir, self.sandboxed, self.slot,
-                                    grading_cells) as (client, isolation):
-            result.isolation = isolation
-            return await self._execute_cells(client, result, skipped, deadline)
+        notebook = NotebookNode(cells=[cell or new_code_cell("") for _, cell, _ in self.cells], metadata={})
+        async with sandboxed_kernel(notebook, self.limits, self.workdir, self.sandboxed, self.slot) as kernel:
+            result.isolation = kernel.isolation
+            return await self._execute_cells(kernel, result, skipped, deadline)
 
-    async def _execute_cells(self, client, result, skipped, deadline) -> int | None:
+    def _over_memory(self, kernel, result: RunResult, label: str, after: str) -> bool:
+        """Whether the OOM killer ended one of the submission's processes (its cgroup's limit); recorded."""
+        kills = kernel.cgroup.oom_kills() if kernel.cgroup is not None else 0
+        if kills <= self._oom_kills:
+            return False
+        self._oom_kills = kills
+        result.incidents.append(Incident(MEMORY, label, f"the submission's processes went over {self.limits.memory_mb} "
+                                                        f"MB together (shared memory included){after}"))
+        return True
+
+    async def _execute_cells(self, kernel, result, skipped, deadline) -> int | None:
+        client, agent, self._oom_kills = kernel.client, kernel.agent, 0
         for index, (label, cell, call) in enumerate(self.cells):
             if index in skipped:
                 continue
@@ -155,41 +170,54 @@ class SubmissionRun:
                                                                   f"{self.limits.total_timeout:g} s"))
                 return None
             client.timeout = max(1, int(min(self.limits.cell_timeout, remaining)))
+            if call is not None:
+                if await self._grade(client, agent, result, label, call):
+                    self._over_memory(kernel, result, label, "")
+                    return index
+                if result.status == FORGED:
+                    return None  # the channel is not the grader's any more: nothing it says counts
+                continue
             try:
-                await client.async_execute_cell(cell, index, store_history=call is None)
+                await client.async_execute_cell(cell, index, store_history=True)
             except DeadKernelError:
+                if self._over_memory(kernel, result, label, ": the kernel was killed, and the notebook run again "
+                                                            "without this cell"):
+                    return index
                 code = client.km.provisioner.process.poll() if client.km and client.km.provisioner else None
                 result.incidents.append(Incident(KERNEL_DIED, label, f"the kernel died{_exit_text(code)}; the "
                                                                      "notebook was run again without this cell"))
-                self._not_evaluated(result, call, "the kernel died while grading it")
                 return index
             except Exception as error:  # a kernel sending garbage must not stop the grader
                 result.incidents.append(Incident(KERNEL_DIED, label, f"the kernel stopped answering properly "
                                                                      f"({type(error).__name__}: {error})"))
-                self._not_evaluated(result, call, "the kernel stopped answering properly")
+                return index
+            self._over_memory(kernel, result, label, ": one of them was killed")
+            if client.oversized():
+                result.incidents.append(Incident(KERNEL_DIED, label, f"sent a message longer than "
+                                                                     f"{MAX_MESSAGE_BYTES >> 20} MB; the kernel was "
+                                                                     "stopped and the notebook run again without this "
+                                                                     "cell"))
                 return index
             if client.dropped.get(index):
                 result.incidents.append(Incident(OUTPUT_TRUNCATED, label,
                                                  f"{client.dropped[index] / 1e6:.1f} MB of output were dropped"))
             try:
-                fatal = await self._inspect(client, result, index, label, cell, call)
+                fatal = await self._inspect(client, result, index, label, cell)
             except Exception as error:  # noqa: BLE001 -- the kernel's replies are the submission's to forge
                 result.incidents.append(Incident(FORGED, label, f"the kernel's reply was malformed "
                                                                 f"({type(error).__name__})"))
-                self._not_evaluated(result, call, "the kernel's reply was malformed")
                 fatal = False
             if fatal:
                 return index
         return None
 
-    async def _inspect(self, client, result, index, label, cell, call) -> bool:
+    async def _inspect(self, client, result, index, label, cell) -> bool:
         """Record what the cell did; True when the kernel must be restarted without it."""
         errors = [output for output in cell.outputs if output.get("output_type") == "error"]
         reply = client.replies.get(index) or {}
 
         if reply.get("content", {}).get("ename") == "CellTimeoutError":  # nbclient's reply after interrupting
             result.incidents.append(Incident(TIMEOUT, label, f"did not finish within {client.timeout} s"))
-            self._not_evaluated(result, call, f"it did not finish within {client.timeout} s")
             if not await _responsive(client):
                 result.incidents[-1] = Incident(TIMEOUT, label, f"did not finish within {client.timeout} s and "
                                                                 "ignored the interrupt; the notebook was run again "
@@ -206,30 +234,50 @@ class SubmissionRun:
         if any(p.get("source") == "ask_exit" for p in reply.get("content", {}).get("payload", [])):
             result.incidents.append(Incident(KERNEL_DIED, label, "asked the kernel to exit; the notebook was run "
                                                                  "again without this cell"))
-            self._not_evaluated(result, call, "it asked the kernel to exit")
             return True
-        if call is None:
-            if client.results.get(index):
-                result.incidents.append(Incident(FORGED, label, "sent output on the grader's result channel"))
+        if client.results.get(index):
+            result.incidents.append(Incident(FORGED, label, f"sent output of the grader's result type "
+                                                            f"({OUTCOMES_MIME})"))
+        return False
+
+    async def _grade(self, client, agent, result: RunResult, label: str, call: GradingCall) -> bool:
+        """Ask the agent for one task's outcomes; True when the kernel must be restarted without this call."""
+        try:
+            answer = await agent.call(call.task, call.function, call.encoded_cases, client.timeout)
+        except asyncio.TimeoutError:
+            result.incidents.append(Incident(TIMEOUT, label, f"did not finish within {client.timeout} s; the "
+                                                             "notebook was run again without it"))
+            self._not_evaluated(result, call, f"it did not finish within {client.timeout} s")
+            return True
+        except ChannelError as error:
+            result.incidents.append(Incident(FORGED, label, f"the grader's channel was tampered with ({error})"))
             return False
-        responses = [output["data"][OUTCOMES_MIME] for output in cell.outputs
-                     if output.get("output_type") == "display_data" and OUTCOMES_MIME in output.get("data", {})]
-        if client.results.get(index, 0) > 1 or (responses and not well_formed(responses[0])):
-            result.incidents.append(Incident(FORGED, label, "the reply on the grader's result channel was forged "
-                                                            "(more than one, or not of the grader's making)"))
-            self._not_evaluated(result, call, "its reply on the grader's result channel was forged")
-        elif responses:
-            result.responses[call.task] = responses[0]
+        except (asyncio.IncompleteReadError, OSError):
+            code = client.km.provisioner.process.poll() if client.km and client.km.provisioner else None
+            result.incidents.append(Incident(KERNEL_DIED, label, f"the kernel died{_exit_text(code)} while grading "
+                                                                 "it; the notebook was run again without it"))
+            self._not_evaluated(result, call, "the kernel died while grading it")
+            return True
+        response = answer.get("response")
+        if answer.get("tampered"):
+            result.incidents.append(Incident(FORGED, label, "the grader's channel was rebound ("
+                                                            + ", ".join(map(str, answer["tampered"]))[:200] + ")"))
+        elif "too_large" in answer:
+            result.incidents.append(Incident(ERROR, label, f"returned more than {MAX_REPLY_BYTES >> 20} MB"))
+            self._not_evaluated(result, call, f"it returned more than {MAX_REPLY_BYTES >> 20} MB")
+        elif isinstance(response, dict) and "failed" in response:
+            kind = MEMORY if response["failed"] == "MemoryError" else ERROR
+            result.incidents.append(Incident(kind, label, f"calling it failed ({str(response['failed'])[:60]})"))
+            self._not_evaluated(result, call, f"calling it failed ({str(response['failed'])[:60]})")
+        elif not well_formed(response):
+            result.incidents.append(Incident(FORGED, label, "the agent's answer was malformed"))
         else:
-            reason = (f"calling it raised {errors[0].get('ename')}: {str(errors[0].get('evalue', ''))[:200]}"
-                      if errors else "the grading cell returned nothing")
-            self._not_evaluated(result, call, reason)
+            result.responses[call.task] = response
         return False
 
     @staticmethod
-    def _not_evaluated(result: RunResult, call, reason: str) -> None:
-        if call is not None:
-            result.missing[call.task] = reason
+    def _not_evaluated(result: RunResult, call: GradingCall, reason: str) -> None:
+        result.missing[call.task] = reason
 
 
 def well_formed(response) -> bool:

@@ -16,10 +16,13 @@ student code, the process
    wall where the Linux kernel offers it: files readable only in the folders of
    the view, writable only in the tmpfs, only sockets may be made in the channel
    folder, no TCP at all, no signal to a process outside;
-5. then becomes an ordinary ``ipykernel``, talking to the grader over
+5. starts the grader's agent (:mod:`rlfd_teach.grading.agent`): the thread,
+   with its own socket in the channel folder, through which the grader asks
+   for the outcomes of the student's functions, out of reach of any cell;
+6. then becomes an ordinary ``ipykernel``, talking to the grader over
    Unix-domain sockets in the channel folder.
 
-Without bubblewrap (``--unsafe-no-sandbox``) only step 3 applies, and a thread
+Without bubblewrap (``--unsafe-no-sandbox``) only steps 3, 5 and 6 apply, and a thread
 ends the kernel as soon as the grader is gone.  CONFIG is a JSON file written by
 :func:`write_config`.
 """
@@ -35,7 +38,7 @@ import threading
 import time
 from pathlib import Path
 
-from . import landlock
+from . import agent, landlock
 
 
 def write_config(path: Path, *, memory_mb: int, cpu_seconds: int, file_mb: int, processes: int,
@@ -114,10 +117,12 @@ def enter(config: dict, kernel_args: list[str]) -> dict:
 
 
 def main(argv: list[str]) -> None:
+    """``CONFIG -f CONNECTION ...``: apply the limits, start the agent, then run the IPython kernel."""
     config_path, kernel_args = argv[0], list(argv[1:])
     try:
         config = json.loads(Path(config_path).read_text())
         applied = enter(config, kernel_args)
+        agent.start(config["sockets"][0])
     except (OSError, ValueError) as error:  # never run student code with less isolation than promised
         print(f"rlfd-teach sandbox: could not apply the limits: {error}", file=sys.stderr)
         sys.exit(3)

@@ -90,7 +90,7 @@ class Submission:
     data: bytes | None = field(default=None, repr=False)
 
     def loaded(self) -> Submission:
-        """This submission with its bytes read (``self`` when they cannot be: its problem stays to be found)."""
+        """A copy holding its bytes (``self`` when they cannot be read: its problem stays to be found)."""
         try:
             return replace(self, data=self.content())
         except SubmissionProblem:
