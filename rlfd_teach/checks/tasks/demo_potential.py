@@ -66,6 +66,17 @@ _UNSQUARED_NORM = Mistake(lambda s, s_d, sigma: similarity_by_the_library(s, s_d
                           if np.any(s != s_d) else 1.0,
                           "the exponent holds the *squared* distance: g = exp(−‖s − sᵈ‖² / (2σ)), "
                           "e.g. np.sum((s - s_d) ** 2), not np.linalg.norm(s - s_d)")
+def _square_of_the_sum(s, s_d, sigma):
+    """exp(−(Σ_i (s_i − sᵈ_i))² / (2σ)): the library's g with σ rescaled by ‖s − sᵈ‖² / (Σ_i (s_i − sᵈ_i))²."""
+    total = float(np.sum(np.asarray(s) - np.asarray(s_d)))
+    if total == 0.0:
+        return 1.0
+    return similarity_by_the_library(s, s_d, sigma * float(np.sum((np.asarray(s) - np.asarray(s_d)) ** 2)) / total**2)
+
+
+_SQUARE_OF_THE_SUM = Mistake(_square_of_the_sum,
+                             "the squared distance is the sum of the squares, Σ_i (s_i − sᵈ_i)², not the square of "
+                             "the sum: np.sum((s - s_d) ** 2), not np.sum(s - s_d) ** 2")
 _NORMALISED = Mistake(lambda s, s_d, sigma: (similarity_by_the_library(s, s_d, sigma)
                                              * (2 * np.pi * sigma) ** (-len(s) / 2)),
                       "the paper's Gaussian is not normalised: drop the factor (2πσ)^(−n/2), so that g = 1 at s = sᵈ")
@@ -79,9 +90,11 @@ gaussian_similarity = Task(
     checks=(
         Check("identical states have similarity 1", identical_states, mistakes=(_NORMALISED,)),
         Check("σ is the variance of Σ = σI (states at several distances)", several_distances,
-              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
+              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED,
+                        _SQUARE_OF_THE_SUM)),
         Check("random normalised states in [0, 1]⁴", random_state_pairs,
-              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
+              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED,
+                        _SQUARE_OF_THE_SUM)),
     ),
 )
 
