@@ -130,6 +130,12 @@ def test_conflicting_claims_are_all_refused_and_explained(tmp_path):
     recorded = {entry.student: entry.submission.origin for entry in entries}
     again, _ = assign(collect([tmp_path]), ASSIGNMENT, recorded)
     assert {e.student: e.submission.origin for e in again} == recorded  # a rerun finds the same rows
+    (tmp_path / "Alice-2.ipynb").write_bytes(NOTEBOOK)  # one feedback file with alice-2 on a case-blind disk
+    (tmp_path / ("x" * 250)).mkdir()  # "<id>#2.html" would be a name no file system takes
+    (tmp_path / ("x" * 250) / f"{ASSIGNMENT}.ipynb").write_bytes(NOTEBOOK)
+    by_name = {entry.student: entry for entry in assign(collect([tmp_path]), ASSIGNMENT)[0]}
+    assert by_name["alice-2#1"].status == by_name["alice-2#2"].status == DUPLICATE
+    assert "x" * 100 in by_name and by_name["x" * 100].status == ""
 
 
 def test_ids_are_unique_against_the_gradebook(tmp_path):

@@ -18,8 +18,11 @@ flagged for the instructor to look at.
 Claims that conflict are refused, never ranked: when two uploads of one run give
 the same id, each is recorded as ``duplicate-id`` under ``<id>#<n>`` and neither
 is run (nor does an earlier row of that id stand); an upload whose id the
-gradebook already holds from another file is refused the same way.  ``#``
-never occurs in a real id, so a refusal can never take another student's row.
+gradebook already holds from another file is refused the same way.  Ids that
+differ only in case (``Alice``, ``alice``) conflict too: on a case-insensitive
+file system their feedback files would be one.  ``#`` never occurs in a real
+id, so a refusal can never take another student's row; and no id is longer
+than 100 characters, so its feedback file's name is one every file system takes.
 """
 
 from __future__ import annotations
@@ -101,12 +104,13 @@ def assign(submissions: list[Submission], assignment: str, recorded: dict | None
             entry.flags.append(f"the upload holds {len(others) + 1} notebooks; graded {'/'.join(chosen.parts)}, "
                                f"not {', '.join('/'.join(f.parts) for f in others[:5])}; the instructor should "
                                "look at them")
-        claims.setdefault(entry.student, []).append(entry)
+        claims.setdefault(entry.student.casefold(), []).append(entry)  # Alice and alice: one feedback file
     recorded = dict(recorded or {})
+    owners = {student.casefold(): file for student, file in recorded.items() if "#" not in student}
     taken = set(recorded)
     entries = []
     for student, claimants in claims.items():
-        owner = recorded.get(student)
+        owner = owners.get(student)
         if len(claimants) == 1 and owner in (None, claimants[0].submission.origin):
             entries.append(claimants[0])
             continue
@@ -115,7 +119,7 @@ def assign(submissions: list[Submission], assignment: str, recorded: dict | None
             entry.student = _refusal_id(student, entry.submission.origin, recorded, taken)
             entry.status = DUPLICATE
             if len(claimants) > 1:
-                entry.voids = student if owner is not None else ""
+                entry.voids = next((name for name in recorded if name.casefold() == student), "")
                 entry.notes.append(f"{len(claimants)} uploads claim the id {student!r} ({', '.join(origins)}); "
                                    "none was graded: give each its own name and grade again")
             else:
