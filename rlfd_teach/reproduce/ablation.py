@@ -18,7 +18,7 @@ from ..domains.cartpole import PAPER
 from ..methods import PAPER_SIGMA, rl, rlfd_shaping
 from ..plots import plot_learning_curves
 from .cartpole import FIGURE1_LENGTH, TRIAL_HEADER, look_ahead_method, run_with_figure1_demonstrations
-from .claims import SESOI_CAP_FRACTION, Claim, decide, measure
+from .claims import SESOI_CAP_FRACTION, Claim, decide, effect_of, measure
 from .report import write_reproduction
 from .summaries import Scale, arm_sample, ci_summary, per_demonstration, scale_note, trial_rows
 
@@ -74,7 +74,7 @@ def ablation_claims(arms: dict, identical: bool, n_demos: int = 10, cap: int = P
         Claim(2, "The paper's init + shape learns more slowly than plain RL (the 'plateau').",
               f"mean performance over learning: RL > paper's init + shape by at least {sesoi:g} steps, one-sided, "
               "per demonstration, Holm within the ablation", None, {}, tests={"RL > paper + SESOI (average)": plateau},
-              section=SECTION, effect=_effect("RL − paper's init + shape, average steps", plateau)),
+              section=SECTION, effect=effect_of("RL − paper's init + shape, average steps", plateau)),
         Claim(3, "The plateau is fragility, not a bad greedy policy: the paper's final greedy policy balances, "
                  "but fails under the 5% exploratory moves it makes while learning.",
               f"greedy final ≥ 95% of the step cap, and greedy final > final with ε = 0.05 by at least {sesoi:g} "
@@ -82,24 +82,20 @@ def ablation_claims(arms: dict, identical: bool, n_demos: int = 10, cap: int = P
               {"paper's greedy final": paper_final},
               tests={"paper greedy final > final with ε + SESOI": fragile},
               conditions={"greedy final ≥ 95% of the cap": paper_final >= 0.95 * cap}, section=SECTION,
-              effect=_effect("greedy final − final with ε, steps", fragile)),
+              effect=effect_of("greedy final − final with ε, steps", fragile)),
         Claim(4, "Look-ahead advice removes the plateau.",
               f"mean performance over learning: init + shape + look-ahead > paper's init + shape by at least "
               f"{sesoi:g} steps (paired by demonstration, one-sided, Holm within the ablation)", None, {},
               tests={"look-ahead > paper + SESOI (average)": removes}, section=SECTION,
-              effect=_effect("look-ahead − paper, average steps", removes)),
+              effect=effect_of("look-ahead − paper, average steps", removes)),
         Claim(5, "Both initialising and shaping is the best way of using Φᴰ in Cart Pole.",
               f"mean performance over learning: the paper's init + shape > init only and > shape only (a' taken), "
               f"each by at least {sesoi:g} steps (paired by demonstration, one-sided, Holm within the ablation)",
               None, {}, tests=best, quote=BEST_ALTERNATIVE, section="section 6",
-              effect=_effect("init + shape − init only, average steps", best["init + shape > init + SESOI (average)"])),
+              effect=effect_of("init + shape − init only, average steps",
+                               best["init + shape > init + SESOI (average)"])),
     ]
     return decide(claims)
-
-
-def _effect(name: str, t: dict) -> dict:
-    return {"name": name, "estimate": t["difference"], "ci95": list(t["ci95"]),
-            "trial_level_ci95": list(t["trial_level"]["ci95"])}
 
 
 def measures_table(arms: dict, n_demos: int = 10) -> list[str]:

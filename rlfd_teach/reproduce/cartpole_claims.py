@@ -20,6 +20,7 @@ from .claims import (
     SESOI_CAP_FRACTION,
     Claim,
     decide,
+    effect_of,
     measure,
 )
 from .statistics import Sample, resample_clusters
@@ -55,15 +56,6 @@ def _average(results) -> np.ndarray:
     return np.asarray(results.curves, dtype=float).mean(axis=1)
 
 
-def _effect(name: str, t: dict, relative_to: float | None = None) -> dict:
-    """A claim's headline effect: a test's difference and its per-demonstration 95% CI (and relative size)."""
-    effect = {"name": name, "estimate": t["difference"], "ci95": list(t["ci95"]),
-              "trial_level_ci95": list(t["trial_level"]["ci95"])}
-    if relative_to:
-        effect["relative"] = t["difference"] / relative_to
-    return effect
-
-
 def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps, *, n_demos: int = 10,
                    family: bool = True) -> list[Claim]:
     """Claims 1 and 2, with ``results[shaping]`` standing for RLfD (shaping); ``cap``: the episodes' step cap.
@@ -84,14 +76,14 @@ def figure1_claims(results: dict, shaping: str, cap: int = PAPER.max_steps, *, n
               "per demonstration, Holm within Figure 1",
               None, {"relative gain over RL": faster["difference"] / faster["mean_b"]},
               tests={"shaping > 1.1 × RL (average)": faster}, quote=QUOTES[1], section=SECTION,
-              effect=_effect("shaping − RL, average steps per episode", faster, faster["mean_b"])),
+              effect=effect_of("shaping − RL, average steps per episode", faster, relative=True)),
         Claim(2, "RLfD (HAT) does worse than RLfD (shaping), and LfD alone is poor.",
               f"mean performance over learning: shaping > HAT by at least {SESOI_CAP_FRACTION:.0%} of the cap "
               f"({sesoi:g} steps), paired by demonstration; and LfD's mean < half the step cap; one-sided, Holm "
               "within Figure 1",
               None, {"LfD mean steps": lfd_poor["mean_a"], "half the step cap": 0.5 * cap},
               tests={"shaping > HAT + SESOI (average)": hat_worse, "LfD < cap / 2": lfd_poor}, quote=QUOTES[2],
-              section=SECTION, effect=_effect("shaping − HAT, average steps per episode", hat_worse)),
+              section=SECTION, effect=effect_of("shaping − HAT, average steps per episode", hat_worse)),
     ]
     return decide(claims) if family else claims
 
@@ -259,7 +251,7 @@ def _claim_6(lengths, longest, sample, shaping, sesoi) -> Claim:
                  f"at {lengths[longest]} steps, final performance HAT > shaping and LfD > shaping, each by at least "
                  f"{SESOI_CAP_FRACTION:.0%} of the cap ({sesoi:g} steps), paired by demonstration, one-sided, Holm "
                  "within Figure 2", None, {}, tests=tests, quote=QUOTES[6], section=SECTION,
-                 effect=_effect("the smaller of HAT − shaping and LfD − shaping, final steps", smaller))
+                 effect=effect_of("the smaller of HAT − shaping and LfD − shaping, final steps", smaller))
 
 
 def _claim_7(lengths, sample, final_means, near, sesoi) -> Claim:
@@ -273,7 +265,7 @@ def _claim_7(lengths, sample, final_means, near, sesoi) -> Claim:
                  "one-sided, Holm within Figure 2", None,
                  {"lengths tested": [lengths[k] for k in room]}, tests=tests,
                  conditions={} if tests else {"some length leaves LfD room to improve": False}, quote=QUOTES[7],
-                 section=SECTION, effect=None if smallest is None else _effect(
+                 section=SECTION, effect=None if smallest is None else effect_of(
                      "the smallest HAT − LfD over the lengths tested, final steps", smallest))
 
 

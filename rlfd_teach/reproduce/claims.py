@@ -36,7 +36,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from scipy import stats
 
-from .statistics import ALPHA, Sample, contrast, holm, trial_level
+from .statistics import ALPHA, Sample, contrast, holm
 
 NEAR_OPTIMAL_FRACTION = 0.95
 #: "Much faster": by at least 10% of the comparator's mean, tested as mean(a) − 1.1 · mean(b) > 0.
@@ -80,12 +80,28 @@ class Claim:
         return asdict(self)
 
 
-def measure(a: Sample, b: Sample | None = None, **contrast_args) -> dict:
-    """A criterion's test at the demonstration level, with the trial-level figure beside it (labelled)."""
-    result = contrast(a, b, **contrast_args)
-    pseudo = trial_level(a, b, **contrast_args)
+def measure(a: Sample, b: Sample | None = None, *, test=contrast, **arguments) -> dict:
+    """A criterion's test at the demonstration level, with the trial-level figure beside it (labelled).
+
+    ``test`` is :func:`~rlfd_teach.reproduce.statistics.contrast` (``arguments``: ratio, shift,
+    alternative) or another test of the same form (``equivalent``, ``non_inferior``: the margin).
+    """
+    result = test(a, b, **arguments)
+    pseudo = test(a.trial_level(), None if b is None else b.trial_level(), **arguments)
     result["trial_level"] = {"p": pseudo["p"], "ci95": pseudo["ci95"], "n": pseudo["clusters"]}
     return result
+
+
+def effect_of(name: str, t: dict, relative: bool = False) -> dict:
+    """A claim's headline effect: a test's difference, its per-demonstration 95% CI, the trial-level CI beside it.
+
+    ``relative``: also the difference as a fraction of the comparator's mean.
+    """
+    effect = {"name": name, "estimate": t["difference"], "ci95": list(t["ci95"]),
+              "trial_level_ci95": list(t["trial_level"]["ci95"])}
+    if relative:
+        effect["relative"] = t["difference"] / abs(t["mean_b"])
+    return effect
 
 
 def decide(claims: list[Claim]) -> list[Claim]:

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .claims import BOOTSTRAP_SEED, EQUIVALENCE_MARGIN, MUCH, N_BOOT, Claim, decide, measure
-from .statistics import Sample, equivalent, non_inferior, resample_clusters, trial_level
+from .claims import BOOTSTRAP_SEED, EQUIVALENCE_MARGIN, MUCH, N_BOOT, Claim, decide, effect_of, measure
+from .statistics import Sample, equivalent, non_inferior, resample_clusters
 
 SHAPING, HAT, LFD = "RLfD (shaping)", "RLfD (HAT)", "LfD"
 SECTION = "section 5.2"
@@ -39,27 +39,19 @@ SECTIONS = {2: "Figure 3's caption", 7: "Figure 4's caption"}
 
 def _equivalence(a: Sample, b: Sample) -> dict:
     """TOST within :data:`EQUIVALENCE_MARGIN`, with its trial-level figure."""
-    result = equivalent(a, b, EQUIVALENCE_MARGIN)
-    pseudo = equivalent(a.trial_level(), b.trial_level(), EQUIVALENCE_MARGIN)
-    return {**result, "trial_level": {"p": pseudo["p"], "ci95": pseudo["ci95"], "n": pseudo["clusters"]}}
+    return measure(a, b, test=equivalent, margin=EQUIVALENCE_MARGIN)
 
 
 def _non_inferiority(a: Sample, b: Sample) -> dict:
-    result = non_inferior(a, b, EQUIVALENCE_MARGIN)
-    pseudo = trial_level(a, b, ratio=1.0 - EQUIVALENCE_MARGIN)
-    return {**result, "trial_level": {"p": pseudo["p"], "ci95": pseudo["ci95"], "n": pseudo["clusters"]}}
-
-
-def _effect(name: str, t: dict) -> dict:
-    return {"name": name, "estimate": t["difference"], "ci95": list(t["ci95"]),
-            "trial_level_ci95": list(t["trial_level"]["ci95"]), "relative": t["difference"] / abs(t["mean_b"])}
+    return measure(a, b, test=non_inferior, margin=EQUIVALENCE_MARGIN)
 
 
 def _claim(number: int, statement: str, criterion: str, tests: dict, effect_test: str | None, effect_name: str,
            **extra) -> Claim:
     return Claim(number, statement, criterion, None, extra.pop("evidence", {}), tests=tests, quote=QUOTES[number],
                  section=SECTIONS.get(number, SECTION),
-                 effect=None if effect_test is None else _effect(effect_name, tests[effect_test]), **extra)
+                 effect=None if effect_test is None else effect_of(effect_name, tests[effect_test], relative=True),
+                 **extra)
 
 
 def figure3_claims(arms: dict, n_demos: int = 10, early_episodes: int | None = None) -> list[Claim]:
@@ -172,7 +164,7 @@ def figure4_claims(types: list[str], arms: dict, rl: dict, demonstrator_points: 
     for claim in claims:
         if claim.tests and claim.effect is None:
             weakest = min(claim.tests.items(), key=lambda item: item[1]["difference"] / abs(item[1]["mean_b"]))
-            claim.effect = _effect(f"the weakest comparison: {weakest[0]}", weakest[1])
+            claim.effect = effect_of(f"the weakest comparison: {weakest[0]}", weakest[1], relative=True)
     return decide(claims)
 
 
