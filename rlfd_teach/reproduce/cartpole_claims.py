@@ -244,7 +244,7 @@ def _claim_5(lengths, point, boot, final_means, shaping, rl, per_length, n_demos
 
 
 def _claim_6(lengths, longest, sample, shaping, sesoi) -> Claim:
-    tests = {f"{label} > shaping + SESOI (final, {lengths[longest]} steps)":
+    tests = {f"{label} > shaping + SESOI (final, {lengths[longest]}-step demonstrations)":
              measure(sample(label, longest), sample(shaping, longest), shift=sesoi) for label in (HAT, LFD)}
     smaller = min(tests.values(), key=lambda t: t["difference"])
     return Claim(6, "With the longest demonstrations, RLfD (HAT) and LfD outperform RLfD (shaping).",
@@ -256,7 +256,8 @@ def _claim_6(lengths, longest, sample, shaping, sesoi) -> Claim:
 
 def _claim_7(lengths, sample, final_means, near, sesoi) -> Claim:
     room = [k for k, value in enumerate(final_means[LFD]) if value < near]
-    tests = {f"HAT > LfD + SESOI (final, {lengths[k]} steps)": measure(sample(HAT, k), sample(LFD, k), shift=sesoi)
+    tests = {f"HAT > LfD + SESOI (final, {lengths[k]}-step demonstrations)": measure(sample(HAT, k), sample(LFD, k),
+                                                                                     shift=sesoi)
              for k in room}
     smallest = min(tests.values(), key=lambda t: t["difference"]) if tests else None
     return Claim(7, "RLfD (HAT) improves final policy quality over LfD alone.",
