@@ -207,6 +207,19 @@ def test_one_grader_per_gradebook(tmp_path):
         pass
 
 
+def test_a_second_grader_on_one_gradebook_is_refused_before_it_runs_anything(tmp_path, capsys):
+    from rlfd_teach.cli import main
+
+    (tmp_path / "ann.ipynb").write_bytes(b"")
+    book = tmp_path / "book.csv"
+    argv = ["grade", str(tmp_path / "ann.ipynb"), "--assignment", str(SOLUTION), "--out", str(book),
+            "--feedback", str(tmp_path / "fb"), "--no-progress"]
+    with Gradebook(book, load_assignment(SOLUTION).task_names).lock():  # the first grader, still running
+        assert main(argv) == 2
+    assert "another grader is writing" in capsys.readouterr().err and not book.exists()
+    assert main(argv) == 0 and book.exists()
+
+
 def test_gradebook_cells_never_start_a_formula_and_read_back_unchanged(tmp_path):
     for text in ("=HYPERLINK(\"http://x\")", "+1", "-2", "@SUM(A1)", "\tx", "'=x", "plain", "'quoted"):
         assert not escape_cell(text).startswith(("=", "+", "-", "@", "\t")) and unescape_cell(escape_cell(text)) == text

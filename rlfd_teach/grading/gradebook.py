@@ -43,8 +43,8 @@ def escape_cell(text: str) -> str:
                                                             FORMULA_STARTS + ("'",)) else text
 
 
-class GradebookBusy(RuntimeError):
-    """Another grader is writing the same gradebook."""
+class GradebookBusy(ValueError):
+    """Another grader is writing the gradebook ``--out`` names (a ValueError: the command says so and stops)."""
 
 
 def unescape_cell(text: str) -> str:
