@@ -33,7 +33,10 @@ from . import nbgrader_cells as nbgrader
 from .atomic import write_text
 
 SOLUTIONS, EXERCISES = Path("solutions"), Path("exercises")
-_VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")
+#: cell metadata an exercise does not carry: timing and view state, and ``prose`` (the template that
+#: tools/notebooks/sync.py rendered a markdown cell from: the exercise shows the rendered text, and the template
+#: of an answer cell would give the answer away)
+_VOLATILE_CELL_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled", "prose")
 
 
 def release_notebook(notebook: nbformat.NotebookNode, name: str = "notebook") -> nbformat.NotebookNode:
@@ -162,6 +165,7 @@ def execute_in_place(path: Path, timeout: int = 600) -> None:
 
 
 def register(subparsers) -> None:
+    """Add the ``release`` command (``--check``, ``--execute``) to the ``rlfd-teach`` command line."""
     parser = subparsers.add_parser(
         "release", help="write exercises/ from solutions/ (answers and hidden tests removed)",
         description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -175,6 +179,17 @@ def register(subparsers) -> None:
 
 
 def main(args) -> int:
+    """``rlfd-teach release``: write ``exercises/`` from ``solutions/``, or with ``--check`` list what is stale.
+
+    With ``--execute`` every solution is first re-run in place; one that raises stops
+    the command before anything is released.
+
+    Returns
+    -------
+    int
+        The exit status: 0 when done (or up to date), 1 when ``--check`` finds stale
+        files or a solution raised.
+    """
     if args.check:
         problems = stale(args.solutions, args.exercises)
         for problem in problems:

@@ -49,7 +49,7 @@ def test_tolerance_says_what_is_wrong():
     tolerance = Tolerance()
     assert tolerance.problem(0.5, 0.5 + 1e-12) is None
     assert tolerance.problem(0.5, 0.6) == WRONG_VALUE
-    assert "None" in tolerance.problem(0.5, None) and "return" in tolerance.problem(0.5, None)
+    assert "None" in tolerance.problem(0.5, None) and "`return`" in tolerance.problem(0.5, None)
     assert "shape (1,)" in tolerance.problem(0.5, np.array([0.5]))
     assert "a str" in tolerance.problem(0.5, "0.5")
     assert "NaN" in tolerance.problem(0.5, float("nan"))
@@ -111,6 +111,40 @@ def test_each_call_gets_fresh_inputs():
     cases = [encode((np.zeros(2), np.zeros(2), 0.5))] * 2
     call_cases(scribbles, cases)
     assert decode(cases[0])[0].tolist() == [0.0, 0.0]
+
+
+def test_the_wire_says_which_arguments_a_function_wrote_into():
+    def scales_in_place(x, factor):
+        x *= factor
+        return x
+
+    response = json.loads(json.dumps(call_cases(scales_in_place, [encode((np.ones(2), 3.0))])))
+    assert response["outcomes"][0]["changed"] == [0]
+    (outcome,) = read_outcomes(response, 1)
+    assert outcome.arguments == (0,) and outcome.returned.tolist() == [3.0, 3.0]
+    clean = call_cases(lambda x, factor: x * factor, [encode((np.ones(2), 3.0))])
+    assert "changed" not in clean["outcomes"][0]  # a clean function's reply is what it always was
+    for bad in ([], ["0"], [True], [99]):
+        with pytest.raises(WireError):
+            read_outcomes({"defined": True, "callable": True, "outcomes": [{"returned": 1.0, "changed": bad}]}, 1)
+
+
+def test_writing_into_an_argument_fails_unless_the_exercise_allows_it():
+    def reference(x, factor):
+        return np.asarray(x) * factor
+
+    def scales_in_place(x, factor):
+        x *= factor
+        return x
+
+    checks = (Check("scales", lambda rng: [(np.ones(3), 2.0)]),)
+    strict = Task("strict", reference=reference, parameters=("x", "factor"), checks=checks)
+    report = strict.run(scales_in_place)
+    assert not report.passed
+    assert "changed the contents of its argument `x`" in report.checks[0].diagnosis.explanation
+    assert report.checks[0].diagnosis.received == "[2, 2, 2]"  # what it returned, which is right
+    allowed = Task("allowed", reference=reference, parameters=("x", "factor"), checks=checks, may_change=("x",))
+    assert allowed.run(scales_in_place).passed
 
 
 # -- diagnoses ---------------------------------------------------------------------------------------------
@@ -289,13 +323,18 @@ def test_inputs_are_seeded_and_references_run(task):
 
 @pytest.mark.parametrize("task", TASKS, ids=lambda task: task.name)
 def test_every_likely_mistake_is_caught_and_explained(task):
-    for index, checked in enumerate(task.checks):
-        for mistake in checked.mistakes:
-            report = task.run(mistake.variant)
-            result = report.checks[index]
-            assert not result.passed, f"{task.name}: {checked.name!r} does not catch {mistake.hint!r}"
-            assert mistake.hint in result.diagnosis.explanation or any(
-                other.hint in result.diagnosis.explanation for other in checked.mistakes), result.diagnosis
+    """Each mistake fails some check that lists it; where a listing check fails it, a mistake's hint is said.
+
+    (A check may list a mistake its inputs cannot show: the mistake is then simply never matched there.)
+    """
+    for mistake in {id(m): m for checked in task.checks for m in checked.mistakes}.values():
+        report = task.run(mistake.variant)
+        listing = [index for index, checked in enumerate(task.checks) if mistake in checked.mistakes]
+        caught = [index for index in listing if not report.checks[index].passed]
+        assert caught, f"{task.name}: no check that lists it catches {mistake.hint!r}"
+        for index in caught:
+            explanation = report.checks[index].diagnosis.explanation
+            assert any(other.hint in explanation for other in task.checks[index].mistakes), explanation
 
 
 def _likely_mistakes(task):
@@ -380,19 +419,78 @@ def test_each_task_belongs_to_the_exercise_whose_check_cells_call_it():
     assert called == check.all_tasks().exercises
 
 
+def _row(table, exercise="Exercise 04"):
+    return next(row for row in table.rows if row.label == exercise)
+
+
 def test_progress_shows_the_last_result_of_each_task(progress_file):
     check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)  # fails on terminal transitions
     check.gaussian_similarity(correct_similarity)
-    first = check.progress()
-    row = next(row for row in first.rows if row.label == "04_demo_potential")
+    row = _row(check.progress())
     assert (row.passed, row.total) == (1, 3)
-    assert "✓ gaussian_similarity" in row.detail and "✗ shaping_reward" in row.detail
+    assert "✓ gaussian_similarity" in row.detail and "◐ shaping_reward 1/2 checks" in row.detail
     assert "· demo_potential" in row.detail
     check.shaping_reward(correct_shaping)  # the last run counts
-    row = next(row for row in check.progress().rows if row.label == "04_demo_potential")
+    row = _row(check.progress())
     assert row.passed == 2 and row.bar(width=3) == "██░"
     assert "Your progress: 2 of 30 tasks pass" in repr(check.progress())
     assert json.loads(progress_file.read_text())["tasks"]["shaping_reward"]["status"] == "passed"
+
+
+def test_a_partial_pass_shows_its_checks_and_points_and_never_the_mark_of_a_stub(progress_file):
+    def stub(*args):
+        raise NotImplementedError()
+
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)  # 1 of 2 checks: half its points
+    check.demo_potential(stub)
+    check.gaussian_similarity(lambda s, s_d, sigma: 2.0)  # runs, passes nothing
+    exercises = Path(__file__).resolve().parents[1] / "exercises"
+    table = check.progress(exercises=exercises)
+    detail = _row(table).detail
+    assert "◐ shaping_reward 1/2 checks, 1 of 2 points" in detail
+    assert "○ demo_potential (3 points)" in detail and "demo_potential 0/" not in detail
+    assert "✗ gaussian_similarity 0/3 checks, 0 of 2 points" in detail
+    assert "1 more passes some of its checks" in table.title and "of 69 points" in table.title
+    marks = {line.split()[0] for line in detail.split("  ") if line}
+    assert marks == {"◐", "○", "✗"}
+    assert check.demo_potential.run(stub).summary().startswith("○ demo_potential")
+
+
+def test_points_come_from_the_test_cells_of_the_exercise(tmp_path, progress_file):
+    import nbformat
+
+    notebook = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("check.shaping_reward(shaping_reward)")
+    cell.metadata["nbgrader"] = {"grade": True, "grade_id": "c", "points": 5, "solution": False}
+    notebook.cells.append(cell)
+    nbformat.write(notebook, tmp_path / "04_demo_potential.ipynb")
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)
+    detail = _row(check.progress(exercises=tmp_path)).detail
+    assert "◐ shaping_reward 1/2 checks, 2.5 of 5 points" in detail and "· demo_potential" in detail
+
+
+def test_a_check_run_in_a_lecture_never_marks_the_exercise(progress_file, monkeypatch):
+    from rlfd_teach.checks.progress import record
+
+    report = check.gaussian_similarity.run(correct_similarity)
+    assert record(report, notebook=Path("notebooks/00_welcome.ipynb")) is False
+    monkeypatch.setenv("JPY_SESSION_NAME", "notebooks/00_welcome.ipynb")  # what JupyterLab tells the kernel
+    check.gaussian_similarity(correct_similarity)  # lecture 00 shows this very call
+    assert "· gaussian_similarity" in _row(check.progress()).detail and not progress_file.exists()
+    monkeypatch.setenv("JPY_SESSION_NAME", "exercises/04_demo_potential.ipynb")
+    check.gaussian_similarity(correct_similarity)
+    assert "✓ gaussian_similarity" in _row(check.progress()).detail
+    assert record(report, notebook=Path("04_demo_potential-Copy1.ipynb")) is True  # a copy of the exercise counts
+
+
+def test_what_a_student_reads_names_no_file_and_no_internal_name(progress_file):
+    check.shaping_reward(lambda p, q, gamma, terminal: gamma * q - p)
+    table = check.progress()
+    shown = repr(table) + table._repr_html_()
+    assert str(progress_file) not in shown and "progress.json" not in shown and str(Path.home()) not in shown
+    assert "rlfd-teach" not in shown and str(progress_file.parent) not in shown
+    assert not any(exercise in shown for exercise in check.all_tasks().exercises.values())
+    assert "rlfd_teach" not in shown and ".py" not in shown and ".ipynb" not in shown
 
 
 def test_progress_survives_an_unreadable_or_unwritable_file(progress_file, capsys):

@@ -34,11 +34,12 @@ def potential_by_the_library(s, a, demo_states, demo_actions, sigma):
 # -- gaussian_similarity ---------------------------------------------------------------------------
 
 def identical_states(rng):
+    """S = sᵈ in 1, 2 and 4 dimensions, with random σ: g = 1."""
     return [(state, state.copy(), round(rng.uniform(0.05, 1.0), 2)) for state in (rng.random(n) for n in (1, 2, 4))]
 
 
 def several_distances(rng):
-    """s and sᵈ at distances 1, 0.4, 0.3 and 1.2 in a random direction, with Cart Pole's σ = 0.2 and a large one.
+    """States s and sᵈ at distances 1, 0.4, 0.3 and 1.2 in a random direction, with Cart Pole's σ = 0.2 and a large one.
 
     At distance 1 alone ‖s − sᵈ‖ = ‖s − sᵈ‖², so an un-squared norm would pass; the pairs are chosen so that
     every mistake below gives its own value (σ = 0.5 would make σ² = σ/2, distance 0.5 make d/2 = d²).
@@ -51,6 +52,7 @@ def several_distances(rng):
 
 
 def random_state_pairs(rng):
+    """Random normalised 4-D states and σ."""
     return [(rng.random(4), rng.random(4), round(rng.uniform(0.05, 1.0), 2)) for _ in range(20)]
 
 
@@ -64,6 +66,17 @@ _UNSQUARED_NORM = Mistake(lambda s, s_d, sigma: similarity_by_the_library(s, s_d
                           if np.any(s != s_d) else 1.0,
                           "the exponent holds the *squared* distance: g = exp(−‖s − sᵈ‖² / (2σ)), "
                           "e.g. np.sum((s - s_d) ** 2), not np.linalg.norm(s - s_d)")
+def _square_of_the_sum(s, s_d, sigma):
+    """exp(−(Σ_i (s_i − sᵈ_i))² / (2σ)): the library's g with σ rescaled by ‖s − sᵈ‖² / (Σ_i (s_i − sᵈ_i))²."""
+    total = float(np.sum(np.asarray(s) - np.asarray(s_d)))
+    if total == 0.0:
+        return 1.0
+    return similarity_by_the_library(s, s_d, sigma * float(np.sum((np.asarray(s) - np.asarray(s_d)) ** 2)) / total**2)
+
+
+_SQUARE_OF_THE_SUM = Mistake(_square_of_the_sum,
+                             "the squared distance is the sum of the squares, Σ_i (s_i − sᵈ_i)², not the square of "
+                             "the sum: np.sum((s - s_d) ** 2), not np.sum(s - s_d) ** 2")
 _NORMALISED = Mistake(lambda s, s_d, sigma: (similarity_by_the_library(s, s_d, sigma)
                                              * (2 * np.pi * sigma) ** (-len(s) / 2)),
                       "the paper's Gaussian is not normalised: drop the factor (2πσ)^(−n/2), so that g = 1 at s = sᵈ")
@@ -77,9 +90,11 @@ gaussian_similarity = Task(
     checks=(
         Check("identical states have similarity 1", identical_states, mistakes=(_NORMALISED,)),
         Check("σ is the variance of Σ = σI (states at several distances)", several_distances,
-              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
+              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED,
+                        _SQUARE_OF_THE_SUM)),
         Check("random normalised states in [0, 1]⁴", random_state_pairs,
-              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED)),
+              mistakes=(_SIGMA_AS_STANDARD_DEVIATION, _UNSQUARED_NORM, _NO_HALF, _POSITIVE_EXPONENT, _NORMALISED,
+                        _SQUARE_OF_THE_SUM)),
     ),
 )
 
@@ -155,6 +170,16 @@ _SUM = Mistake(lambda *args: float(np.sum(_each_sample(*args))),
                "Φᴰ(s, a) is the max over the same-action samples, not their sum")
 _MEAN = Mistake(lambda *args: float(np.mean(_each_sample(*args))) if _each_sample(*args) else 0.0,
                 "Φᴰ(s, a) is the max over the same-action samples, not their mean")
+
+
+def _unsquared(s, a, demo_states, demo_actions, sigma):
+    """The max over the same-action samples of exp(−‖s − sᵈ‖ / (2σ)): the library's g with σ·‖s − sᵈ‖ for σ."""
+    return max((similarity_by_the_library(s, s_d, sigma * max(np.linalg.norm(s - s_d), 1e-300))
+                for s_d, a_d in zip(demo_states, demo_actions) if a_d == a), default=0.0)
+
+
+_POTENTIAL_UNSQUARED = Mistake(_unsquared, "the exponent holds the *squared* distance: g = exp(−‖s − sᵈ‖² / (2σ)), "
+                                           "e.g. np.sum((s - s_d) ** 2), not np.linalg.norm(s - s_d)")
 _POTENTIAL_SIGMA = Mistake(lambda s, a, states, actions, sigma: potential_by_the_library(s, a, states, actions,
                                                                                      sigma**2),
                            SIGMA_IS_A_VARIANCE)
@@ -178,11 +203,11 @@ demo_potential = Task(
         Check("only samples with the same action count", other_action_pairs,
               mistakes=(_IGNORES_ACTION, _POTENTIAL_SIGMA)),
         Check("Φᴰ is the max over same-action samples", between_same_action_samples,
-              mistakes=(_SUM, _MEAN, _IGNORES_ACTION, _POTENTIAL_SIGMA)),
+              mistakes=(_SUM, _MEAN, _IGNORES_ACTION, _POTENTIAL_SIGMA, _POTENTIAL_UNSQUARED)),
         Check("an action never demonstrated has potential 0", never_demonstrated_action,
               mistakes=(_IGNORES_ACTION,), hint=_NEVER_DEMONSTRATED_HINT),
         Check("random Cart Pole-like demonstrations (σ = 0.2)", random_cartpole_like,
-              mistakes=(_POTENTIAL_SIGMA, _IGNORES_ACTION, _SUM, _MEAN)),
+              mistakes=(_POTENTIAL_SIGMA, _POTENTIAL_UNSQUARED, _IGNORES_ACTION, _SUM, _MEAN)),
     ),
 )
 

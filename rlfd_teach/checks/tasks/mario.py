@@ -45,6 +45,7 @@ def _without_enemy(rng) -> list[int]:
 
 
 def no_enemy_states(rng):
+    """Random booleans with no enemy in the window (dx = dy = 11)."""
     return [(_without_enemy(rng),) for _ in range(4)]
 
 
@@ -64,6 +65,7 @@ def corner_states(rng):
 
 
 def random_states(rng):
+    """Random abstract states, 70% of them with an enemy in the window."""
     return [((_with_enemy if rng.random() < 0.7 else _without_enemy)(rng),) for _ in range(20)]
 
 
@@ -153,6 +155,12 @@ def _no_enemy_at_zero(features):
     return vector
 
 
+def _integer_vector(features):
+    return np.trunc(vector_by_the_library(features))
+
+
+_TRUNCATED = Mistake(_integer_vector, "the offsets became 0 (or 1): written into an *integer* array, (dx + 10)/21 is "
+                                      "truncated; make a float array first, np.array(features, dtype=float)")
 _OVER_20 = Mistake(_over_20, "divide dx + 10 (and dy + 10) by 21, the width of the window, not by 20: 'no enemy' "
                              "(11 + 10)/21 = 1 then sits just beyond the window's far corner at 20/21")
 _NOT_SHIFTED = Mistake(_not_shifted, "shift the offsets by 10 before scaling, (dx + 10)/21, so that they lie in [0, 1]")
@@ -166,9 +174,9 @@ mario_state_vector = Task(
     quantity="vector",
     where=_where_state,
     checks=(
-        Check("an enemy in the window", enemy_states, mistakes=(_OVER_20, _NOT_SHIFTED)),
+        Check("an enemy in the window", enemy_states, mistakes=(_OVER_20, _NOT_SHIFTED, _TRUNCATED)),
         Check("no enemy: the offsets map to 1", no_enemy_states, mistakes=(_ENEMY_AT_ZERO, _OVER_20, _NOT_SHIFTED)),
-        Check("random abstract states", random_states, mistakes=(_OVER_20, _NOT_SHIFTED, _ENEMY_AT_ZERO)),
+        Check("random abstract states", random_states, mistakes=(_OVER_20, _NOT_SHIFTED, _ENEMY_AT_ZERO, _TRUNCATED)),
     ),
 )
 
@@ -222,6 +230,31 @@ def _ignoring_the_action(demo_features, demo_actions, query_features, sigma):
     return np.repeat(best[:, :1], N_ACTIONS, axis=1)
 
 
+def _q0_by_formula(demo_vectors, demo_actions, query_vectors, sigma, distance):
+    """Q₀ = max over same-action samples of exp(−distance / (2σ)), for the mistakes the library's Φᴰ refuses."""
+    gaps = np.asarray(query_vectors, dtype=np.float64)[:, None, :] - np.asarray(demo_vectors, dtype=np.float64)[None]
+    similarity = np.exp(-distance((gaps**2).sum(axis=2)) / (2 * sigma))
+    table = np.zeros((len(query_vectors), N_ACTIONS))
+    for action in np.unique(np.asarray(demo_actions)):
+        table[:, action] = similarity[:, np.asarray(demo_actions) == action].max(axis=1)
+    return table
+
+
+def _raw_features(demo_features, demo_actions, query_features, sigma):
+    """Q₀ with Φᴰ's Gaussians on the raw features (the library's Φᴰ refuses states outside [0, 1])."""
+    return _q0_by_formula(demo_features, demo_actions, query_features, sigma, lambda squared: squared)
+
+
+def _unsquared_distance(demo_features, demo_actions, query_features, sigma):
+    demo, queries = (normalise(np.asarray(f, dtype=np.float64)) for f in (demo_features, query_features))
+    return _q0_by_formula(demo, demo_actions, queries, sigma, np.sqrt)
+
+
+_RAW = Mistake(_raw_features, "these are similarities of the *raw* features: Φᴰ compares normalised states s̄ "
+                              "(mario_state_vector of each demonstrated and queried state), in which dx and dy lie "
+                              "in [0, 1] like the booleans")
+_UNSQUARED = Mistake(_unsquared_distance, "the exponent holds the *squared* distance: exp(−‖s̄ − s̄ᵈ‖² / (2σ)), "
+                                          "not exp(−‖s̄ − s̄ᵈ‖ / (2σ))")
 _NO_HALF = Mistake(lambda d, a, q, sigma: initial_q_by_the_library(d, a, q, sigma / 2),
                    "the exponent is −½ (s̄ − s̄ᵈ)ᵀ Σ⁻¹ (s̄ − s̄ᵈ): divide ‖s̄ − s̄ᵈ‖² by 2σ, not by σ")
 _SIGMA_SQUARED = Mistake(lambda d, a, q, sigma: initial_q_by_the_library(d, a, q, sigma**2),
@@ -240,7 +273,8 @@ mario_initial_q = Task(
               mistakes=(_IGNORES_ACTION,),
               symptoms=(Symptom(different_shape, "return one row per queried state and one column per action: "
                                                  "shape (len(query_features), 12)"),)),
-        Check("the paper's σ = 0.5", papers_sigma, mistakes=(_SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
-        Check("other σ", other_sigmas, mistakes=(_SIGMA_SQUARED, _NO_HALF, _IGNORES_ACTION)),
+        Check("the paper's σ = 0.5", papers_sigma,
+              mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _UNSQUARED, _IGNORES_ACTION)),
+        Check("other σ", other_sigmas, mistakes=(_RAW, _SIGMA_SQUARED, _NO_HALF, _UNSQUARED, _IGNORES_ACTION)),
     ),
 )

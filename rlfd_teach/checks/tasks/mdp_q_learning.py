@@ -186,6 +186,7 @@ def _transition(rng, n_states=4, n_actions=2, terminal=False):
 
 
 def non_terminal_steps(rng):
+    """Random tables of 3 to 5 states and 2 or 3 actions, a transition s → s′ ≠ s that does not end the episode."""
     return [_transition(rng, n_states=int(rng.integers(3, 6)), n_actions=int(rng.integers(2, 4))) for _ in range(8)]
 
 
@@ -214,6 +215,7 @@ q_learning_update = Task(
     parameters=("q", "state", "action", "reward", "next_state", "next_is_terminal", "alpha", "gamma"),
     quantity="updated Q table",
     where=_where_update,
+    may_change=("q",),  # "Return the table after the update (a copy, or `q` itself updated)"
     checks=(
         Check("Q(s, a) ← Q(s, a) + α δ for a non-terminal s′", non_terminal_steps, mistakes=_UPDATE_MISTAKES,
               symptoms=(_OTHER_ENTRIES,)),
@@ -247,6 +249,12 @@ def _ignoring_terminal(transition, reward, gamma, terminal):
     return value_iteration_by_the_library(transition, reward, gamma, np.zeros(len(terminal), dtype=bool))
 
 
+def _terminal_zeroed_at_the_end(transition, reward, gamma, terminal):
+    q = _ignoring_terminal(transition, reward, gamma, terminal)
+    q[np.asarray(terminal, dtype=bool)] = 0.0
+    return q
+
+
 def _reward_not_weighted(transition, reward, gamma, terminal):
     return value_iteration_by_the_library(transition, np.asarray(reward).mean(axis=2), gamma, terminal)
 
@@ -260,13 +268,16 @@ def _uniform_policy_values(transition, reward, gamma, terminal):
 _TERMINAL_HAS_VALUE = Mistake(_ignoring_terminal,
                               "a terminal state has no future: Q(terminal, ·) = 0 and V(terminal) = 0, whatever "
                               "transition[terminal] and reward[terminal] hold")
+_TERMINAL_ZEROED_LATE = Mistake(_terminal_zeroed_at_the_end,
+                                "a terminal state has no future in the sweeps too: use V(s′) = 0 for a terminal s′ "
+                                "in every backup, not only Q(terminal, ·) = 0 in the table you return")
 _REWARD_UNWEIGHTED = Mistake(_reward_not_weighted,
                              "weight each reward by the probability of its transition: "
                              "Σ_s′ T(s′ | s, a) [R(s, a, s′) + γ V(s′)], not the plain mean of R(s, a, ·)")
 _MEAN_NOT_MAX = Mistake(_uniform_policy_values,
                         "these are the values of the uniformly random policy: the backup takes the best next "
                         "action, V(s′) = max_a′ Q(s′, a′), not the mean over a′")
-_VALUE_MISTAKES = (_TERMINAL_HAS_VALUE, _REWARD_UNWEIGHTED, _MEAN_NOT_MAX)
+_VALUE_MISTAKES = (_TERMINAL_HAS_VALUE, _TERMINAL_ZEROED_LATE, _REWARD_UNWEIGHTED, _MEAN_NOT_MAX)
 
 
 def _random_mdp(rng, n_states, n_actions, n_terminal):
@@ -279,10 +290,12 @@ def _random_mdp(rng, n_states, n_actions, n_terminal):
 
 
 def random_mdps(rng):
+    """Random MDPs of 3 to 5 states and 2 or 3 actions without terminal states."""
     return [_random_mdp(rng, int(rng.integers(3, 6)), int(rng.integers(2, 4)), 0) for _ in range(4)]
 
 
 def mdps_with_terminal_states(rng):
+    """Random MDPs with 1 or 2 terminal states whose rows of T and R are not empty."""
     return [_random_mdp(rng, int(rng.integers(3, 6)), 2, int(rng.integers(1, 3))) for _ in range(4)]
 
 
@@ -293,6 +306,24 @@ def gridworlds(rng):
         mdp = make_gridworld(name).mdp
         cases.append((mdp.transition, mdp.reward, mdp.gamma, mdp.terminal))
     return cases
+
+
+_Q_TOLERANCE = Tolerance(1e-6, 1e-7)
+
+
+def _not_a_fixed_point(received, expected, transition, reward, gamma, terminal):
+    """Whether one more sweep of the Bellman optimality backup moves the received table (beyond the tolerance)."""
+    q, terminal = np.asarray(received, dtype=np.float64), np.asarray(terminal, dtype=bool)
+    v = np.where(terminal, 0.0, q.max(axis=1))
+    swept = np.einsum("sat,sat->sa", transition, np.asarray(reward) + gamma * v)
+    swept[terminal] = 0.0
+    return q.shape == swept.shape and not _Q_TOLERANCE.matches(swept, q)
+
+
+_NOT_A_FIXED_POINT = Symptom(_not_a_fixed_point,
+                             "one more sweep of the backup Q(s, a) ← Σ_s′ T[s, a, s′] (R[s, a, s′] + γ max_a′ "
+                             "Q(s′, a′)) changes your table, so it is not yet its fixed point Q*: sweep until the "
+                             "largest change is below 1e-10")
 
 
 def _where_mdp(transition, reward, gamma, terminal):
@@ -309,12 +340,11 @@ value_iteration_task = Task(
     quantity="Q*",
     where=_where_mdp,
     checks=(
-        Check("random MDPs", random_mdps, mistakes=(_REWARD_UNWEIGHTED, _MEAN_NOT_MAX), tolerance=Tolerance(1e-6, 1e-7),
-              hint="repeat the backup Q(s, a) ← Σ_s′ T[s, a, s′] (R[s, a, s′] + γ max_a′ Q(s′, a′)) until the "
-                   "largest change of a sweep is below 1e-10"),
+        Check("random MDPs", random_mdps, mistakes=(_REWARD_UNWEIGHTED, _MEAN_NOT_MAX), tolerance=_Q_TOLERANCE,
+              symptoms=(_NOT_A_FIXED_POINT,)),
         Check("terminal states have value 0", mdps_with_terminal_states, mistakes=_VALUE_MISTAKES,
-              tolerance=Tolerance(1e-6, 1e-7)),
+              tolerance=_Q_TOLERANCE, symptoms=(_NOT_A_FIXED_POINT,)),
         Check("gridworlds: the corridor and FrozenLake", gridworlds, mistakes=(_REWARD_UNWEIGHTED, _MEAN_NOT_MAX),
-              tolerance=Tolerance(1e-6, 1e-7)),
+              tolerance=_Q_TOLERANCE, symptoms=(_NOT_A_FIXED_POINT,)),
     ),
 )
