@@ -31,9 +31,9 @@ from matplotlib.figure import Figure
 
 from ..demos import Demonstration
 from ..domains.mario import abstraction, engine, render
+from ..domains.mario.domain import MARIO, SPEC, MarioSpec
 from ..domains.mario.env import ACTION_MEANINGS
 from ..domains.mario.levels import Level
-from ..domains.mario.domain import MARIO, SPEC, MarioSpec
 from ..validation import check_int
 from . import controls
 

@@ -18,8 +18,8 @@ import numpy as np
 from ...demos import Demonstration
 from ...domains.mario import observation_index, observation_vector
 from ...domains.mario.abstraction import N_POSITIONS, NO_ENEMY
-from ...domains.mario.engine import N_ACTIONS
 from ...domains.mario.domain import normalise
+from ...domains.mario.engine import N_ACTIONS
 from ...methods import rlfd_shaping
 from ...priors import build_prior
 from ..task import Check, Mistake, Symptom, Task, different_shape
