@@ -100,6 +100,8 @@ def plan_trials(domain, method: Method, n_trials: int = 10, n_episodes: int | No
     n_trials = check_int("n_trials", n_trials, 1)
     seed = check_int("seed", seed, 0, hint="the root of every trial's SeedSequence: a non-negative integer")
     sources = _prior_sources(method, demonstrations, prior)
+    for source in sources:  # every source, also those beyond n_trials, is one a trial could use
+        describe_source(source if not isinstance(source, list | tuple) else np.asarray(source))
     scale = {} if n_episodes is None else {"n_episodes": n_episodes}
     trials = tuple(make_trial(domain, method, sources[i % len(sources)], eval_episodes=eval_episodes, seed=trial_seed,
                               env=env, learner=learner, **scale, **overrides)

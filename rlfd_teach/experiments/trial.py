@@ -79,6 +79,9 @@ def describe_source(source) -> dict | None:
         return {"kind": "demonstration", "digest": source.digest}
     if isinstance(source, Prior):
         return {"kind": type(source).__name__, "digest": source.digest()}
+    if not isinstance(source, np.ndarray):
+        raise TypeError(f"a prior source is a Demonstration, a Prior object or a table of b(s, a) "
+                        f"(got {type(source).__name__})")
     digest = hashlib.sha256(f"{source.dtype.str}{source.shape}".encode() + source.tobytes()).hexdigest()
     return {"kind": "table", "digest": digest}
 
