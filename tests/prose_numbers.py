@@ -35,6 +35,11 @@ RULES: list[tuple[str, re.Pattern]] = [
     # the reader types or reads in the library; a span holding only a number is still counted
     ("code: a fenced block", re.compile(r"```.*?```", re.S)),
     ("code: an inline span that is not just a number", re.compile(r"`(?![\d.,\s−-]+`)[^`\n]+`")),
+    # a bibliography's identifiers, pages, volumes and years ("[doi:10.1613/jair.1190]", "pp. 3352–3358",
+    # "JAIR 19, 2003", "Autonomous Systems 57(5), 2009", "*Title.* 2015,"): where to find a paper, not a result
+    ("a bibliographic identifier, page range, volume or year",
+     re.compile(r"\[(?:doi|arXiv|ijcai\.org)[^\]\s]*|\bpp?\.\s*\d+[–-]\d+|\bpages\s+\d+[–-]\d+|"
+                r"\b[A-Z][A-Za-z]*\s+\d+(?:\(\d+\))?,\s*(?:19|20)\d\d\b|\.\*\s+(?:19|20)\d\d\b")),
     # where a link points (a file, an anchor, an address) is not a claim
     ("a link's target or an address", re.compile(r"\]\([^)\s]*\)|<?https?://[^\s)>]+>?")),
     # a link whose text starts with a number names a notebook, exercise or section: [04](...), [10 · Beyond]
@@ -42,7 +47,7 @@ RULES: list[tuple[str, re.Pattern]] = [
     # the number of a heading is the section's own number (## 3 · ..., # 09 · Mario)
     ("a heading's number", re.compile(r"^#+\s+[A-Z]?\d+(?:\.\d+)*", re.M)),
     # enumerations: markdown's ordered lists (1. ...) and the parts of a question or an answer ((1) ..., (2) ...)
-    ("an ordered list's or a question's item number", re.compile(r"^\s*\d+\.(?=\s)|\(\d\)", re.M)),
+    ("an ordered list's or a question's item number", re.compile(r"^[\s>]*\d+\.(?=\s)|\(\d\)", re.M)),
     # references to numbered things of the paper or the course (section 5.2, Figures 3 and 4, equation (2),
     # notebook 10, footnote 4, claims 1-6, task 2, step 3, deep dive C is a letter), ranges and lists included
     ("a reference to a numbered section, figure, equation, table, footnote, notebook, exercise, claim, task, "
@@ -53,14 +58,9 @@ RULES: list[tuple[str, re.Pattern]] = [
                 r"\s*\(?\d+(?:\.\d+)*\)?)*")),
     # a citation's year: "Brys et al., IJCAI 2015", "[Karakovskiy and Togelius, 2012]", "Machado et al. 2009"
     ("a year in a citation",
-     re.compile(r"(?:et al\.|[A-Z][A-Za-z&\-]+),?\s+\(?(?:19|20)\d\d[a-z]?\b")),
-    # a bibliography's identifiers, pages, volumes and years ("[doi:10.1613/jair.1190]", "pp. 3352–3358",
-    # "JAIR 19, 2003", "Autonomous Systems 57(5), 2009", "*Title.* 2015,"): where to find a paper, not a result
-    ("a bibliographic identifier, page range, volume or year",
-     re.compile(r"\[(?:doi|arXiv|ijcai\.org)[^\]]*\]|\bpp?\.\s*\d+[–-]\d+|\bpages\s+\d+[–-]\d+|"
-                r"\b[A-Z][A-Za-z]*\s+\d+(?:\(\d+\))?,\s*(?:19|20)\d\d\b|\.\*\s+(?:19|20)\d\d\b")),
+     re.compile(r"(?:et\s+al\.|[A-Z][A-Za-z&\-]+(?:'s)?),?\s+\(?(?:19|20)\d\d[a-z]?\b")),
     # the paper's own words, quoted: its numbers are the paper's, not ours ("Mario can take 12 distinct ...")
-    ("the paper quoted", re.compile(r"\"[^\"\n]*\"|“[^”]*”")),
+    ("the paper quoted", re.compile(r"\"[^\"]{0,400}\"|“[^”]{0,400}”")),
     # LaTeX: definitions, parameters and the arithmetic of a formula, which the reader can redo by hand
     # (a result of a run is never typed inside math: render it outside, e.g. "$p$ = {{ p:.3f }}")
     ("inside LaTeX math", re.compile(r"\$\$.*?\$\$|\$[^$\n]+\$", re.S)),
@@ -79,14 +79,18 @@ RULES: list[tuple[str, re.Pattern]] = [
     # the criterion for "much", fixed before the paper-scale runs (rlfd_teach.reproduce.claims.MUCH)
     ("the criterion for 'much'", re.compile(r"\+10\s?%|\b10\s?%(?=\s+(?:margin|of RL|above))")),
     # the rewards that define the domains: Cart Pole's −1 on failure, MiniMario's −1 per tick
-    ("a reward in a domain's definition", re.compile(r"[−-]1\s+(?:on failure|per (?:tick|step))")),
+    ("a reward in a domain's definition",
+     re.compile(r"[−-]1(?=\s+(?:on failure|per (?:tick|step)|if the pole falls|when the pole falls|of a failure))")),
+    # a dimension's name: 2-D, 4-D
+    ("a dimension's name", re.compile(r"\b\d-D\b")),
     # the settings of the paper's experiments and of the course's live runs, named by their unit: Cart Pole's
     # 500-step cap, Figure 1's 128-step demonstrations with 5% random moves, the paper's 100 trials (10
     # demonstrations x 10 trials) of 1000 episodes, the live runs' 10 trials of 300 episodes, Mario's 12 actions
     ("an experiment's setting (the paper's or a live run's), named by its unit",
      re.compile(r"\b(?:500(?:-step|\s+steps)|(?<=of )500\b|128(?:-step|\s+steps|\s+samples)|"
                 r"5\s?%\s+(?:random|exploration|exploratory)|100\s+(?:trials|runs)|1000\s+(?:learning\s+)?episodes|10\s+(?:distinct\s+)?"
-                r"(?:demonstrations|trials)|300\s+episodes|12\s+(?:distinct\s+composite\s+)?actions?)\b")),
+                r"(?:demonstrations|trials)|300\s+episodes|12\s+(?:distinct\s+composite\s+)?actions?|16\s+(?:active\s+)?(?:tilings|tiles|features)|"
+                r"10\s+tiles)\b")),
     # 0 and 1 standing alone are the bounds and units of the course's definitions far more often than results
     # (HAT's B = 1 and C = 0 "for the others", [0, 1], "1 apart", episode 1, Q(terminal) = 0); a result that is 0
     # or 1 is still rendered in the notebooks that compute it

@@ -20,6 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from prose_numbers import load_sync  # noqa: E402
 
 sync = load_sync()
+TIMEOUT = 300  # seconds a cell (and the kernel's start) may take: generous, for a loaded machine
 
 CODE = "from pathlib import Path\nscores = [float(word) for word in Path('scores.txt').read_text().split()]"
 PROSE = "The first episode scores {{ scores[0]:.0f }} points, the mean is {{ sum(scores) / len(scores):.1f }}."
@@ -46,7 +47,7 @@ def _markdown(pair):
 def test_a_placeholder_is_rendered_from_the_kernel_and_new_data_rewrites_the_sentence(tmp_path):
     pair = _course(tmp_path, ("code", CODE), ("markdown", PROSE))
     (tmp_path / "notebooks" / "scores.txt").write_text("409 300 200")
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     cell = _markdown(pair)[1]
     assert cell.source == "The first episode scores 409 points, the mean is 303.0."
     assert cell.metadata["prose"] == {"template": PROSE, "values": {"scores[0]:.0f": "409",
@@ -55,7 +56,7 @@ def test_a_placeholder_is_rendered_from_the_kernel_and_new_data_rewrites_the_sen
     assert "{{ scores[0]:.0f }}" in (tmp_path / pair.source).read_text(), "the source keeps the placeholder"
 
     (tmp_path / "notebooks" / "scores.txt").write_text("363 300 200")
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     assert _markdown(pair)[1].source == "The first episode scores 363 points, the mean is 287.7."
     assert sync.problems(pair) == []
 
@@ -63,13 +64,13 @@ def test_a_placeholder_is_rendered_from_the_kernel_and_new_data_rewrites_the_sen
 def test_a_placeholder_takes_the_value_at_its_cell_not_the_final_one(tmp_path):
     pair = _course(tmp_path, ("code", "x = 6 * 7"), ("markdown", "Here x is {{ x }}."),
                    ("code", "x = 1"), ("markdown", "And here {{ x }}; a dict works too: {{ {'a': 2}['a'] }}."))
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     assert [cell.source for cell in _markdown(pair)[1:]] == ["Here x is 42.", "And here 1; a dict works too: 2."]
     notebook = nbformat.read(tmp_path / pair.notebook, as_version=4)
     assert [cell.execution_count for cell in notebook.cells if cell.cell_type == "code"] == [1, 2], \
         "rendering adds no execution count"
     first = (tmp_path / pair.notebook).read_bytes()
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     assert (tmp_path / pair.notebook).read_bytes() == first, "a rerun without changes writes the same bytes"
     sync.sync(pair, execute=False)
     assert (tmp_path / pair.notebook).read_bytes() == first, "so does --update"
@@ -78,7 +79,7 @@ def test_a_placeholder_takes_the_value_at_its_cell_not_the_final_one(tmp_path):
 def test_an_undefined_name_fails_naming_the_source_the_cell_and_the_expression(tmp_path):
     pair = _course(tmp_path, ("code", "x = 1"), ("markdown", "The value is {{ hat_first:.0f }}."))
     with pytest.raises(sync.PlaceholderError) as raised:
-        sync.sync(pair, timeout=60)
+        sync.sync(pair, timeout=TIMEOUT)
     assert str(raised.value) == ("tools/notebooks/lectures/tiny.py, cell 3: the placeholder {{ hat_first:.0f }} "
                                  "failed in the kernel: NameError: name 'hat_first' is not defined")
     assert not (tmp_path / pair.notebook).exists(), "nothing is written"
@@ -88,15 +89,15 @@ def test_a_failing_expression_and_a_malformed_placeholder_are_clear_errors(tmp_p
     pair = _course(tmp_path, ("code", "x = 'text'"), ("markdown", "Formatted: {{ x:.2f }}."))
     with pytest.raises(sync.PlaceholderError, match=r"cell 3: the placeholder \{\{ x:.2f \}\} failed in the kernel: "
                                                      "ValueError: Unknown format code 'f'"):
-        sync.sync(pair, timeout=60)
+        sync.sync(pair, timeout=TIMEOUT)
     pair = _course(tmp_path, ("code", "x = 1"), ("markdown", "Open: {{ x and no end."))
     with pytest.raises(sync.PlaceholderError, match=r"cell 3: a placeholder is not closed on its line"):
-        sync.sync(pair, timeout=60)
+        sync.sync(pair, timeout=TIMEOUT)
 
 
 def test_update_re_renders_edited_prose_from_the_stored_values_and_refuses_a_new_placeholder(tmp_path):
     pair = _course(tmp_path, ("code", "x = 6 * 7"), ("markdown", "x is {{ x }}."))
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     source = tmp_path / pair.source
     source.write_text(source.read_text().replace("# x is {{ x }}.", "# Now x is {{ x }}, as computed."))
     sync.sync(pair, execute=False)
@@ -110,7 +111,7 @@ def test_update_re_renders_edited_prose_from_the_stored_values_and_refuses_a_new
 
 def test_check_reports_rendered_text_edited_by_hand_and_a_source_edited_alone(tmp_path):
     pair = _course(tmp_path, ("code", "x = 6 * 7"), ("markdown", "x is {{ x }}."))
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     path = tmp_path / pair.notebook
     notebook = nbformat.read(path, as_version=4)
     notebook.cells[2].source = "x is 43."
@@ -123,7 +124,7 @@ def test_check_reports_rendered_text_edited_by_hand_and_a_source_edited_alone(tm
     nbformat.write(notebook, path)
     assert sync.problems(pair) == ["notebooks/tiny.ipynb, cell 3 holds placeholders that were not rendered: run "
                                    "`python tools/notebooks/sync.py tiny`"]
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     source = tmp_path / pair.source
     source.write_text(source.read_text().replace("{{ x }}", "{{ x + 1 }}"))
     assert sync.problems(pair) == ["notebooks/tiny.ipynb differs from tools/notebooks/lectures/tiny.py (first at "
@@ -132,7 +133,7 @@ def test_check_reports_rendered_text_edited_by_hand_and_a_source_edited_alone(tm
 
 def test_a_released_exercise_shows_the_rendered_text_and_not_the_template(tmp_path):
     pair = _course(tmp_path, ("code", "x = 6 * 7"), ("markdown", "x is {{ x }}."))
-    sync.sync(pair, timeout=60)
+    sync.sync(pair, timeout=TIMEOUT)
     exercise = release_notebook(nbformat.read(tmp_path / pair.notebook, as_version=4))
     assert exercise.cells[2].source == "x is 42."
     assert "prose" not in exercise.cells[2].metadata

@@ -291,8 +291,8 @@ def sync(pair: Pair, *, execute: bool = True, timeout: int = 600) -> nbformat.No
     _stable_ids(notebook, known={cell.get("id") for cell in stored.cells})
     _prepare_prose(notebook, pair, None if execute else stored_values)
     if execute:
-        client = RenderingClient(notebook, kernel_name="python3", timeout=timeout, record_timing=False,
-                                 resources={"metadata": {"path": str(notebook_path.parent)}})
+        client = RenderingClient(notebook, kernel_name="python3", timeout=timeout, startup_timeout=timeout,
+                                 record_timing=False, resources={"metadata": {"path": str(notebook_path.parent)}})
         client.where = str(pair.source)
         client.execute()
         coalesce_streams(notebook)

@@ -114,16 +114,18 @@ print("V*(s) = max_a Q*(s, a):")
 print(render_values(world, solution.v))
 print("\noptimal actions (ties show several arrows):")
 print(render_policy(world, solution.greedy))
+path = greedy_path(world, solution.q)  # the first greedy path from S, a shortest one
+shortest = len(path) - 1
 
 # %% [markdown]
-# Read the numbers: the goal is 13 moves from `S`, and the reward 1 arrives on the 13th, so
-# $V^*(S) = \gamma^{12} = 0.9^{12} \approx 0.28$. Discounting makes nearer rewards worth more, so the optimal
+# Read the numbers: the goal is {{ shortest }} moves from `S`, and the reward 1 arrives on the {{ shortest }}th, so
+# $V^*(S) = \gamma^{ {{ shortest - 1 }} } = 0.9^{ {{ shortest - 1 }} } \approx {{ solution.v[path[0]]:.2f }}$.
+# Discounting makes nearer rewards worth more, so the optimal
 # agent takes a shortest path; there are several, hence the ties. The first greedy path:
 
 # %%
-path = greedy_path(world, solution.q)
 print(render_layout(world, path))
-print(f"\n{len(path) - 1} moves;  V*(S) = {solution.v[path[0]]:.6f} = 0.9^12 = {0.9 ** 12:.6f}")
+print(f"\n{shortest} moves;  V*(S) = {solution.v[path[0]]:.6f} = 0.9^{shortest - 1} = {0.9 ** (shortest - 1):.6f}")
 
 # %% [markdown]
 # ## 3 · Learning without knowing $T$: Q-learning
@@ -156,19 +158,25 @@ print(inspect.getsource(epsilon_greedy.py_func))
 # "it takes many experiences for the sparse information to propagate throughout the agent's representation of the
 # state space").
 #
-# **Predict, then run.** The shortest path is 13 moves. Roughly how many steps will the *first* episode take: about
-# 13, a few dozen, or more than a hundred?
+# **Predict, then run.** The shortest path is {{ shortest }} moves. Roughly how many steps will the *first* episode
+# take: about {{ shortest }}, a few dozen, or more than a hundred?
 #
 # <details><summary>Answer (open after running the next cell)</summary>
 #
-# Over a hundred, and some early episodes hit the 1000-step cap. With $Q_0 = 0$ every action ties, so the first episode is a random walk until it happens to enter `G`;
-# only then does the agent learn anything, and the later episodes become short.
+# Over a hundred, and an early episode can hit the 1000-step cap. With $Q_0 = 0$ every action ties, so the first
+# episode is a random walk until it happens to enter `G`; only then does the agent learn anything, and the later
+# episodes become short.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 run = run_q_learning(world, alpha=0.5, epsilon=0.1, n_episodes=100, seed=0)
 print("steps of the first 8 episodes:", run.steps[:8])
 print("steps of the last 8 episodes: ", run.steps[-8:])
+assert run.steps[0] > 100 and run.steps[:8].max() == 1000  # the answer above: over a hundred; one hits the cap
 
 learned = greedy_actions(run.q)
 live = ~world.mdp.terminal
@@ -181,7 +189,8 @@ print(render_layout(world, learned_path))
 
 # %% [markdown]
 # (An episode that reaches the cap of 1000 steps, `max_steps`, is cut off there.) After 100 episodes the episodes are
-# short, near the shortest path of 13 plus the odd exploratory step, and the greedy path of the learned $Q$ is a
+# short, near the shortest path of {{ shortest }} plus the odd exploratory step, and the greedy path of the learned
+# $Q$ is a
 # shortest one. Away from that path, in the corners the agent rarely visits, many greedy actions are still wrong
 # (four arrows: never updated, all tied at 0). The agent only learns about what it experiences, and it does not need
 # more to act optimally from `S`.
@@ -208,7 +217,11 @@ print(render_layout(world, learned_path))
 # counts the exploratory steps too; the bullet points after the output explain both.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 N_TRIALS, N_EPISODES = 20, 150
 seeds = trial_seeds(2015, N_TRIALS)
 epsilons = (0.01, 0.1, 0.3)
@@ -222,18 +235,24 @@ for eps, curves in steps.items():
     mean, low, high = t_interval(curves)
     ax.plot(episodes, mean, label=f"ε = {eps}")
     ax.fill_between(episodes, low, high, alpha=0.25, lw=0)
-ax.axhline(len(path) - 1, color="k", ls="--", lw=1, label="shortest path (13)")
+ax.axhline(shortest, color="k", ls="--", lw=1, label=f"shortest path ({shortest})")
 ax.set(yscale="log", xlabel="episode", ylabel="steps to reach G",
        title=f"Q-learning in the room: mean of {N_TRIALS} trials, 95% CI")
 ax.legend(frameon=False)
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 for eps, curves in steps.items():
     first, first_low, first_high = t_interval(curves[:, 0])
     last, last_low, last_high = t_interval(curves[:, -20:].mean(axis=1))
     print(f"ε = {eps:<4}  first episode {first:6.1f} steps [{first_low:5.1f}, {first_high:5.1f}]   "
           f"last 20 episodes {last:5.1f} [{last_low:5.1f}, {last_high:5.1f}]")
+at_end = {eps: curves[:, -20:].mean() for eps, curves in steps.items()}
+# the list below: the same first episode for every ε, hundreds of steps long; at the end the least exploration
+# wins, and with ε = 0.3 the episodes stay longer than the shortest path on average
+assert all(np.array_equal(curves[:, 0], steps[epsilons[0]][:, 0]) for curves in steps.values())
+assert steps[epsilons[0]][:, 0].mean() > 100
+assert at_end[0.01] < at_end[0.1] < at_end[0.3] and at_end[0.3] > shortest + 3
 
 # %% [markdown]
 # What the curves say:
@@ -242,7 +261,8 @@ for eps, curves in steps.items():
 #   so until the first reward the agent walks at random whatever ε is (here even with the very same random draws).
 #   Hundreds of steps are spent finding a single reward.
 # * **Later, exploration costs.** A learning curve measures behaviour *while learning*, exploration included: with
-#   ε = 0.3 the agent keeps taking random steps, and its episodes stay longer than 13. The paper's Figure 1 plots
+#   ε = 0.3 the agent keeps taking random steps, and its episodes stay longer: {{ at_end[0.3]:.1f }} steps on
+#   average over the last 20 episodes, against the shortest path's {{ shortest }}. The paper's Figure 1 plots
 #   exactly this on-line performance; Figure 2(b) measures the final policy greedily, without exploration.
 # * **Too little exploration** (ε = 0.01) learns about as fast here, because the tie-breaking already explores; in
 #   worlds with traps or distractions it can lock in a poor route.

@@ -225,7 +225,11 @@ for d_theta in (0.0, 0.005, 0.01, 0.02, 0.04):
 # get a visible value, the more the nearer the goal.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 corridor = make_gridworld("corridor")
 print(corridor)
 fig, ax = plt.subplots(figsize=(7, 3))
@@ -262,7 +266,11 @@ plt.show()
 # step back per episode.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 N_TRIALS, N_EPISODES = 10, 300
 by_lambda = {f"λ = {lam}": run_trials("cartpole", rl(), n_trials=N_TRIALS, n_episodes=N_EPISODES, seed=2015,
                                       lam=lam, progress=False)
@@ -279,7 +287,7 @@ ax.set(xlabel="episode", ylabel="steps balanced",
 ax.legend(frameon=False, loc="lower right")
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 print(f"{'':10s} {'average over 300 episodes':>32s} {'final greedy policy':>30s}")
 for label, results in by_lambda.items():
     mean, low, high = results.average_performance()
@@ -303,9 +311,9 @@ assert paper_lambda[:, :3].mean() < 30 and paper_lambda[:, 6:12].mean() > 100, "
 # nothing about the cap.)
 #
 # Plain RL does learn Cart Pole, but it spends its first few episodes dropping the pole within a few dozen steps
-# (about 20 in each of the first three, for λ = 0.25), because nothing in the reward says what balancing looks
-# like; only after several failures does it keep the pole up for a hundred steps and more. Demonstrations can say it, and the next two
-# notebooks show how to let them speak without taking over.
+# (about {{ paper_lambda[:, :3].mean():.0f }} in each of the first three, for λ = 0.25), because nothing in the
+# reward says what balancing looks like; only after several failures does it keep the pole up for a hundred steps
+# and more. Demonstrations can say it, and the next two notebooks show how to let them speak without taking over.
 #
 # **Full scale.** The paper uses 100 trials of 1000 episodes:
 # `run_trials("cartpole", rl(), n_trials=100, n_episodes=1000, n_jobs=2)` takes about 20 seconds on two free

@@ -110,7 +110,11 @@ print(render_values(room, d, decimals=0))
 #
 # Value iteration knows:
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 c = 0.5
 progress_bonus = c * (d[None, None, :] < d[:, None, None])  # F[s, a, s']
 bonus_world = with_extra_reward(room, progress_bonus)
@@ -211,7 +215,11 @@ for goal_potential in (0.0, -20.0):
 # potential-based shaping cannot change what the agent converges to: the guarantee of section 2 at work.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 gamma = room.mdp.gamma
 goal_cell = room.cells[room.mdp.terminal][0]
 manhattan = np.abs(room.cells - goal_cell).sum(axis=1)
@@ -260,7 +268,7 @@ exploration = {label: learning_curves(phi, shape=True) for label, phi in potenti
 plot_curves(exploration, f"Q-learning in the room, shaped: mean of {N_TRIALS} trials, 95% CI")
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 summarise(exploration)
 first_ten = {label: curves[:, :10].sum(axis=1).mean() for label, curves in exploration.items()}
 last_twenty = {label: curves[:, -20:].mean() for label, curves in exploration.items()}
@@ -366,7 +374,11 @@ plt.show()
 # action, even where it is the only optimal move. Acting on $Q^*_F + \Phi$ undoes this.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 right = ACTIONS.index("right")
 advice = np.zeros((room.n_states, room.n_actions))
 advice[:, right] = 1.0
@@ -489,7 +501,11 @@ assert not same and gap > 1e-3
 # initial value; the explanation follows the output.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 levels = {"no shaping": None, "Φ = −d/13": -d / 13.0, "Φ = 1 − d/13": 1.0 - d / 13.0}
 for phi in levels.values():
     if phi is not None:
@@ -498,7 +514,7 @@ by_level = {label: learning_curves(phi, shape=True) for label, phi in levels.ite
 plot_curves(by_level, f"same shape, different level: mean of {N_TRIALS} trials, 95% CI")
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 summarise(by_level)
 stuck = {}
 for label, curves in by_level.items():

@@ -155,7 +155,7 @@ for label, variance in readings.items():
     half = np.sqrt(2 * variance * np.log(2))
     ax.plot([half, half], [0, 0.5], ls=":", color=line.get_color())
     print(f"{label:58s} g = 1/2 at distance {half:.3f};  g(0.5) = {np.exp(-0.25 / (2 * variance)):.3f}")
-assert round(np.sqrt(2 * 0.2 * np.log(2)), 2) == 0.53  # section 3 quotes this reach
+paper_reach = np.sqrt(2 * 0.2 * np.log(2))  # the paper's σ: where one sample's similarity halves (section 3)
 ax.set(xlabel="distance ‖s − sᵈ‖ between normalised states", ylabel="similarity g", ylim=(0, 1.02),
        title="one demonstrated sample's sphere of influence")
 ax.legend(frameon=False, fontsize=8)
@@ -196,11 +196,16 @@ print(f"far from the demonstration, s = {far}: Φᴰ(s, left) = {phi_d(far, 0):.
 #
 # <details><summary>Answer (open after running the next cell)</summary>
 #
-# Something else: one broad plateau. Each sample reaches about 0.53 in normalised units before its similarity
-# halves, far more than the patch the teacher visits, so the ranges merge. Only the tiny σ = 0.0005 shows them.
+# Something else: one broad plateau. Each sample reaches about {{ paper_reach:.2f }} in normalised units before its
+# similarity halves, far more than the patch the teacher visits, so the ranges merge. Only the tiny σ = 0.0005
+# shows them.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 grid = np.linspace(0.3, 0.7, 101)  # a zoom on the region the pole visits
 mesh_theta, mesh_theta_dot = np.meshgrid(grid, grid)
 slice_states = np.full((grid.size**2, 4), 0.5)
@@ -224,7 +229,8 @@ fig.colorbar(image, ax=axes, shrink=0.8, label="Φᴰ(s, a)")
 plt.show()
 
 # %% [markdown]
-# With the paper's σ each demonstrated sample reaches far (g = 1/2 at distance 0.53, half the normalised range of
+# With the paper's σ each demonstrated sample reaches far (g = 1/2 at distance {{ paper_reach:.2f }}, half the
+# normalised range of
 # any one variable): the ranges merge into one plateau over the whole region the pole visits, and
 # the plains only begin far outside this zoom. The standard-deviation reading shrinks every sample's reach by a
 # factor $\sqrt{5} \approx 2.2$, and the plateau becomes a hill. Only at a tiny σ do the ranges follow the
@@ -249,7 +255,11 @@ plt.show()
 # lesson below the output says it in full.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 random_steps = record(CARTPOLE, RandomPolicy(2, seed=1), n_steps=1000, random_move_prob=0.0, seed=1)
 new_steps = record(CARTPOLE, teacher, n_steps=1000, random_move_prob=PAPER.random_move_prob, seed=7)
 visited = {"random agent": CARTPOLE.normalise(random_steps.states),

@@ -229,7 +229,11 @@ assert median_gap(teacher_q) < 1e-5 and median_gap(phi_d) / median_gap(teacher_q
 # the 5% random moves of exploration. Sections 4 and 5 find out why.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 def live(method):
     return run_trials(CARTPOLE, method, n_trials=LIVE.n_trials, n_episodes=LIVE.n_episodes, seed=LIVE.seed,
                       demonstrations=demonstrations, progress=False)
@@ -241,7 +245,7 @@ plot_learning_curves(live_results, ax,
                      title=f"live: {LIVE.n_trials} trials, 95% CI (curves smoothed over 10 episodes)")
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 print(TABLE_HEADER)
 for label, results in live_results.items():
     print(summary_row(label, results.curves.mean(axis=1), results.final, results.final_explore))
@@ -374,7 +378,11 @@ assert not claim_1[0].held  # "the claim fails", below
 # with look-ahead advice (notebook 03, section 6).
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 ablation = variants()
 for label in ("init", "shape, a' taken", "init + shape, a' taken (paper)", "init + shape + look-ahead",
               "shape + look-ahead"):
@@ -382,7 +390,7 @@ for label in ("init", "shape, a' taken", "init + shape, a' taken (paper)", "init
     print(f"{label:32s} initialise={method.initialise!s:5s}  shape={method.shape!s:5s}  "
           f"next_action={method.next_action!r:8s}  look_ahead={method.look_ahead}")
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 live_ablation = {"RL": live_results["RL"], "init + shape, a' taken (paper)": live_results["RLfD (shaping)"]}
 for label in ("init", "shape, a' taken", "init + shape + look-ahead", "shape + look-ahead"):
     live_ablation[label] = live(ablation[label])

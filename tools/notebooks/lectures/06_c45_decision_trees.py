@@ -146,7 +146,11 @@ plt.show()
 # branches, which a branch per day cannot. The paragraph after the next cell explains.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 def branch_counts(values):
     "|T_ij|: the number of days with value i and class j."
     return np.array([np.bincount(y[values == value], minlength=2) for value in np.unique(values)])
@@ -170,7 +174,7 @@ assert scores["outlook"] == (0.247, 1.577, 0.156) and scores["day"] == (0.940, 3
 # test that sends at least 2 cases (`min_instances`) down at least two of its branches, which the day number
 # cannot. Given the day number as a nominal attribute, C4.5 still chooses outlook:
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 with_days = C45Classifier(nominal_features=[OUTLOOK, WINDY, 4]).fit(np.column_stack([X, day_number]), y)
 print(with_days.export_text([*GOLF_ATTRIBUTES, "day"], GOLF_CLASSES, {**GOLF_NAMES, 4: list(map(str, day_number))}))
 
@@ -352,8 +356,8 @@ assert no_raising[0] - default[0] == 1
 # | MDL correction for a continuous test | yes | no |
 # | pruning | pessimistic ($U_{CF}$), subtree raising; on by default | none by default; cost-complexity (`ccp_alpha`) |
 #
-# On Fisher's iris flowers the two trees start alike (the first threshold, 0.6 against 0.8, is the data value
-# against the midpoint), but scikit-learn grows until every leaf is pure:
+# On Fisher's iris flowers the two trees start alike (their first thresholds differ only as a data value differs
+# from the midpoint next to it), but scikit-learn grows until every leaf is pure:
 
 # %%
 iris = load_iris()
@@ -376,12 +380,14 @@ for name, tree in (("C4.5 (J48 defaults)", C45Classifier()),
     n_leaves = leaves.n_leaves_ if hasattr(leaves, "n_leaves_") else leaves.get_n_leaves()
     print(f"{name:32s} {n_leaves:6d} {scores.mean():11.3f} ± {scores.std():.3f}")
     iris_results[name] = n_leaves, scores.mean()
-assert all(abs(accuracy - 0.96) < 0.015 for _, accuracy in iris_results.values())  # "about 96%"
+accuracies = [accuracy for _, accuracy in iris_results.values()]
+assert max(accuracies) - min(accuracies) < 0.02  # "both classify about as well"
 assert iris_results["C4.5 (J48 defaults)"][0] <= 0.6 * iris_results["scikit-learn entropy"][0]  # "about half"
 
 
 # %% [markdown]
-# Iris is clean, so pruning hardly matters: both classify about 96% of unseen flowers correctly, the pruned tree
+# Iris is clean, so pruning hardly matters: both classify about
+# {{ iris_results['C4.5 (J48 defaults)'][1]:.0% }} of unseen flowers correctly, the pruned tree
 # with about half the leaves. What counts for LfD is how a tree does *as a policy*: the number of steps it keeps
 # the pole up (500 at most). Here are both kinds of tree fitted on 5 demonstrations of 1024 steps by the teacher
 # (5% random moves), each executed for 5 episodes without random moves.
@@ -395,7 +401,11 @@ assert iris_results["C4.5 (J48 defaults)"][0] <= 0.6 * iris_results["scikit-lear
 # extra leaves mostly split regions where either push will do; the pruned tree is the readable one.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 def as_policy(tree):
     return lambda observation: int(tree.predict(CARTPOLE.normalise(observation)[np.newaxis])[0])
 

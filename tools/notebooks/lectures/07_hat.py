@@ -127,7 +127,11 @@ assert tree.n_leaves_ == 2 and "theta_dot" in tree.export_text(feature_names=lis
 # visiting; the nearest sample errs in scattered states.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 teacher = train_cartpole_demonstrator(seed=LIVE.seed)
 fresh = record(CARTPOLE, teacher, n_steps=2000, random_move_prob=0.0, seed=99)  # the teacher's own choices
 fresh_states = CARTPOLE.normalise(fresh.states)
@@ -229,7 +233,11 @@ for state, b, phi in zip(some_states, prior.values(some_states), nearest.values(
 # state. The next list says more.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 hat_variants = {"RL": rl(), "HAT, B = 1, C = 0 (paper)": hat, "HAT, B = 0.01": rlfd_hat(0.01, 0.0),
                 "HAT, B = 2": rlfd_hat(2.0, 0.0), "HAT, B = C = 1 (no advice)": rlfd_hat(1.0, 1.0),
                 "Φᴰ, initialise only": rlfd_shaping(PAPER_SIGMA["cartpole"], shape=False)}

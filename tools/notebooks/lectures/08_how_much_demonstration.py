@@ -64,7 +64,7 @@ from IPython.display import Markdown, display
 from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, lfd, plot_against_length, record, rlfd_hat, rlfd_shaping,
                         run_trials, t_interval, train_cartpole_demonstrator)
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.domains.cartpole import CARTPOLE
+from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
 from rlfd_teach.reproduce import (LOOK_AHEAD, Scale, cartpole_demonstrations, claims_markdown, figure2_claims,
                                   look_ahead_method, shipped)
 
@@ -90,13 +90,18 @@ LIVE_LENGTHS = (1, 2, 4, 16, 128, 1024, 4096)
 #
 # <details><summary>Answer (open after you have run the next cell)</summary>
 #
-# With 4 steps the local reading, clearly (71% against 60% here): four samples already place one push on each side
-# of the balance point, while C4.5 refuses to split on so little evidence. With 4096 steps the two are level, the
-# tree a little ahead (84% against 83%): it has the evidence to grow, and as a summary it is not thrown by the
-# single random moves that the nearest-sample rule repeats in their neighbourhoods.
+# With 4 steps the local reading, clearly: four samples already place one push on each side of the balance point,
+# and the nearest sample weighs all four state variables, while C4.5's tree makes at most one test, on one
+# variable. With 4096 steps the two are level, the tree a little ahead:
+# it has the evidence to grow, and as a summary it is not thrown by the single random moves that the
+# nearest-sample rule repeats in their neighbourhoods. (The numbers are under the next cell.)
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 teacher = train_cartpole_demonstrator(seed=LIVE.seed)
 fresh = record(CARTPOLE, teacher, n_steps=2000, random_move_prob=0.0, seed=99)
 fresh_states = CARTPOLE.normalise(fresh.states)
@@ -119,19 +124,28 @@ for length, demos in demonstrations.items():
     print(f"{length:6d} {sum(both):9d} of {len(demos)} {np.mean(gap):9.4f} {np.mean(leaves):12.1f} "
           f"{np.mean(local):13.0%} {np.mean(global_):14.0%}")
     agreement[length] = np.mean(local), np.mean(global_)
-# the prose: local ahead with a few samples, the global reading level or ahead with the most
-assert agreement[4][0] > agreement[4][1] + 0.05 and agreement[4096][1] >= agreement[4096][0] - 0.01
-assert [round(100 * share) for share in (*agreement[4], *agreement[4096])] == [71, 60, 83, 84]  # the answer below
+tree_leaves_at_4 = np.mean([C45Classifier().fit(CARTPOLE.normalise(demo.states), demo.actions).n_leaves_
+                            for demo in demonstrations[4]])
+# the prose: one step, a coin; local clearly ahead with four samples, where the tree makes at most one test; the
+# global reading level with the local one, a little ahead, with the most
+assert abs(agreement[1][0] - 0.5) < 0.1 and abs(agreement[1][1] - 0.5) < 0.1
+assert agreement[4][0] > agreement[4][1] + 0.05 and tree_leaves_at_4 <= 2
+assert 0 <= agreement[4096][1] - agreement[4096][0] < 0.03
 
 # %% [markdown]
-# * **One step shows one action**, and both readings then say "always push that way": 50%, a coin. $\Phi^D$ of the
+# * **One step shows one action**, and both readings then say "always push that way": they agree with the teacher
+#   in {{ agreement[1][0]:.0% }} and {{ agreement[1][1]:.0% }} of its states, a coin. $\Phi^D$ of the
 #   demonstrated action is then close to 1 everywhere the pole goes and that of the other action is 0, a gap of
 #   almost 1. Two steps show both actions only sometimes; from four steps on every demonstration does, and the
 #   gap becomes tiny: both actions have a demonstrated sample nearby, and the preference is a slight tilt.
 # * **With a few samples the local reading is the better one.** Four samples already give the nearest-sample rule
-#   a real idea of the teacher's policy, while C4.5 refuses to split on so little evidence (its leaves need at
-#   least two cases, and pruning removes splits it cannot trust).
-# * **With many samples the global reading catches up and passes.** The tree grows with the evidence and, being a
+#   a real idea of the teacher's policy ({{ agreement[4][0]:.0% }} agreement against the tree's
+#   {{ agreement[4][1]:.0% }}), while C4.5 can make at most one test on so little evidence (its leaves need at
+#   least two cases, and pruning removes splits it cannot trust): its trees have {{ tree_leaves_at_4:.0f }}
+#   leaves on average, one threshold on one variable.
+# * **With many samples the global reading catches up and passes**, narrowly: at 4096 steps the tree agrees in
+#   {{ agreement[4096][1]:.0% }} of the states, the nearest sample in {{ agreement[4096][0]:.0% }}. The tree
+#   grows with the evidence and, being a
 #   summary, is not thrown by the single inconsistent samples the 5% random moves leave behind; the nearest-sample
 #   rule repeats every one of them in its neighbourhood.
 #
@@ -241,70 +255,109 @@ plt.show()
 #
 # <details><summary>Answer (open after you have run the next cell)</summary>
 #
-# For neither, by its criterion, which asks that *both* HAT and LfD beat shaping significantly. Against the
-# paper's RLfD (shaping) half of it holds: HAT is better by about four steps of 500 (p ≈ 0.01), LfD by two, not
-# significantly. Against the look-ahead variant neither is better. Ten times more trials shrink the live run's
-# gap to a few steps: at 4096 steps every learner is near the cap.
+# For neither, by its criterion, which asks that *both* HAT and LfD beat shaping by at least 1% of the cap
+# (5 steps), significantly over the demonstrations. Against the paper's RLfD (shaping) both are a few steps
+# ahead, a difference that ten demonstrations cannot tell from noise; against the look-ahead variant they are
+# level. Ten times more trials shrink the live run's gap to a few steps: at 4096 steps every learner is near the
+# cap.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
+rl_results = Results(curves=figure2["RL/average"].astype(float)[:, np.newaxis],
+                     final=figure2["RL/final"].astype(float))
 readings = {"RLfD (shaping)": "RLfD (shaping) as the paper describes it",
             LOOK_AHEAD: "RLfD (shaping) with look-ahead advice"}
 verdicts = {}
 for shaping, reading in readings.items():
-    claims = figure2_claims(lengths, paper_scale, shaping)
+    claims = figure2_claims(lengths, paper_scale, shaping, rl=rl_results)
     display(Markdown(claims_markdown(f"Figure 2's claims: {reading}", claims, heading_level=3)))
     verdicts[shaping] = {claim.number: claim for claim in claims}
 
-# %% [markdown]
 # %%
 # Every number the next paragraphs quote, from the shipped results
+cap = PAPER.max_steps
 final_at = {label: dict(zip(lengths, (float(r.final.mean()) for r in results)))
             for label, results in paper_scale.items()}
 average_at = {label: dict(zip(lengths, (float(r.curves.mean()) for r in results)))
               for label, results in paper_scale.items()}
 paper_reading, look_ahead = verdicts["RLfD (shaping)"], verdicts[LOOK_AHEAD]
-plateau = [average_at["RLfD (shaping)"][n] for n in lengths if n >= 4]
-print(f"paper's RLfD (shaping), average over learning from 4 steps on: {min(plateau):.0f} to {max(plateau):.0f}")
-print(f"final policies with 2 steps: {final_at['RLfD (shaping)'][2]:.0f} (paper's reading), "
-      f"{final_at[LOOK_AHEAD][2]:.0f} (look-ahead)")
-print(f"final policies with 1 step: {final_at['RLfD (shaping)'][1]:.0f} (paper's reading), "
-      f"{final_at[LOOK_AHEAD][1]:.0f} (look-ahead), {final_at['RLfD (HAT)'][1]:.0f} (HAT); "
-      f"RL's average over learning {figure2['RL/average'].mean():.0f}")
-hat_vs_paper = paper_reading[6].evidence["HAT vs shaping (final)"]
-print(f"at 4096 steps, HAT's final policy beats the paper's RLfD (shaping) by {hat_vs_paper['difference']:.1f} steps "
-      f"(p = {hat_vs_paper['p']:.2g})")
-assert [paper_reading[n].held for n in (3, 4, 5, 6)] == [False, True, True, False]
-assert [look_ahead[n].held for n in (3, 4, 5, 6)] == [True, True, True, False]
-assert look_ahead[3].evidence["smallest length, shaping"] == 4
-assert paper_reading[3].evidence["smallest length, HAT"] == 256
-assert paper_reading[4].evidence["lengths where LfD is near-optimal"] == [2048, 4096]
-shortest = paper_reading[5].evidence["shortest near-optimal length"]
-assert shortest == {"RLfD (shaping)": 4, "RLfD (HAT)": 256, "LfD": 2048}
-assert 335 <= min(plateau) and max(plateau) <= 400
-assert round(hat_vs_paper["difference"]) == 4 and hat_vs_paper["significant"]
-assert not paper_reading[6].evidence["LfD vs shaping (final)"]["significant"]
-assert [round(final_at[label][1]) for label in ("RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)")] == [9, 369, 239]
-assert [round(final_at[label][2]) for label in ("RLfD (shaping)", LOOK_AHEAD)] == [206, 413]
-assert round(figure2["RL/average"].mean()) == 464
-assert not any(look_ahead[6].evidence[key]["significant"] for key in ("HAT vs shaping (final)",
-                                                                     "LfD vs shaping (final)"))
+from_four = [average_at["RLfD (shaping)"][n] for n in lengths if n >= 4]
+near_optimal = {label: min(n for n in lengths if final_at[label][n] >= 0.95 * cap) for label in learners}
+at_4096 = {label: {rival: verdicts[label][6].tests[f"{rival} > shaping + SESOI (final, 4096 steps)"]
+                   for rival in ("RLfD (HAT)", "LfD")} for label in readings}
+much_faster = {label: verdicts[label][5].tests["shaping > 1.1 × RL (average), at that length"] for label in readings}
+hat_over_lfd = {int(key.split(", ")[1].split()[0]): test for key, test in paper_reading[7].tests.items()}
+hat_not_better = [length for length, test in hat_over_lfd.items() if not test["significant"]]
+print(f"paper's RLfD (shaping), average over learning from 4 steps on: {min(from_four):.0f} to {max(from_four):.0f}")
+print(f"shortest length with a near-optimal final policy (≥ 95% of the cap): {near_optimal}")
+for label in readings:
+    print(f"at 4096 steps, against {label}: " + "; ".join(
+        f"{rival} ahead by {test['difference']:.1f} steps [{test['ci95'][0]:.1f}, {test['ci95'][1]:.1f}]"
+        for rival, test in at_4096[label].items()))
+print(f"HAT's final policy beats LfD's significantly at every length below LfD's near-optimal one but {hat_not_better}")
+# the verdicts the paragraphs below are written for (a new verdict needs new words)
+assert {n: claim.held for n, claim in paper_reading.items()} == {3: False, 4: True, 5: False, 6: False, 7: False,
+                                                                  8: False}
+assert {n: claim.held for n, claim in look_ahead.items()} == {3: True, 4: True, 5: False, 6: False, 7: False, 8: False}
+assert paper_reading[3].evidence["smallest length, shaping"] is None
+assert near_optimal["RLfD (shaping)"] == near_optimal[LOOK_AHEAD] == look_ahead[3].evidence["smallest length, shaping"]
+lfd_near_optimal = paper_reading[4].evidence["lengths where LfD is near-optimal"]
+assert lfd_near_optimal == [n for n in lengths if n >= near_optimal["LfD"]]
+assert much_faster["RLfD (shaping)"]["difference"] < 0 < much_faster[LOOK_AHEAD]["difference"]
+assert much_faster[LOOK_AHEAD]["mean_a"] < 1.1 * much_faster[LOOK_AHEAD]["mean_b"]
+assert all(0 < test["difference"] < 10 and not test["significant"] for test in at_4096["RLfD (shaping)"].values())
+assert all(abs(test["difference"]) < 5 and not test["significant"] for test in at_4096[LOOK_AHEAD].values())
+assert hat_not_better == [max(hat_over_lfd)]  # only the longest length tested
+assert final_at["RLfD (shaping)"][2] < final_at[LOOK_AHEAD][2] < 0.95 * cap
+# section 4: with one sample every reading stays far below RL over learning, the paper's never recovers; the local
+# bias (look-ahead) ahead of the global one (HAT) up to some length, level beyond
+rl_average = figure2["RL/average"].mean()
+assert max(average_at[label][1] for label in (*readings, "RLfD (HAT)")) < 0.7 * rl_average
+assert final_at["RLfD (shaping)"][1] < 20 < final_at["RLfD (HAT)"][1] < final_at[LOOK_AHEAD][1]
+local_ahead = [n for n in lengths if average_at[LOOK_AHEAD][n] > average_at["RLfD (HAT)"][n] + 5]
+assert local_ahead == [n for n in lengths if n <= max(local_ahead)]
+assert all(abs(average_at[LOOK_AHEAD][n] - average_at["RLfD (HAT)"][n]) <= 5 for n in lengths if n > max(local_ahead))
 
 # %% [markdown]
-# What the paper's scale says (`docs/reproduction.md` tabulates every point):
+# What the paper's scale says (`docs/reproduction.md` tabulates every point), each claim tested over the
+# {{ figure2['meta']['scale']['n_demos'] }} demonstrations of a length (each used in
+# {{ figure2['meta']['scale']['n_trials'] // figure2['meta']['scale']['n_demos'] }} trials), Holm-adjusted within
+# Figure 2:
 #
-# * **Claim 3 does not hold for the paper's RLfD (shaping).** Its average performance over learning plateaus between
-#   about 340 and 395 steps from 4 demonstrated steps on (notebook 05's fragile policy), so it never reaches the
-#   "learning quickly" level, 90% of the best average, which HAT reaches at 256 steps. **With look-ahead advice it holds**:
-#   RLfD (shaping) learns quickly from 4 demonstrated steps, 64 times fewer than HAT needs.
-# * **Claim 4 holds**: LfD's final policy is near-optimal only at 2048 and 4096 steps.
-# * **Claim 5 holds** for both readings: from 4 demonstrated steps on, RLfD (shaping)'s final policy is
-#   near-optimal, with 512 times fewer samples than LfD needs. The paper's "two samples" is almost right: a
-#   two-step demonstration sometimes shows only one action (section 1), and the final policies of the 2-step
-#   trials average 206 steps (the paper's reading) and 413 (look-ahead).
-# * **Claim 6 does not hold** by its criterion, which asks that HAT *and* LfD beat shaping at 4096 steps. For the
-#   paper's RLfD (shaping) half of it holds: HAT's final policy is better by four steps, significantly, LfD's not
-#   significantly. Against the look-ahead variant neither HAT nor LfD is better at 4096 steps.
+# * **Claim 3 does not hold for the paper's RLfD (shaping).** Its average performance over learning stays between
+#   about {{ min(from_four):.0f }} and {{ max(from_four):.0f }} steps from 4 demonstrated steps on (notebook 05's
+#   fragile policy), so it never reaches the "learning quickly" level, 90% of the best average
+#   ({{ paper_reading[3].evidence['threshold (steps per episode)']:.0f }} steps), which HAT reaches at
+#   {{ paper_reading[3].evidence['smallest length, HAT'] }} steps. **With look-ahead advice it holds**: RLfD
+#   (shaping) learns quickly from {{ look_ahead[3].evidence['smallest length, shaping'] }} demonstrated steps,
+#   {{ paper_reading[3].evidence['smallest length, HAT'] // look_ahead[3].evidence['smallest length, shaping'] }}
+#   times fewer than HAT needs.
+# * **Claim 4 holds**: LfD's final policy is near-optimal only from {{ near_optimal['LfD'] }} steps on.
+# * **Claim 5 does not hold** as a whole sentence, for either reading. Its first half does: from
+#   {{ near_optimal['RLfD (shaping)'] }} demonstrated steps on, RLfD (shaping)'s final policy is near-optimal, with
+#   {{ near_optimal['LfD'] // near_optimal['RLfD (shaping)'] }} times fewer samples than LfD needs. Its second half,
+#   "much faster than RL" at that length, does not: the paper's reading averages
+#   {{ much_faster['RLfD (shaping)']['mean_a']:.0f }} steps per episode over learning there against RL's
+#   {{ much_faster['RLfD (shaping)']['mean_b']:.0f }}, the look-ahead variant
+#   {{ much_faster[LOOK_AHEAD]['mean_a']:.0f }}, faster than RL but by less than the 10% of "much".
+# * **Claim 6 does not hold** by its criterion, which asks that HAT *and* LfD beat shaping at 4096 steps by at
+#   least 5 steps. Against the paper's RLfD (shaping) HAT's final policy is ahead by
+#   {{ at_4096['RLfD (shaping)']['RLfD (HAT)']['difference']:.1f }} steps (95% interval over the demonstrations
+#   [{{ at_4096['RLfD (shaping)']['RLfD (HAT)']['ci95'][0]:.1f }},
+#   {{ at_4096['RLfD (shaping)']['RLfD (HAT)']['ci95'][1]:.1f }}]) and LfD's by
+#   {{ at_4096['RLfD (shaping)']['LfD']['difference']:.1f }}, neither significantly. Against the look-ahead variant
+#   the differences are {{ at_4096[LOOK_AHEAD]['RLfD (HAT)']['difference']:.1f }} and
+#   {{ at_4096[LOOK_AHEAD]['LfD']['difference']:.1f }} steps: level.
+# * **Claim 7 does not hold**, narrowly: HAT's final policy is better than LfD's alone at every length where LfD is
+#   not yet near-optimal, significantly, except at {{ hat_not_better[0] }} steps, where LfD has almost caught up.
+# * **Claim 8, "two demonstrated samples suffice", does not hold**: a two-step demonstration sometimes shows only one
+#   action (section 1), and the final policies of the 2-step trials average
+#   {{ final_at['RLfD (shaping)'][2]:.0f }} steps (the paper's reading) and {{ final_at[LOOK_AHEAD][2]:.0f }}
+#   (look-ahead), below the near-optimal level of 95% of the cap.
 #
 # ## 4 · Local and global use of demonstrations
 #
@@ -324,17 +377,20 @@ assert not any(look_ahead[6].evidence[key]["significant"] for key in ("HAT vs sh
 # close to 1 in the whole region the pole visits. An agent that acts on its shaped $Q \approx Q^* - \Phi^D$ is
 # pushed towards the *other* action everywhere, the one that was never demonstrated, and in Cart Pole pushing the
 # same way all the time drops the pole in about ten steps, whichever way it is. At the paper's scale its final
-# policy, after 1000 episodes, balances 9 steps. Acting on $Q + \Phi^D$ instead, the look-ahead agent starts out
-# pushing the demonstrated way, which is just as bad, but its values are not biased against the truth, and it
-# learns: its final policies average 369 steps. HAT with a one-step demonstration gives the same advice (its tree
-# has a single leaf: "always push the demonstrated way") and only initialises, the policy-invariant form; it
-# recovers too, to 239. All three stay far below plain RL's 464 steps per episode over learning: one-sided advice
+# policy, after 1000 episodes, balances {{ final_at['RLfD (shaping)'][1]:.0f }} steps. Acting on $Q + \Phi^D$
+# instead, the look-ahead agent starts out pushing the demonstrated way, which is just as bad, but its values are
+# not biased against the truth, and it learns: its final policies average {{ final_at[LOOK_AHEAD][1]:.0f }} steps.
+# HAT with a one-step demonstration gives the same advice (its tree has a single leaf: "always push the
+# demonstrated way") and only initialises, the policy-invariant form; it recovers too, to
+# {{ final_at['RLfD (HAT)'][1]:.0f }}. All three stay far below plain RL's {{ rl_average:.0f }} steps per episode
+# over learning: one-sided advice
 # is bad advice however it is used, but only the paper's reading never gets over it.
 #
 # **The longest demonstrations.** The look-ahead variant uses every sample just as locally as the paper's RLfD
 # (shaping), the same $\Phi^D$ with the same random moves in it, yet it does not fall behind HAT or LfD at 4096
-# steps. So the accumulation of inconsistent samples cannot be the whole reason the paper's learner falls behind
-# there. What the look-ahead variant does not share is notebook 05's mechanism: an agent acting on its shaped
+# steps. So the accumulation of inconsistent samples cannot be the whole reason the paper's learner is a few steps
+# behind there (not significantly, section 3). What the look-ahead variant does not share is notebook 05's
+# mechanism: an agent acting on its shaped
 # values $Q \approx Q^* - \Phi^D$ leans, wherever the true values of the two pushes are nearly equal, towards the
 # action *opposite* to the nearest demonstrated sample's. A plausible reason for the small shortfall at 4096 steps
 # is that this lean is more often wrong the better the demonstration: the nearest-sample rule agrees with the
@@ -342,9 +398,10 @@ assert not any(look_ahead[6].evidence[key]["significant"] for key in ("HAT vs sh
 #
 # What remains of section 6's argument is the part section 1 showed directly: with enough samples the global
 # summary catches up with the local reading and passes it, and by itself the tree becomes a near-optimal policy
-# (LfD, from 2048 steps on). But the RLfD methods do not execute the demonstration's policy; they learn from the
+# (LfD, from {{ near_optimal['LfD'] }} steps on). But the RLfD methods do not execute the demonstration's policy;
+# they learn from the
 # reward and use the demonstration as a bias. For them the local bias is better than the global one at every
-# length up to 1024 steps and level with it beyond, provided the agent acts on $Q + \Phi^D$.
+# length up to {{ max(local_ahead) }} steps and level with it beyond, provided the agent acts on $Q + \Phi^D$.
 #
 # ## 5 · Explore
 #
@@ -379,13 +436,16 @@ dashboard.widget
 # * A demonstration can be read locally (each sample in its neighbourhood: $\Phi^D$, the nearest-sample rule) or
 #   globally (one classifier: the C4.5 tree of LfD and HAT). Local reading works from a handful of samples; the
 #   global one needs hundreds or thousands, and then summarises better, smoothing out the random moves.
-# * At the paper's scale, RLfD (shaping) reaches near-optimal final policies from 4 demonstrated steps, where HAT
-#   needs 256 and LfD 2048. As the paper describes it, RLfD (shaping) does not learn quickly at any length, collapses
-#   with a one-step demonstration and falls slightly behind HAT at 4096 steps; with look-ahead advice it learns
-#   quickly from 4 steps, recovers from one-step demonstrations, and is level with HAT and LfD at 4096 steps, so
+# * At the paper's scale, RLfD (shaping) reaches near-optimal final policies from
+#   {{ near_optimal['RLfD (shaping)'] }} demonstrated steps, where HAT needs {{ near_optimal['RLfD (HAT)'] }} and LfD
+#   {{ near_optimal['LfD'] }}. As the paper describes it, RLfD (shaping) does not learn quickly at any length,
+#   collapses with a one-step demonstration and is a few steps behind HAT at 4096 steps, within the noise; with
+#   look-ahead advice it learns quickly from {{ look_ahead[3].evidence['smallest length, shaping'] }} steps,
+#   recovers from one-step demonstrations, and is level with HAT and LfD at 4096 steps, so
 #   the accumulation of inconsistent samples is not what costs the paper's learner there.
 # * Every claim is a test with a criterion fixed in advance: a smallest length that reaches a threshold, a
-#   one-sided Welch test at α = 0.05, a near-optimal level of 95% of the cap.
+#   one-sided test over the demonstrations at α = 0.05 (Holm-adjusted within the figure, with a 5-step margin), a
+#   near-optimal level of 95% of the cap.
 #
 # **Now:** compute the average performance with its interval, the smallest sufficient length and the Welch test
 # yourself in [exercises/08_how_much_demonstration](../exercises/08_how_much_demonstration.ipynb).

@@ -309,7 +309,11 @@ assert ranked[0] == "near-optimal RL" and ranked[-1] == "simulated human"  # the
 # poor tree, and the other eleven actions are tried only by the 5% exploration.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 def plot_shipped(ax, data, label, window=20, **style):
     # A shipped mean curve and its 95% band, smoothed over `window` episodes for readability.
     mean = smooth(data[f"{label}/mean_curve"], window)
@@ -332,7 +336,7 @@ ax.legend(frameon=False, loc="center right")
 ax.grid(alpha=0.3)
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 early = scale3["n_episodes"] // 10
 print(f"{'':16s} {'average over learning':>26s} {f'first {early} episodes':>26s} {'greedy final':>26s}")
 for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD"):
@@ -406,7 +410,11 @@ assert len(hat_later) <= 5 and np.all(np.diff(hat_later) > 1)  # a few, none of 
 # ({{ figure4['LfD/simulated human/final'].mean():.0f }}). Every LfD bar is far below RL's band.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
 LEARNERS = ("RLfD (shaping)", "RLfD (HAT)", "LfD")
 
 
@@ -436,7 +444,7 @@ for ax in (ax_a, ax_b):
 fig.suptitle(f"Figure 4 on MiniMario: {scale4['n_trials']} trials per bar, 95% CI")
 plt.show()
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 print(f"{'average over learning':>48s}   {'final (greedy)':>16s}")
 print(f"{'RL (no demonstration)':28s} {figure4['RL/average'].mean():8.1f} {'':9s} {figure4['RL/final'].mean():8.1f}")
 for t in DEMONSTRATOR_TYPES:

@@ -204,7 +204,11 @@ assert shares["MiniMario, simulated human, one run"] < shares["MiniMario, near-o
 # corrected by the reward; an imitation is not.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 near_optimal, suboptimal = mario_teachers["near-optimal RL"], mario_teachers["suboptimal RL"]
 lines = [f"{'random moves p':>14s} {'teacher points':>26s} {'LfD final':>26s} {'shaping, average':>26s}"]
 noisy, lfd_final_by_p, teacher_points_by_p = {}, {}, {}
@@ -336,7 +340,11 @@ assert thinning[0.02][0] < 0.1 * len(demo_states) and thinning[0.05][1] < 0.05
 # whatever it has tried least. The best $k$ depends on the size of the task's values.
 # </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 figure3_demos = [r.demonstration for r in demonstrations(suboptimal, LEVEL, 10, seed=SEED)]
 base_tables = [prior_table(PAPER_SHAPING, d) for d in figure3_demos]
 lines = [HEADER, row("RL", rl_curves, rl_finals)]
@@ -419,7 +427,9 @@ assert all(150 <= variant_average[label] - rl_average <= 300
 # %% [markdown]
 # Three observations, at this small scale:
 #
-# * **Shaping alone gains nothing over RL**, and both ways of initialising gain about 200 points per episode: as
+# * **Shaping alone gains nothing over RL**, and both ways of initialising gain about
+#   {{ variant_average["initialise (the paper's Mario recipe)"] - rl_average:.0f }} and
+#   {{ variant_average['initialise + shape'] - rl_average:.0f }} points per episode: as
 #   in Cart Pole (notebook 05), what helps is the bias in *action selection* at the start.
 # * **Initialising and shaping is not worse than initialising only** here (it is slightly above, within the
 #   intervals). The paper's remark that in Mario both "proved less effective than only initializing" does not show
@@ -542,35 +552,41 @@ display(Markdown("\n".join([
     f"* Under `reward = alive` (+1 per step) RL averages {rl_alive:.0f} steps per episode.",
     "* Claim 6 (HAT and LfD beat shaping at 2048 steps; effect: the smaller final gain of HAT and of LfD over "
     "shaping) holds under: "
-    + "; ".join(f"`{label}` ({claim['effect']:+.1%}, p = {claim['p']:.2g})" for label, claim in claim_6.items()) + ".",
+    + ("; ".join(f"`{label}` ({claim['effect']:+.1%}, p = {claim['p']:.2g})" for label, claim in claim_6.items())
+       or "no reading") + ".",
 ])))
-# the prose below: pessimistic θ₀ is the change that matters most for claim 1, because it weakens RL;
-# σ alone never makes claim 1 hold; +1 per step also weakens RL and is the one single change under which claim 6
-# holds, at the price of claim 2 (HAT beats shaping); without that reward, claim 6 holds only by a fraction of a
-# percent at the 200-step cap; no reading makes all six hold
+alive = singles["reward = alive"]["claims"]
+held_by = {n: [label for label, r in readings.items() if r["claims"][n]["held"]] for n in ("1", "2", "6")}
+# the prose below: pessimistic θ₀ is the change that matters most for claim 1, because it weakens RL; σ alone never
+# makes claim 1 hold; no reading makes all six hold, claim 6 holds under none and claim 2 under the 10,000-step cap
+# only; +1 per step weakens RL too, and shaping gains over it, but not clearly by the 10% of "much", while HAT
+# beats shaping (claim 2's first half fails)
 assert best_single == "initial_q = pessimistic" and singles[best_single]["claims"]["1"]["held"]
 assert rl_best < rl_default / 2
 assert not any(singles[f"sigma = {sigma}"]["claims"]["1"]["held"] for sigma in (0.05, 0.1, 0.5))
-assert singles["reward = alive"]["claims"]["1"]["held"] and rl_alive < rl_default
-assert [label for label in claim_6 if ";" not in label] == ["reward = alive"]
-assert all(claim["effect"] < 0.01 for label, claim in claim_6.items() if "reward = alive" not in label)
-assert singles["reward = alive"]["claims"]["2"]["effect"] < 0 and not smallest
+assert not smallest and not held_by["6"] and held_by["2"] == ["cap = 10000"]
+assert not alive["1"]["held"] and alive["1"]["ci95"][0] > 0 and alive["1"]["ci95"][0] < 0.10 < alive["1"]["ci95"][1]
+assert rl_alive < rl_default and alive["2"]["effect"] < 0
 
 # %% [markdown]
-# **Read with care.** The shipped run is at the paper's scale, 100 trials per point and 1000 episodes (the line
-# above the table), so its Welch tests are as strong as those of Figures 1 and 2. A verdict decided at a threshold
-# is still fragile, though. Where claim 6 holds without the +1-per-step reward, HAT and LfD beat shaping by a
-# fraction of a percent at the 200-step cap, where every learner balances almost every episode. Three things held
-# at every scale we ran (2, 10 and 100 trials). First, the choice that turns claim 1 around is $\theta_0$: a
-# pessimistic start removes the optimism that made our RL baseline strong, and then a demonstration helps
-# enormously, which is what the paper's Figure 1 shows. Second, σ, the parameter the paper discusses most, never
-# makes claim 1 hold on its own. Third, no reading in the grid makes all six claims hold.
+# **Read with care.** The shipped run is at the paper's scale, {{ meta['scale']['n_trials'] }} trials per point
+# ({{ meta['scale']['n_demos'] }} demonstrations, each used in
+# {{ meta['scale']['n_trials'] // meta['scale']['n_demos'] }} trials) and {{ meta['scale']['n_episodes'] }}
+# episodes (the line above the table), and every verdict is judged per demonstration, with Holm's correction across
+# the readings. Three things the cell above asserts. First, the choice that turns claim 1 around is $\theta_0$: a
+# pessimistic start removes the optimism that made our RL baseline strong (RL then averages {{ rl_best:.0f }} steps
+# per episode instead of {{ rl_default:.0f }}), and then a demonstration helps enormously, which is what the paper's
+# Figure 1 shows. Second, σ, the parameter the paper discusses most, never makes claim 1 hold on its own. Third, no
+# reading in the grid makes all six claims hold: claim 6 holds under none, and claim 2 only under
+# `{{ held_by['2'][0] }}`, a reading that changes the task's budget of episodes.
 #
 # The +1-per-step reward, Gymnasium's default, is worth a second look. Every return is then positive, so $Q_0 = 0$
-# is pessimistic too, and RL is weaker for the same reason. It is the one single change under which claim 6
-# holds, yet it costs claim 2: shaping no longer beats HAT. The paper calls its reward "a very sparse signal",
-# which fits the default's 0 per step and −1 on failure better than +1 per step. A reproduction that omits how Q
-# was initialised, what an episode's cap was and what the reward was omits the choices its conclusions turn on.
+# is pessimistic too, and RL is weaker for the same reason ({{ rl_alive:.0f }} steps per episode). Shaping gains
+# {{ alive['1']['effect']:+.0% }} over RL under it, but its interval over the demonstrations
+# ([{{ alive['1']['ci95'][0]:+.0% }}, {{ alive['1']['ci95'][1]:+.0% }}]) does not clear the 10% of "much", and HAT
+# now beats shaping, which costs claim 2. The paper calls its reward "a very sparse signal", which fits the
+# default's 0 per step and −1 on failure better than +1 per step. A reproduction that omits how Q was initialised,
+# what an episode's cap was and what the reward was omits the choices its conclusions turn on.
 #
 # ## 8 · Dynamic potentials, and where to read on
 #

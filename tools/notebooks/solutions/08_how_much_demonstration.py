@@ -201,6 +201,8 @@ for shaping in ("RLfD (shaping)", "RLfD (shaping, look-ahead)"):
 # * "Needs fewer samples" becomes the smallest length whose value reaches a fixed threshold (≥), compared between
 #   methods.
 # * "Better than" becomes a one-sided Welch t-test at α = 0.05, which allows the two methods different variances.
+# * The reproduction's claims go one step further: trials that share a demonstration are not independent either,
+#   so they test the demonstrations' means, with a margin and Holm's correction (notebook 05, section 0).
 #
 # The library's versions: `rlfd_teach.experiments.Results.average_performance`,
 # `rlfd_teach.reproduce.claims.smallest_length` and `rlfd_teach.reproduce.claims.welch_greater`.
