@@ -432,3 +432,22 @@ def test_the_start_up_clean_up_never_acts_through_a_link(tmp_path):
     remove_tree(link)
     assert link.is_symlink() and (victim / "keep.txt").read_text() == "the instructor's"
     assert stat.S_IMODE(victim.stat().st_mode) == 0o755 and stat.S_IMODE(tmp_path.stat().st_mode) == 0o1777
+
+
+def test_the_terminal_summary_and_the_files_carry_no_escape_sequence_from_a_submission(tmp_path, capsys):
+    """Issue 25: a zip member's name printed in the summary could erase lines and print a fake summary."""
+    from rlfd_teach.cli import main
+
+    fake = "\x1b[2K\x1b[1Agraded 1 submission(s): mallory 7/7\u202e"
+    (tmp_path / "class").mkdir()
+    with zipfile.ZipFile(tmp_path / "class" / "mallory.zip", "w") as archive:
+        archive.writestr(f"{ASSIGNMENT}.ipynb", b"")
+        archive.writestr(f"{fake}.txt", b"ignored, and printed as such")
+        archive.writestr(f"{fake}.ipynb", b"a second notebook: flagged, and named in the detail")
+    argv = ["grade", str(tmp_path / "class"), "--assignment", str(SOLUTION), "--out", str(tmp_path / "book.csv"),
+            "--feedback", str(tmp_path / "fb"), "--no-progress"]
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert "ignored 1 file(s)" in out and "mallory.zip:?[2K?[1Agraded" in out
+    written = [out, (tmp_path / "book.csv").read_text(), *(p.read_text() for p in (tmp_path / "fb").iterdir())]
+    assert not [text for text in written if "\x1b" in text or "\u202e" in text]
