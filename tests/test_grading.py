@@ -451,3 +451,29 @@ def test_the_terminal_summary_and_the_files_carry_no_escape_sequence_from_a_subm
     assert "ignored 1 file(s)" in out and "mallory.zip:?[2K?[1Agraded" in out
     written = [out, (tmp_path / "book.csv").read_text(), *(p.read_text() for p in (tmp_path / "fb").iterdir())]
     assert not [text for text in written if "\x1b" in text or "\u202e" in text]
+
+
+def test_kernel_cgroups_are_found_where_delegated_and_their_absence_is_said_out_loud(tmp_path, monkeypatch):
+    from rlfd_teach.grading import cgroup
+    from rlfd_teach.grading.grader import describe_isolation
+
+    (tmp_path / "unified" / "grader").mkdir(parents=True)
+    (tmp_path / "unified" / "grader" / "cgroup.subtree_control").write_text("cpu memory pids\n")
+    for name in ("memory", "pids"):
+        (tmp_path / name / "grader").mkdir(parents=True)
+    v2 = [(str(tmp_path / "unified"), "cgroup2", {"rw"})]
+    v1 = [(str(tmp_path / name), "cgroup", {"rw", name}) for name in ("memory", "pids")]
+    own = {"": "/grader", "memory": "/grader", "pids": "/grader"}
+    assert cgroup._v2(v2, own).folders == (("unified", str(tmp_path / "unified" / "grader")),)
+    assert dict(cgroup._v1(v1, own).folders) == {name: str(tmp_path / name / "grader") for name in ("memory", "pids")}
+    (tmp_path / "unified" / "grader" / "cgroup.subtree_control").write_text("cpu\n")  # not delegated
+    assert cgroup._v2(v2, own) is None and cgroup._v1(v1[:1], own) is None  # no pids hierarchy either
+    monkeypatch.setattr(cgroup, "_mounts", lambda: v2)
+    monkeypatch.setattr(cgroup, "_own_cgroups", lambda: own)
+    cgroup.controllers.cache_clear()
+    try:
+        assert not cgroup.controllers().available
+        assert "NO CGROUP (the grader may not make cgroups" in describe_isolation(True)
+        assert "per process, not per submission" in describe_isolation(False)
+    finally:
+        cgroup.controllers.cache_clear()
