@@ -8,6 +8,7 @@ runs a submission, and must write the gradebook and feedback the local path writ
 from __future__ import annotations
 
 import csv
+import os
 import pickle
 import shutil
 import threading
@@ -259,3 +260,25 @@ def test_a_class_graded_on_a_real_cluster_with_a_killed_worker_equals_the_local_
         assert (tmp_path / "cluster-fb" / feedback.name).read_bytes() == feedback.read_bytes(), feedback.name
     assert {row["student"]: row["total"] for row in read_rows(tmp_path / "cluster.csv")}[SLOW] == "7"
     remove_leftovers()  # the killed worker's sandbox folders (the next grader would remove them too)
+
+
+def test_a_cluster_without_workers_stops_the_run_with_a_clear_error(tmp_path):
+    from test_distributed import free_port, start
+
+    from rlfd_teach.grading.cluster import ClusterUnavailable, grade_on_cluster
+
+    port = free_port()
+    scheduler = start(["scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], dict(os.environ),
+                      tmp_path / "scheduler.log")
+    try:
+        hand_in(tmp_path / "class", "ann", b"")
+        entries, _ = assign(collect([tmp_path / "class"]), ASSIGNMENT, {})
+        recorded = []
+        began = time.monotonic()
+        with pytest.raises(ClusterUnavailable, match=r"no Dask worker has been connected .* for 2 s; 1 "
+                                                     r"submission\(s\) were not graded"):
+            grade_on_cluster(f"tcp://127.0.0.1:{port}", 1, GradingJob.of(load_assignment(SOLUTION), sandboxed=False),
+                             entries, recorded.append, idle_limit=2)
+        assert recorded == [] and time.monotonic() - began < 120
+    finally:
+        stop(scheduler)

@@ -210,9 +210,10 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
     with dask_client(scheduler, n_workers) as client:
         isolation = check_workers(client, job)
         waiting, running = deque(entries), {}
-        idle_since = None
+        idle_since, threads, counted = None, 0, -POLL_S
         while waiting or running:
-            threads = sum(client.nthreads().values())
+            if time.monotonic() - counted >= POLL_S:  # the cluster's size, once a POLL_S: a round trip
+                threads, counted = sum(client.nthreads().values()), time.monotonic()
             while waiting and len(running) < max(IN_FLIGHT_PER_THREAD, IN_FLIGHT_PER_THREAD * threads):
                 entry = shipped(waiting.popleft())
                 future = client.submit(grade_on_worker, entry, job, pure=False,
@@ -222,8 +223,8 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
                 done = wait(list(running), timeout=POLL_S, return_when="FIRST_COMPLETED").done
             except (TimeoutError, asyncio.TimeoutError):
                 done = set()
-            for future in done:
-                finished(_result(future, running.pop(future), job))
+            for grade in _grades(client, done, running, job):
+                finished(grade)
             if done or threads:
                 idle_since = None
             elif idle_since is None:
@@ -236,13 +237,27 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
     return isolation
 
 
-def _result(future, entry, job: GradingJob):
-    """The grade a finished future brings, with the job's tasks; ``grader-error`` if its task failed."""
+def _grades(client, done, running: dict, job: GradingJob) -> list:
+    """The grades of the finished futures ``done`` (taken out of ``running``), fetched in one round trip.
+
+    A future whose task failed (KilledWorker, a lost connection, ...) gives a ``grader-error`` grade, retried
+    by the next run.
+    """
+    done = list(done)
+    succeeded = [future for future in done if future.status == "finished"]
     try:
-        grade = replace(future.result(), tasks=job.assignment.tasks)
-    except Exception as error:  # noqa: BLE001 -- KilledWorker, a lost connection...: one row, retried next run
-        grade = job.failed(entry, f"the Dask task grading it failed ({type(error).__name__}: {error}); it is "
-                                  "retried next run")
-    finally:
-        future.release()
-    return grade
+        values = dict(zip((future.key for future in succeeded), client.gather(succeeded)))
+    except Exception:  # noqa: BLE001 -- a result lost meanwhile: each future is asked on its own below
+        values = {}
+    grades = []
+    for future in done:
+        entry = running.pop(future)
+        try:
+            grades.append(replace(values[future.key] if future.key in values else future.result(),
+                                  tasks=job.assignment.tasks))
+        except Exception as error:  # noqa: BLE001 -- one row, retried next run
+            grades.append(job.failed(entry, f"the Dask task grading it failed ({type(error).__name__}: {error}); "
+                                            "it is retried next run"))
+        finally:
+            future.release()
+    return grades
