@@ -68,6 +68,7 @@ def _id(path: Path) -> str:
     return f"{path.parent.name}/{path.stem}"
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # a mistake's log 0 or 0/0 warns, as in the notebook
 @pytest.mark.parametrize("path", _submissions("mistake"), ids=_id)
 def test_a_mistake_is_rejected_with_a_hint_that_is_true_for_it(path):
     hints = _hints(path)
