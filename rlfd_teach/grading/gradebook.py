@@ -65,6 +65,7 @@ class Gradebook:
         self.path = Path(path)
         self.columns = ["student", "status", *task_names, "total", "detail", "file"]
         self.rows: dict[str, dict] = {}
+        self._lines: dict[tuple, str] = {}  # a row's values -> its CSV line: each row is rendered once
         if self.path.exists():
             self._load()
 
@@ -113,10 +114,17 @@ class Gradebook:
             os.close(descriptor)
 
     def write(self) -> None:
-        """Rewrite the whole file atomically."""
-        buffer = io.StringIO()
-        writer = csv.DictWriter(buffer, fieldnames=self.columns, lineterminator="\n")
-        writer.writeheader()
-        for student in sorted(self.rows):
-            writer.writerow({column: escape_cell(value) for column, value in self.rows[student].items()})
-        write_text(self.path, buffer.getvalue())
+        """Rewrite the whole file atomically.
+
+        Each row's CSV line is rendered once and kept until the row changes: after every
+        submission a class of 10,000 rewrites 10,000 lines, not 10,000 rows cell by cell.
+        """
+        rows = [tuple(self.rows[student][column] for column in self.columns) for student in sorted(self.rows)]
+        self._lines = {values: self._lines.get(values) or _csv_line(map(escape_cell, values)) for values in rows}
+        write_text(self.path, _csv_line(self.columns) + "".join(self._lines[values] for values in rows))
+
+
+def _csv_line(cells) -> str:
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerow(cells)
+    return buffer.getvalue()
