@@ -35,7 +35,7 @@ def docs():
 def test_the_generated_tables_are_the_shipped_datas(claims, docs):
     as_lists = {key: list(figure.values()) for key, figure in claims.items()}
     for block in (verdicts.claims_block(as_lists), verdicts.power_block(as_lists), verdicts.ablation_block(),
-                  verdicts.figure1_block()):
+                  verdicts.figure1_block(), verdicts.replication_block()):
         assert block in docs, f"a generated table of docs/reproduction.md is stale: run `python " \
                               f"tools/sensitivity_docs.py` ({block.splitlines()[0]})"
 
@@ -184,6 +184,16 @@ def test_the_readme_states_the_shipped_verdicts(claims):
     most = max(r["claims held"] for r in sweep.values())
     assert most == 4 and not any(r["claims"]["6"]["held"] for r in sweep.values())  # "Four hold", "none all six"
     assert [label for label, r in sweep.items() if r["claims"]["2"]["held"]] == ["cap = 10000"]
+
+
+def test_a_simulated_replication_with_more_demonstrations_firms_up_a_verdict_near_its_threshold():
+    """Claim 9's ranking at the demonstration level: more demonstrations drawn from a population where it fails
+    make it fail more surely; with the observed number the probability is the claim's own bootstrap probability."""
+    from rlfd_teach.reproduce.mario_claims import ranking_replications
+
+    order, arms = verdicts._figure4(load("mario-fig4"))
+    simulated = ranking_replications(order, arms, (10, 40))
+    assert simulated[40] <= simulated[10] < 0.05
 
 
 def test_the_power_search_finds_the_textbook_sample_size():

@@ -23,6 +23,7 @@ from rlfd_teach.reproduce.verdicts import (
     claims_block,
     figure1_block,
     power_block,
+    replication_block,
     shipped_claims,
 )
 
@@ -44,7 +45,7 @@ def main() -> int:
     text = DOCS.read_text(encoding="utf-8")
     for markers, block in ((DOCS_BLOCK, docs_block(meta)), (BLOCKS["claims"], claims_block(claims)),
                            (BLOCKS["power"], power_block(claims)), (BLOCKS["ablation"], ablation_block()),
-                           (BLOCKS["figure1"], figure1_block())):
+                           (BLOCKS["figure1"], figure1_block()), (BLOCKS["replications"], replication_block())):
         text = replace_block(text, markers, block)
     write_text(DOCS, text)
     write_figure(claims_heat_map(meta["readings"]), FIGURE.with_suffix(""), suffixes=(".png",))

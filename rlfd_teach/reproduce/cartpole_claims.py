@@ -127,14 +127,16 @@ def _cluster_means(per_length, n_demos: int, of) -> np.ndarray:
     return np.stack([Sample.by_demonstration(of(r), n_demos).means() for r in per_length])
 
 
-def _bootstrap(lengths, means_average: dict, means_final: dict, cap: int, shaping: str) -> dict:
+def _bootstrap(lengths, means_average: dict, means_final: dict, cap: int, shaping: str,
+               size: int | None = None) -> dict:
     """Each threshold claim's probability of holding and its effect's 95% interval, over cluster-bootstrap draws.
 
     At each length the arms share their demonstrations, so one draw of demonstrations resamples every arm.
+    ``size``: demonstrations per draw (default: as many as there are), to simulate a larger replication.
     """
     n_lengths, n_clusters = next(iter(means_average.values())).shape
     rng = np.random.default_rng(BOOTSTRAP_SEED)
-    draws = np.stack([resample_clusters(n_clusters, N_BOOT, rng) for _ in range(n_lengths)], axis=1)
+    draws = np.stack([resample_clusters(n_clusters, N_BOOT, rng, size) for _ in range(n_lengths)], axis=1)
     rows = np.arange(n_lengths)[np.newaxis, :, np.newaxis]
 
     def resampled(means):
@@ -144,6 +146,20 @@ def _bootstrap(lengths, means_average: dict, means_final: dict, cap: int, shapin
     return {number: (float(held.mean()), [float(v) for v in np.quantile(effect, [0.025, 0.975],
                                                                           method="inverted_cdf")])
             for number, (held, effect) in verdicts.items()}
+
+
+def threshold_replications(lengths, per_length: dict, shaping: str, sizes, cap: int = PAPER.max_steps,
+                           n_demos: int = 10) -> dict:
+    """``{size: {claim: probability}}``: how often claims 3, 4, 5 (first half) and 8 would hold with ``size``.
+
+    A cluster-level simulation: ``size`` demonstrations per length are drawn, with their trials' means, from the
+    observed ones, which stand for the population of demonstrations.
+    """
+    compared = (shaping, HAT, LFD)
+    cm_average = {label: _cluster_means(per_length[label], n_demos, _average) for label in compared}
+    cm_final = {label: _cluster_means(per_length[label], n_demos, lambda r: r.final) for label in compared}
+    return {size: {number: probability for number, (probability, _) in
+                   _bootstrap(lengths, cm_average, cm_final, cap, shaping, size).items()} for size in sizes}
 
 
 def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = PAPER.max_steps, *, rl=None,

@@ -168,11 +168,14 @@ def figure4_claims(types: list[str], arms: dict, rl: dict, demonstrator_points: 
     return decide(claims)
 
 
-def _lfd_ranking(types, arms, n_demos, human) -> tuple[bool, float, dict]:
-    """Claim 9: is LfD best with hand-coded and worst with ``human``; and that verdict's bootstrap probability."""
+def _lfd_ranking(types, arms, n_demos, human, size: int | None = None) -> tuple[bool, float, dict]:
+    """Claim 9: is LfD best with hand-coded and worst with ``human``; and that verdict's bootstrap probability.
+
+    ``size``: demonstrations per bootstrap draw (default: as many as there are), to simulate a larger replication.
+    """
     means = np.stack([Sample.by_demonstration(arms[LFD][t]["final"], n_demos).means() for t in types])
     rng = np.random.default_rng(BOOTSTRAP_SEED)
-    draws = np.stack([resample_clusters(means.shape[1], N_BOOT, rng) for _ in types], axis=1)
+    draws = np.stack([resample_clusters(means.shape[1], N_BOOT, rng, size) for _ in types], axis=1)
     boot = means[np.arange(len(types))[np.newaxis, :, np.newaxis], draws].mean(axis=-1)
     best, worst = types.index("hand-coded"), types.index(human)
 
@@ -181,3 +184,8 @@ def _lfd_ranking(types, arms, n_demos, human) -> tuple[bool, float, dict]:
 
     point = means.mean(axis=1)
     return bool(holds(point)), float(holds(boot).mean()), dict(zip(types, point.tolist()))
+
+
+def ranking_replications(types: list[str], arms: dict, sizes, n_demos: int = 10) -> dict:
+    """``{size: probability}`` that claim 9's ranking would hold with ``size`` demonstrations per type (simulated)."""
+    return {size: _lfd_ranking(types, arms, n_demos, types[2], size)[1] for size in sizes}

@@ -183,9 +183,13 @@ def holm(p_values) -> np.ndarray:
     return adjusted
 
 
-def resample_clusters(n_clusters: int, n_boot: int, rng: np.random.Generator) -> np.ndarray:
-    """``n_boot`` cluster-bootstrap draws: each row, ``n_clusters`` cluster indices drawn with replacement."""
-    return rng.integers(0, n_clusters, size=(n_boot, n_clusters))
+def resample_clusters(n_clusters: int, n_boot: int, rng: np.random.Generator, size: int | None = None) -> np.ndarray:
+    """``n_boot`` cluster-bootstrap draws: each row, ``size`` cluster indices drawn with replacement.
+
+    ``size`` defaults to ``n_clusters``; a larger one simulates a replication with that many clusters drawn
+    from the observed ones.
+    """
+    return rng.integers(0, n_clusters, size=(n_boot, n_clusters if size is None else size))
 
 
 def t_power(effect: float, se_unit: float, df: float, *, alpha: float = ALPHA) -> float:

@@ -17,15 +17,17 @@ from scipy import stats
 from ..experiments.results import Results
 from . import shipped
 from .ablation import ablation_claims, measures_table
-from .cartpole_claims import figure1_claims, figure2_claims
+from .cartpole_claims import figure1_claims, figure2_claims, threshold_replications
 from .claims import ALPHA, EQUIVALENCE_MARGIN, MUCH, SESOI_CAP_FRACTION
-from .mario_claims import figure3_claims, figure4_claims
+from .mario_claims import figure3_claims, figure4_claims, ranking_replications
 from .sensitivity import CLAIM_NUMBERS, reanalyse
 from .statistics import t_power
 
 SHAPING, LOOK_AHEAD, HAT, LFD = "RLfD (shaping)", "RLfD (shaping, look-ahead)", "RLfD (HAT)", "LfD"
 #: The power the design should have, and the largest number of demonstrations the search tries.
 POWER, MAX_DEMOS = 0.8, 10_000
+#: The numbers of demonstrations per point at which the threshold claims' replications are simulated.
+REPLICATION_SIZES = (10, 20, 40, 80)
 BLOCKS = {
     "claims": ("<!-- per-claim table: written by tools/sensitivity_docs.py from the shipped digests -->",
                "<!-- end of the per-claim table -->"),
@@ -33,6 +35,8 @@ BLOCKS = {
               "<!-- end of the power table -->"),
     "ablation": ("<!-- ablation table: written by tools/sensitivity_docs.py from the shipped digest -->",
                  "<!-- end of the ablation table -->"),
+    "replications": ("<!-- replication table: written by tools/sensitivity_docs.py from the shipped digests -->",
+                     "<!-- end of the replication table -->"),
     "figure1": ("<!-- Figure 1 table: written by tools/sensitivity_docs.py from the shipped digest -->",
                 "<!-- end of the Figure 1 table -->"),
 }
@@ -55,10 +59,8 @@ def shipped_claims() -> dict:
         out[("Figure 1", shaping)] = figure1_claims({label: _results(figure1, label)
                                                      for label in ("RL", shaping, HAT, LFD)}, shaping)
     figure2 = shipped.load("cartpole-fig2")
-    lengths = [int(length) for length in figure2["lengths"]]
     for shaping in (SHAPING, LOOK_AHEAD):
-        per_length = {label: [_results(figure2, label, k) for k in range(len(lengths))]
-                      for label in (shaping, HAT, LFD)}
+        lengths, per_length = _figure2(figure2, shaping)
         out[("Figure 2", shaping)] = figure2_claims(lengths, per_length, shaping, rl=_results(figure2, "RL"))
     ablation = shipped.load("cartpole-ablation")
     labels = sorted({key.rsplit("/", 1)[0] for key in ablation if key != "meta"})
@@ -69,14 +71,46 @@ def shipped_claims() -> dict:
     figure3 = shipped.load("mario-fig3")
     out[("Figure 3", None)] = figure3_claims(_arms(figure3, ("RL", SHAPING, HAT, LFD)))
     figure4 = shipped.load("mario-fig4")
-    types = [key.split("/")[1] for key in figure4 if key.startswith("demonstrator/")]
-    order = sorted(types, key=["suboptimal RL", "hand-coded", "simulated human", "near-optimal RL"].index)
+    order, arms = _figure4(figure4)
     out[("Figure 4", None)] = figure4_claims(
-        order, {label: {t: arm for t, arm in zip(order, _arms(figure4, [f"{label}/{t}" for t in order]).values())}
-                for label in (SHAPING, HAT, LFD)},
-        _arms(figure4, ["RL"])["RL"],
+        order, arms, _arms(figure4, ["RL"])["RL"],
         {t: np.asarray(figure4[f"demonstrator/{t}/points"], dtype=float) for t in order})
     return out
+
+
+def _figure2(data: dict, shaping: str) -> tuple[list[int], dict]:
+    lengths = [int(length) for length in data["lengths"]]
+    return lengths, {label: [_results(data, label, k) for k in range(len(lengths))] for label in (shaping, HAT, LFD)}
+
+
+def _figure4(data: dict) -> tuple[list[str], dict]:
+    """The demonstrator types in the paper's order, and every learner's per-trial numbers by type."""
+    types = [key.split("/")[1] for key in data if key.startswith("demonstrator/")]
+    order = sorted(types, key=["suboptimal RL", "hand-coded", "simulated human", "near-optimal RL"].index)
+    return order, {label: {t: arm for t, arm in zip(order, _arms(data, [f"{label}/{t}" for t in order]).values())}
+                   for label in (SHAPING, HAT, LFD)}
+
+
+def replication_block() -> str:
+    """docs/reproduction.md's table: how often each threshold claim would hold with more demonstrations (simulated)."""
+    figure2 = shipped.load("cartpole-fig2")
+    rows = {}
+    for shaping in (SHAPING, LOOK_AHEAD):
+        lengths, per_length = _figure2(figure2, shaping)
+        simulated = threshold_replications(lengths, per_length, shaping, REPLICATION_SIZES)
+        for number in simulated[REPLICATION_SIZES[0]]:
+            reading = "look-ahead" if shaping == LOOK_AHEAD else "the paper"
+            rows[f"Figure 2 ({reading}), claim {number}"] = [simulated[n][number] for n in REPLICATION_SIZES]
+    order, arms = _figure4(shipped.load("mario-fig4"))
+    ranking = ranking_replications(order, arms, REPLICATION_SIZES)
+    rows["Figure 4, claim 9"] = [ranking[n] for n in REPLICATION_SIZES]
+    lines = [BLOCKS["replications"][0],
+             "| threshold claim | " + " | ".join(f"{n} demonstrations" for n in REPLICATION_SIZES) + " |",
+             "|---|" + "---|" * len(REPLICATION_SIZES)]
+    lines += [f"| {name} | " + " | ".join(f"{p:.2f}" for p in probabilities) + " |"
+              for name, probabilities in rows.items()]
+    lines.append(BLOCKS["replications"][1])
+    return "\n".join(lines)
 
 
 def ablation_block() -> str:
