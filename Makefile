@@ -54,7 +54,10 @@ lab-here:
 
 # Every test: unit, theory, reproduction (reduced scale), notebooks (nbval), grading, browser.
 # --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).
-NBVAL := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
+# nbval runs each notebook once, in the kernel rlfd-perturbed (tests/numeric_perturbation.py, written by
+# conftest.py): this interpreter with numpy's highest SIMD targets off, an older OpenBLAS core and numba for a
+# generic CPU, so every stored output is also proved to hold on other CPUs.
+NBVAL := --nbval --nbval-kernel-name rlfd-perturbed --nbval-sanitize-with tests/nbval_sanitize.cfg
 EVERY_TEST := -m pytest -n 2 --dist loadscope --durations=40 $(NBVAL) tests notebooks solutions
 # The venv's bin first on PATH: tools the tests start by name (nbgrader runs `alembic`) are the locked ones.
 test: setup

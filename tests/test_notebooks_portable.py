@@ -1,19 +1,10 @@
 """The stored notebook outputs hold on other CPUs and BLAS builds, proved on this one machine.
 
-Every notebook of ``notebooks/`` and ``solutions/`` is executed again, in a child pytest with nbval
-(the same rules and sanitiser as ``make test``, two workers), under a numeric environment that
-differs from the one the outputs were stored in:
-
-- ``NPY_DISABLE_CPU_FEATURES``: numpy's highest SIMD targets this CPU has (AVX-512 here, read from
-  numpy's own feature tables), so numpy takes the code paths of an older CPU;
-- ``OPENBLAS_CORETYPE``: an older OpenBLAS kernel (Haswell: AVX2, what an AMD Zen machine runs);
-- ``NUMBA_CPU_NAME=generic``: numba compiles for a generic x86-64 (no host features).  numba's cache
-  index is keyed by CPU name and features (``codegen.magic_tuple()``), so no machine code compiled
-  for this CPU is reused; the child gets an empty ``RLFD_TEACH_CACHE`` all the same, so no trial
-  result cached by an unperturbed run hides a difference either.
-
-It takes minutes (a fresh numba cache; in ``make test`` it is usually the last test to finish, so its child
-uses two workers of its own); ``pytest -m portability`` runs it alone.
+``make test`` runs nbval -- the one execution of every notebook -- in the kernel ``rlfd-perturbed``
+(:mod:`numeric_perturbation`): numpy without its highest SIMD targets, an older OpenBLAS core, numba
+compiling for a generic CPU, an empty trial cache.  A stored output that holds only on this CPU's
+code paths fails there.  These tests prove that the gate is real: the perturbation takes effect in a
+child process, the kernel nbval starts by that name runs in it, and ``make test`` asks for that kernel.
 """
 
 from __future__ import annotations
@@ -21,89 +12,52 @@ from __future__ import annotations
 import json
 import os
 import re
-import signal
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from jupyter_client.kernelspec import KernelSpecManager
+from jupyter_client.manager import start_new_kernel
+from numeric_perturbation import (
+    FOLDER_VARIABLE,
+    KERNEL_NAME,
+    OPENBLAS_OLDER_CORE,
+    highest_simd_features,
+    numpy_highest_simd_features,
+    perturbed_variables,
+    write_kernelspec,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
-NOTEBOOK_FOLDERS = ("notebooks", "solutions")
-OPENBLAS_OLDER_CORE = "Haswell"
-CHILD_TIMEOUT_S = 1800
+KERNEL_TIMEOUT_S = 120
 
 pytestmark = pytest.mark.portability
 
-
-def highest_simd_features(features: dict[str, bool], dispatch: list[str]) -> list[str]:
-    """The highest tier of numpy's dispatched SIMD targets that the CPU has.
-
-    ``features`` is numpy's ``__cpu_features__`` (name -> the CPU has it) and ``dispatch`` its
-    ``__cpu_dispatch__`` (the targets numpy chooses among at run time, lowest first).  The AVX-512
-    family (``AVX512_SKX``, ``X86_V4``, ...) when the CPU has any of it, else the highest target found
-    (``AVX2`` on an AVX2 machine, ``ASIMDHP`` on an arm64 one); empty when numpy dispatches nothing.
-    """
-    found = [name for name in dispatch if features.get(name)]
-    avx512 = [name for name in found if "512" in name or name == "X86_V4"]
-    return avx512 or found[-1:]
-
-
-def numpy_highest_simd_features() -> list[str]:
-    from numpy._core import _multiarray_umath
-
-    return highest_simd_features(_multiarray_umath.__cpu_features__, list(_multiarray_umath.__cpu_dispatch__))
-
-
-def perturbations() -> dict[str, dict[str, str]]:
-    """Each perturbation of the numeric environment by name, as the variables that make it."""
-    return {
-        "numpy-simd": {"NPY_DISABLE_CPU_FEATURES": " ".join(numpy_highest_simd_features())},
-        "openblas-core": {"OPENBLAS_CORETYPE": OPENBLAS_OLDER_CORE},
-        "numba-cpu": {"NUMBA_CPU_NAME": "generic"},
-    }
-
-
-def perturbed_environment(names: list[str], cache: Path) -> dict[str, str]:
-    """Our environment with the perturbations ``names`` applied and an empty cache folder."""
-    environment = {**os.environ, "RLFD_TEACH_CACHE": str(cache)}
-    for name in names:
-        environment.update(perturbations()[name])
-    return environment
-
-
-#: What the child reports of its numeric environment: numpy's SIMD targets in use, numba's CPU, BLAS's core.
+#: What a process reports of its numeric environment: numpy's SIMD targets in use, numba's CPU, BLAS's core.
 _REPORT = """
-import json, numba, threadpoolctl
+import json, os, numba, threadpoolctl
 from numpy._core import _multiarray_umath as umath
 blas = [lib.get("architecture") for lib in threadpoolctl.threadpool_info() if lib.get("internal_api") == "openblas"]
 print(json.dumps({"simd": [n for n in umath.__cpu_dispatch__ if umath.__cpu_features__.get(n)],
-                  "numba_cpu": numba.config.CPU_NAME, "numba_features": numba.config.CPU_FEATURES, "blas": blas}))
+                  "numba_cpu": numba.config.CPU_NAME, "numba_features": numba.config.CPU_FEATURES, "blas": blas,
+                  "cache": os.environ.get("RLFD_TEACH_CACHE")}))
 """
 
 
-def failed_cells(pytest_output: str) -> list[str]:
-    """``notebooks/03_reward_shaping.ipynb::Cell 5`` for every cell nbval reports as FAILED."""
-    return re.findall(r"^FAILED (\S+::Cell \d+)", pytest_output, re.M)
+def report(environment: dict[str, str]) -> dict:
+    """:data:`_REPORT` of a child Python started with ``environment``."""
+    child = subprocess.run([sys.executable, "-c", _REPORT], capture_output=True, text=True, check=True, env=environment)
+    return json.loads(child.stdout)
 
 
-def run_notebooks(environment: dict[str, str]) -> tuple[int, str]:
-    """nbval over every notebook, the way ``make test`` runs it (two workers, one per notebook): (exit code, output).
-
-    The child runs in its own process group, killed whole if it outlives :data:`CHILD_TIMEOUT_S`; the
-    test then fails with what it had reported so far.
-    """
-    command = [sys.executable, "-m", "pytest", "-n", "2", "--dist", "loadscope", "-q", "-rf", "-p", "no:cacheprovider",
-               "--nbval", "--nbval-current-env", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg", *NOTEBOOK_FOLDERS]
-    with subprocess.Popen(command, cwd=ROOT, env=environment, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, start_new_session=True) as child:
-        try:
-            output, _ = child.communicate(timeout=CHILD_TIMEOUT_S)
-        except subprocess.TimeoutExpired:
-            os.killpg(child.pid, signal.SIGKILL)
-            output, _ = child.communicate()
-            pytest.fail(f"nbval did not finish within {CHILD_TIMEOUT_S} s; so far:\n{output[-4000:]}")
-    return child.returncode, output
+def assert_perturbed(before: dict, after: dict) -> None:
+    """``after`` (a report) runs with every perturbation applied to ``before`` (an unperturbed one)."""
+    disabled = numpy_highest_simd_features()
+    assert disabled, "numpy dispatches no SIMD target on this CPU: nothing to switch off"
+    assert set(disabled) <= set(before["simd"]) and not set(disabled) & set(after["simd"]), (before, after)
+    assert (after["numba_cpu"], after["numba_features"]) == ("generic", "")
+    assert after["blas"] and all(core.lower() == OPENBLAS_OLDER_CORE.lower() for core in after["blas"]), after
 
 
 def test_the_highest_simd_tier_is_chosen():
@@ -116,31 +70,44 @@ def test_the_highest_simd_tier_is_chosen():
     assert highest_simd_features({}, []) == []
 
 
-def test_failed_cells_are_read_from_pytests_summary():
-    output = ("FAILED notebooks/03_reward_shaping.ipynb::Cell 5\nFAILED solutions/09_mario.ipynb::Cell 8\n"
-              "12 passed, 2 failed")
-    assert failed_cells(output) == ["notebooks/03_reward_shaping.ipynb::Cell 5", "solutions/09_mario.ipynb::Cell 8"]
-
-
 def test_the_perturbed_environment_takes_effect(tmp_path):
-    """The child really runs another numeric environment (else the test below could not fail)."""
-    unperturbed = subprocess.run([sys.executable, "-c", _REPORT], capture_output=True, text=True, check=True,
-                                 env=perturbed_environment([], tmp_path))
-    perturbed = subprocess.run([sys.executable, "-c", _REPORT], capture_output=True, text=True, check=True,
-                               env=perturbed_environment(list(perturbations()), tmp_path))
-    before, after = json.loads(unperturbed.stdout), json.loads(perturbed.stdout)
-    disabled = numpy_highest_simd_features()
-    assert disabled, "numpy dispatches no SIMD target on this CPU: nothing to switch off"
-    assert set(disabled) <= set(before["simd"]) and not set(disabled) & set(after["simd"])
-    assert (after["numba_cpu"], after["numba_features"]) == ("generic", "")
-    assert after["blas"] and all(core.lower() == OPENBLAS_OLDER_CORE.lower() for core in after["blas"]), after
+    """A child process with the kernel's variables really runs another numeric environment."""
+    unperturbed = {name: value for name, value in os.environ.items() if name not in perturbed_variables(tmp_path)}
+    assert_perturbed(report(unperturbed), report({**unperturbed, **perturbed_variables(tmp_path / "cache")}))
 
 
-def test_stored_outputs_hold_under_a_perturbed_numeric_environment(tmp_path):
-    names = list(perturbations())
-    returncode, output = run_notebooks(perturbed_environment(names, tmp_path / "cache"))
-    summary = "\n".join(output.strip().splitlines()[-40:])
-    assert returncode == 0, (
-        f"with {', '.join(f'{k}={v}' for name in names for k, v in perturbations()[name].items())} "
-        f"these stored outputs changed: {failed_cells(output)}\n{summary}")
-    assert re.search(r"\d+ passed", summary), summary
+def test_the_kernel_spec_is_this_interpreter_with_the_perturbation(tmp_path):
+    written = write_kernelspec(tmp_path)
+    spec = KernelSpecManager(kernel_dirs=[str(tmp_path / "kernels")]).get_kernel_spec(KERNEL_NAME)
+    assert written.parent == Path(spec.resource_dir)
+    assert spec.argv[:3] == [sys.executable, "-m", "ipykernel_launcher"]
+    assert spec.env == perturbed_variables(tmp_path / "cache")
+
+
+def test_the_kernel_nbval_starts_by_name_runs_perturbed_with_an_empty_cache_of_its_own():
+    """The spec the root conftest.py installed, started the way nbval starts a kernel (jupyter_client, by name)."""
+    manager, client = start_new_kernel(kernel_name=KERNEL_NAME, startup_timeout=KERNEL_TIMEOUT_S)
+    printed = []
+
+    def keep_printed(message):
+        if message["msg_type"] == "stream":
+            printed.append(message["content"]["text"])
+
+    try:
+        reply = client.execute_interactive(_REPORT, timeout=KERNEL_TIMEOUT_S, output_hook=keep_printed)
+    finally:
+        client.stop_channels()
+        manager.shutdown_kernel(now=True)
+    assert reply["content"]["status"] == "ok", reply["content"]
+    in_kernel = json.loads("".join(printed))
+    assert_perturbed(report(dict(os.environ)), in_kernel)
+    written_this_run = Path(os.environ[FOLDER_VARIABLE]) / "cache"  # a fresh temporary folder of this run
+    assert in_kernel["cache"] == str(written_this_run) != os.environ.get("RLFD_TEACH_CACHE")
+
+
+def test_make_test_runs_nbval_in_the_perturbed_kernel():
+    makefile = (ROOT / "Makefile").read_text()
+    nbval = re.search(r"^NBVAL\s*:=(.*)$", makefile, re.M).group(1).split()
+    assert nbval[:1] == ["--nbval"] and "--nbval-current-env" not in nbval
+    assert nbval[nbval.index("--nbval-kernel-name") + 1] == KERNEL_NAME
+    assert "$(NBVAL)" in re.search(r"^EVERY_TEST\s*:=(.*)$", makefile, re.M).group(1)
