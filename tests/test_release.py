@@ -147,19 +147,40 @@ def test_solution_cells_carry_complete_nbgrader_metadata(solution):
             assert not [o for o in cell.outputs if o.output_type == "error"]
 
 
-@pytest.mark.parametrize("exercise", sorted(EXERCISES.glob("*.ipynb")), ids=lambda p: p.name)
-def test_an_exercise_fails_only_with_the_stubs_not_implemented_error(exercise):
+def run_as_a_student_who_wrote_nothing(exercise: Path) -> list[nbformat.NotebookNode]:
+    """Execute ``exercise`` untouched: every cell in order up to the first error, then its answer and check cells.
+
+    Returns the code cells that ran, with their outputs (every code cell when none fails).  The cells after the
+    first error that are neither answers nor checks are the solution's own cells (``rlfd-teach release --check``
+    and nbgrader's generate_assignment say so), which nbval runs in the solution; untouched, they would only
+    stop again at a stub, and some of them (training a demonstrator) take half a minute.
+    """
     notebook = nbformat.read(exercise, as_version=4)
-    NotebookClient(notebook, timeout=120, kernel_name="python3", allow_errors=True, record_timing=False,
-                   resources={"metadata": {"path": str(exercise.parent)}}).execute()
-    errors = [output for cell in notebook.cells if cell.cell_type == "code" for output in cell.outputs
-              if output.output_type == "error"]
+    client = NotebookClient(notebook, timeout=120, kernel_name="python3", allow_errors=True, record_timing=False,
+                            resources={"metadata": {"path": str(exercise.parent)}})
+    ran = []
+    with client.setup_kernel():
+        for index, cell in enumerate(notebook.cells):
+            stopped = any(output.output_type == "error" for done in ran for output in done.outputs)
+            graded = nbgrader.is_answer_cell(cell) or nbgrader.is_test_cell(cell)
+            if cell.cell_type == "code" and (graded or not stopped):
+                client.execute_cell(cell, index)
+                ran.append(cell)
+    return ran
+
+
+@pytest.mark.parametrize("exercise", sorted(EXERCISES.glob("*.ipynb")), ids=lambda p: p.name)
+def test_an_exercise_stops_at_a_stubs_not_implemented_error_and_every_check_says_so(exercise):
+    ran = run_as_a_student_who_wrote_nothing(exercise)
+    errors = [output for cell in ran for output in cell.outputs if output.output_type == "error"]
     assert {error.ename for error in errors} <= {"NotImplementedError"}, [(e.ename, e.evalue) for e in errors]
-    for cell in notebook.cells:
-        if nbgrader.is_test_cell(cell):  # each check says so plainly, and fails under nbgrader (stderr)
-            text = json.dumps([output for output in cell.outputs])
-            assert "not implemented yet" in text
-            assert any(o.output_type == "stream" and o.name == "stderr" for o in cell.outputs)
+    checks = [cell for cell in ran if nbgrader.is_test_cell(cell)]
+    expected = [cell for cell in nbformat.read(exercise, as_version=4).cells if nbgrader.is_test_cell(cell)]
+    assert len(checks) == len(expected) > 0, "every check cell runs"
+    for cell in checks:  # each check says so plainly, and fails under nbgrader (stderr)
+        text = json.dumps([output for output in cell.outputs])
+        assert "not implemented yet" in text
+        assert any(o.output_type == "stream" and o.name == "stderr" for o in cell.outputs)
 
 
 # -- nbgrader itself ------------------------------------------------------------------------------------
