@@ -282,3 +282,15 @@ def test_a_cluster_without_workers_stops_the_run_with_a_clear_error(tmp_path):
         assert recorded == [] and time.monotonic() - began < 120
     finally:
         stop(scheduler)
+
+
+def test_every_status_the_grader_can_write_is_in_the_readmes_table_with_its_threat():
+    from rlfd_teach.grading import runner, submissions
+    from rlfd_teach.grading.identity import DUPLICATE
+
+    statuses = {"graded", *runner.SEVERITY, submissions.NOT_A_NOTEBOOK, submissions.EMPTY, submissions.CORRUPT,
+                submissions.REJECTED, DUPLICATE, GRADER_ERROR}
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    table = {line.split("|")[1].strip().strip("`"): line for line in readme.splitlines() if line.startswith("| `")}
+    assert statuses <= set(table), f"statuses missing from the README's table: {sorted(statuses - set(table))}"
+    assert all(len(table[status].split("|")) == 5 for status in statuses)  # status, what happened, what it stops
