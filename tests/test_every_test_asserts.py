@@ -10,6 +10,7 @@ runs code "to see that it does not raise" fails the scan: say what must then be 
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 TESTS = Path(__file__).resolve().parent
@@ -122,13 +123,19 @@ class Scan:
         return found
 
 
+@functools.cache
+def silent_tests() -> tuple[str, ...]:
+    """:meth:`Scan.tests_without_assertions` of ``tests/``, scanned once per run."""
+    return tuple(Scan().tests_without_assertions())
+
+
 def test_every_test_function_asserts_something():
-    silent = [test for test in Scan().tests_without_assertions() if test not in ALLOWED]
+    silent = [test for test in silent_tests() if test not in ALLOWED]
     assert silent == [], "these tests assert nothing: add an assert saying what must be true"
 
 
 def test_the_allow_list_holds_only_tests_that_exist_and_need_it():
-    found = Scan().tests_without_assertions()
+    found = silent_tests()
     assert sorted(ALLOWED) == sorted(test for test in found if test in ALLOWED), "stale entries in ALLOWED"
     assert len(ALLOWED) <= 3 and all(reason for reason in ALLOWED.values())
 
