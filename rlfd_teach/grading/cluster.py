@@ -28,7 +28,8 @@ Before the first submission every connected worker is asked for its
 worker without a sandbox stops the run with a message naming the worker (a
 worker that joins later and has no sandbox records ``grader-error`` rows that
 say so).  Each kernel on a worker gets a kernel slot unique on its machine
-(:func:`worker_slot`), hence a uid of its own when the worker runs as root.
+(:func:`worker_slot`), from which :func:`~rlfd_teach.grading.bwrap.sandbox_uid`
+draws its uid when the worker runs as root.
 """
 
 from __future__ import annotations
@@ -73,8 +74,7 @@ def worker_slot():
 
     Slots of a worker process are ``pid * SLOTS_PER_PROCESS + k``, ``k`` the
     lowest free one among the process's threads, so two worker processes on one
-    machine never share a slot (nor a sandbox uid, :func:`~rlfd_teach.grading.bwrap.sandbox_uid`), and
-    none equals a local grader's slots ``0 ... jobs - 1``.
+    machine never share a slot, and none equals a local grader's slots ``0 ... jobs - 1``.
     """
     with _slot_lock:
         k = next(k for k in itertools.count() if k not in _busy_slots)
