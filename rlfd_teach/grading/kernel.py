@@ -1,19 +1,21 @@
 """A sandboxed kernel for one attempt at a submission: its folders, limits, environment and clean-up.
 
 :func:`sandboxed_kernel` makes a fresh host folder (the *channel*: the
-connection file, the sandbox's settings and the kernel's Unix-domain sockets),
-starts an IPython kernel through bubblewrap (:mod:`rlfd_teach.grading.bwrap`)
-and :mod:`rlfd_teach.grading.sandbox` with a small explicit environment, talks
-to it over ZeroMQ's ``ipc`` transport (the kernel has no network at all), and
-hands back an nbclient client that keeps at most a limited amount of each
-cell's output, and the client of the grader's agent
-(:mod:`rlfd_teach.grading.agent`).  No message from the kernel is decoded
-whole before it is bounded: ZeroMQ itself refuses any message longer than
-:data:`MAX_MESSAGE_BYTES` (it drops the connection, which
-:meth:`CappedClient.oversized` notices, and the kernel is then stopped), and at
-most :data:`QUEUED_MESSAGES` wait on each channel.  On the way out, whatever happens, the kernel's PID namespace is
-killed (every process it started dies with it) and the folder deleted; folders
-left by a grader that was killed are removed when the next grader starts
+connection file, the sandbox's settings and the kernel's Unix-domain sockets)
+and, where the machine allows, a cgroup (:mod:`rlfd_teach.grading.cgroup`);
+starts an IPython kernel in that cgroup, through bubblewrap
+(:mod:`rlfd_teach.grading.bwrap`) and :mod:`rlfd_teach.grading.sandbox`, with a
+small explicit environment; talks to it over ZeroMQ's ``ipc`` transport (the
+kernel has no network at all); and hands back a :class:`Kernel`: an nbclient
+client that keeps at most a limited amount of each cell's output, and the
+client of the grader's agent (:mod:`rlfd_teach.grading.agent`).  No message
+from the kernel is decoded whole before it is bounded: ZeroMQ itself refuses
+any message longer than :data:`MAX_MESSAGE_BYTES` (it drops the connection,
+which :meth:`CappedClient.oversized` notices, and the kernel is then stopped),
+and at most :data:`QUEUED_MESSAGES` wait on each channel.  On the way out,
+whatever happens, the kernel's PID namespace is killed (every process it
+started dies with it), and its cgroup and folders are removed; those left by a
+grader that was killed are removed when the next grader starts
 (:func:`remove_leftovers`).
 """
 
