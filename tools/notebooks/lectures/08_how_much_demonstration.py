@@ -57,6 +57,8 @@
 # the statistics behind the claims.
 
 # %%
+import re
+
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
@@ -287,10 +289,18 @@ average_at = {label: dict(zip(lengths, (float(r.curves.mean()) for r in results)
 paper_reading, look_ahead = verdicts["RLfD (shaping)"], verdicts[LOOK_AHEAD]
 from_four = [average_at["RLfD (shaping)"][n] for n in lengths if n >= 4]
 near_optimal = {label: min(n for n in lengths if final_at[label][n] >= 0.95 * cap) for label in learners}
-at_4096 = {label: {rival: verdicts[label][6].tests[f"{rival} > shaping + SESOI (final, 4096 steps)"]
-                   for rival in ("RLfD (HAT)", "LfD")} for label in readings}
-much_faster = {label: verdicts[label][5].tests["shaping > 1.1 × RL (average), at that length"] for label in readings}
-hat_over_lfd = {int(key.split(", ")[1].split()[0]): test for key, test in paper_reading[7].tests.items()}
+
+
+def test_of(claim, start):
+    # The one test of a claim whose name starts with `start` (the names end in the length they test).
+    [test] = [test for name, test in claim.tests.items() if name.startswith(start)]
+    return test
+
+
+at_4096 = {label: {rival: test_of(verdicts[label][6], f"{rival} > shaping") for rival in ("RLfD (HAT)", "LfD")}
+           for label in readings}
+much_faster = {label: test_of(verdicts[label][5], "shaping > 1.1 × RL") for label in readings}
+hat_over_lfd = {int(re.search(r"(\d+)[- ]step", name).group(1)): test for name, test in paper_reading[7].tests.items()}
 hat_not_better = [length for length, test in hat_over_lfd.items() if not test["significant"]]
 print(f"paper's RLfD (shaping), average over learning from 4 steps on: {min(from_four):.0f} to {max(from_four):.0f}")
 print(f"shortest length with a near-optimal final policy (≥ 95% of the cap): {near_optimal}")
