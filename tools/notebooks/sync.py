@@ -8,7 +8,7 @@ percent-format script, the one file to edit::
 
 The scripts keep prose and code out of the students' folders and open in any editor (and, with
 Jupytext installed, in JupyterLab as notebooks).  This tool turns a script into its notebook the way
-the course stores notebooks (DESIGN.md, principle 6): executed top to bottom by nbclient in a fresh
+the course stores notebooks (docs/architecture.md, "Notebooks"): executed top to bottom by nbclient in a fresh
 ``python3`` kernel started in the notebook's folder, sequential execution counts, no timing metadata,
 no stored widget state, stable cell ids (a rerun without changes writes the same bytes), written
 atomically with :mod:`rlfd_teach.atomic`.  After a solution changes, ``exercises/`` is released

@@ -46,6 +46,7 @@ import numpy as np
 from matplotlib.patches import Rectangle
 
 import rlfd_teach.domains.cartpole as cartpole
+from rlfd_teach.learners.config import PAPER_LEARNER
 from rlfd_teach import active_tiles, make_tile_coder, rl, run_q_lambda, run_trials, smooth, t_interval
 from rlfd_teach.domains.gridworld import make_gridworld
 
@@ -89,7 +90,8 @@ env.close()
 # side with the Gymnasium env), so learning runs at compiled speed. Its parameters are the paper's:
 
 # %%
-print(cartpole.PAPER)
+print(cartpole.SPEC)
+print(PAPER_LEARNER["cartpole"])
 print("\ntiling bounds (a state is clipped to them, then rescaled to [0, 1]):")
 for name, low, high in zip(cartpole.STATE_NAMES, cartpole.STATE_LOW, cartpole.STATE_HIGH):
     print(f"  {name:10s} [{low:+.2f}, {high:+.2f}]")
@@ -175,7 +177,7 @@ plt.show()
 # %%
 coder = make_tile_coder(n_dims=4, n_tilings=16, tiles_per_dim=10)
 theta = np.zeros((2, coder.n_features))
-alpha, delta, action = cartpole.PAPER.alpha, 1.0, 1
+alpha, delta, action = PAPER_LEARNER["cartpole"].alpha, 1.0, 1
 state = cartpole.normalise(np.array([0.0, 0.0, 0.02, 0.0]))
 theta[action, active_tiles(coder, state)] += alpha * delta  # one update with δ = 1
 

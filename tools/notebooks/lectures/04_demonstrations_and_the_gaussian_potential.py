@@ -54,7 +54,8 @@ from sklearn.neighbors import KDTree
 
 from rlfd_teach import (PAPER_SIGMA, Demonstration, DemoPotential, RandomPolicy, episode_lengths, hand_coded_cartpole,
                         record, rl, rlfd_shaping, time_kdtree_query, train_cartpole_demonstrator)
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER, STATE_NAMES
+from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach.domains.cartpole import CARTPOLE, STATE_NAMES
 
 plt.rcParams.update({"figure.dpi": 90})
 np.set_printoptions(precision=4, suppress=True)
@@ -76,7 +77,7 @@ print("the paper's teacher:", teacher.training)
 teachers = {"near-optimal RL agent": teacher, "hand-coded controller": hand_coded_cartpole,
             "random moves": RandomPolicy(n_actions=2, seed=0)}
 for name, policy in teachers.items():
-    lengths = episode_lengths(CARTPOLE, policy, n_episodes=20, random_move_prob=PAPER.random_move_prob, seed=1)
+    lengths = episode_lengths(CARTPOLE, policy, n_episodes=20, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=1)
     print(f"{name:22s} balances {lengths.mean():5.1f} steps on average over 20 episodes (cap 500)")
 
 # %% [markdown]
@@ -87,7 +88,7 @@ for name, policy in teachers.items():
 # notebook writes nothing into the course's files:
 
 # %%
-demo = record(CARTPOLE, teacher, n_steps=128, random_move_prob=PAPER.random_move_prob, seed=0)
+demo = record(CARTPOLE, teacher, n_steps=128, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=0)
 print(demo)
 print("\nfirst three steps (x, ẋ, θ, θ̇) → action (0: push left, 1: push right):")
 for state, action in zip(demo.states[:3], demo.actions[:3]):
@@ -261,7 +262,7 @@ plt.show()
 
 # %% jupyter={"outputs_hidden": true}
 random_steps = record(CARTPOLE, RandomPolicy(2, seed=1), n_steps=1000, random_move_prob=0.0, seed=1)
-new_steps = record(CARTPOLE, teacher, n_steps=1000, random_move_prob=PAPER.random_move_prob, seed=7)
+new_steps = record(CARTPOLE, teacher, n_steps=1000, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=7)
 visited = {"random agent": CARTPOLE.normalise(random_steps.states),
            "teacher, new episodes": CARTPOLE.normalise(new_steps.states)}
 
@@ -340,7 +341,7 @@ for method in (rl(), rlfd_shaping(sigma=PAPER_SIGMA["cartpole"])):
 # Both, and scikit-learn's `KDTree` as an outside reference, on a 4096-step demonstration and 10 000 random states:
 
 # %%
-long_demo = record(CARTPOLE, teacher, n_steps=4096, random_move_prob=PAPER.random_move_prob, seed=1)
+long_demo = record(CARTPOLE, teacher, n_steps=4096, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=1)
 long_states = CARTPOLE.normalise(long_demo.states)
 potential = DemoPotential(long_states, long_demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
 queries = np.random.default_rng(0).random((10_000, 4))

@@ -55,9 +55,10 @@ from IPython.display import Markdown, display
 
 from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, active_tiles, colour, plot_learning_curves, record, rl,
                         rlfd_shaping, run_trials, smooth, t_interval, train_cartpole_demonstrator)
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
-from rlfd_teach.experiments.cartpole import make_agent
-from rlfd_teach.reproduce import (FIGURE1_LENGTH, LOOK_AHEAD, Scale, cartpole_demonstrations, claims_markdown,
+from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
+from rlfd_teach.experiments import make_agent, make_trial
+from rlfd_teach.methods import LOOK_AHEAD
+from rlfd_teach.reproduce import (FIGURE1_LENGTH, Scale, cartpole_demonstrations, claims_markdown,
                                   figure1_claims, shipped, variants)
 
 # %matplotlib inline
@@ -258,7 +259,7 @@ head_start = shaped.curves[:, first].mean() - plain.curves[:, first].mean()
 # the next paragraph's statements
 assert head_start > 50, "a head start"
 assert plain.curves[:, last].mean() > shaped.curves[:, last].mean(), "RL has gone past by the last 50"
-assert shaped.final.mean() > 0.96 * PAPER.max_steps, "the greedy policies balance (almost) the whole 500 steps"
+assert shaped.final.mean() > 0.96 * SPEC.max_steps, "the greedy policies balance (almost) the whole 500 steps"
 assert shaped.final_explore.mean() < shaped.final.mean() - 50, "... and fall far sooner with the random moves"
 assert plain.final_explore.mean() > plain.final.mean() - 30, "RL barely notices the random moves"
 
@@ -435,7 +436,7 @@ print(f"argmax Φᴰ alone (the nearest demonstrated sample) agrees with the tea
       f"{np.mean(advice.argmax(axis=1) == fresh.actions):.0%} of the states")
 for label in ("init + shape, a' taken (paper)", "init + shape + look-ahead"):
     method = ablation[label]
-    agent = make_agent(method, demo, PAPER)
+    agent = make_agent(make_trial(CARTPOLE, method, demo))
     agent.episodes(LIVE.n_episodes, seed=3)  # learn, as one trial does
     q = np.array([agent.weights[:, active_tiles(agent.coder, s)].sum(axis=1) for s in fresh_states]) + advice
     acting = q + advice if method.look_ahead else q
@@ -486,8 +487,8 @@ plt.show()
 # * initialising alone, shaping with look-ahead, and both with look-ahead all reach about
 #   {{ over_learning['init + shape + look-ahead']:.0f }} steps per episode over learning, against RL's
 #   {{ over_learning['RL']:.0f }}: **with look-ahead advice, RLfD (shaping) does learn faster than RL**, and its
-#   shortfall from the 500-step cap shrinks from {{ PAPER.max_steps - over_learning['RL']:.0f }} to
-#   {{ PAPER.max_steps - over_learning['init + shape + look-ahead']:.0f }} steps per episode;
+#   shortfall from the 500-step cap shrinks from {{ SPEC.max_steps - over_learning['RL']:.0f }} to
+#   {{ SPEC.max_steps - over_learning['init + shape + look-ahead']:.0f }} steps per episode;
 # * which $a'$ enters $F^D$ (taken or greedy) matters little; whether the agent acts on $Q + \Phi^D$ matters a lot.
 #
 # Figure 1's first claim once more, with the same fixed criterion, now with the look-ahead variant (the
@@ -499,7 +500,7 @@ claim_1 = [claim for claim in figure1_claims(figure1_results, LOOK_AHEAD) if cla
 display(Markdown(claims_markdown("Figure 1, claim 1, with look-ahead advice", claim_1,
                                   heading_level=3)))
 faster = claim_1[0].tests["shaping > 1.1 × RL (average)"]  # its difference and interval: look-ahead minus RL
-rl_share = figure1["RL/average"].mean() / PAPER.max_steps
+rl_share = figure1["RL/average"].mean() / SPEC.max_steps
 # the paragraph below: faster (the interval over the demonstrations is above 0), not "much", and "much" (10% more)
 # would take RL's mean above the cap
 assert faster["ci95"][0] > 0 and not claim_1[0].held and 1.10 * rl_share > 1

@@ -70,7 +70,8 @@ from sklearn.tree import export_text as sklearn_export_text
 from rlfd_teach import colour, episode_lengths, lfd, record, run_trials, t_interval, train_cartpole_demonstrator
 from rlfd_teach.c45 import (GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, C45Classifier, added_errors, admissible_cuts,
                             gain, gain_ratio, golf_data, grow_tree, info, mdl_penalty, minimum_split_weight, split_info)
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
+from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
 
 plt.rcParams.update({"figure.dpi": 90, "axes.grid": True, "grid.alpha": 0.3})
 np.set_printoptions(precision=4, suppress=True)
@@ -309,8 +310,8 @@ assert round(pessimistic_rate(16, 1), 3) == 0.155 and round(leaf, 3) == 2.476 an
 
 # %%
 teacher = train_cartpole_demonstrator()
-demo = record(CARTPOLE, teacher, n_steps=2048, random_move_prob=PAPER.random_move_prob, seed=1)
-fresh = record(CARTPOLE, teacher, n_steps=2048, random_move_prob=PAPER.random_move_prob, seed=2)
+demo = record(CARTPOLE, teacher, n_steps=2048, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=1)
+fresh = record(CARTPOLE, teacher, n_steps=2048, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=2)
 X_demo, y_demo = CARTPOLE.normalise(demo.states), demo.actions
 X_fresh = CARTPOLE.normalise(fresh.states)
 teacher_choice = np.array([teacher(state) for state in fresh.states])
@@ -412,7 +413,7 @@ def as_policy(tree):
 def n_leaves(tree):
     return tree.n_leaves_ if hasattr(tree, "n_leaves_") else tree.get_n_leaves()
 
-demos_1024 = [record(CARTPOLE, teacher, n_steps=1024, random_move_prob=PAPER.random_move_prob, seed=100 + i)
+demos_1024 = [record(CARTPOLE, teacher, n_steps=1024, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=100 + i)
               for i in range(5)]
 as_policies = {}  # tree -> (mean leaves, 95% CI of the steps balanced)
 print(f"{'tree, per demonstration of 1024 steps':40s} {'leaves':>8s} {'steps balanced [95% CI]':>26s}")
@@ -449,7 +450,7 @@ N_DEMOS, N_TRIALS = 5, 10
 final = {}
 print("demonstration length: steps balanced by the tree's policy [95% CI]")
 for length in LENGTHS:
-    demos = [record(CARTPOLE, teacher, n_steps=int(length), random_move_prob=PAPER.random_move_prob, seed=100 + i)
+    demos = [record(CARTPOLE, teacher, n_steps=int(length), random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=100 + i)
              for i in range(N_DEMOS)]
     results = run_trials("cartpole", lfd(), n_trials=N_TRIALS, n_episodes=10, seed=2015, demonstrations=demos,
                          progress=False)
@@ -458,14 +459,14 @@ for length in LENGTHS:
     mean, low, high = final[int(length)]
     print(f"{int(length):5d} steps: {mean:6.1f} [{low:6.1f}, {high:6.1f}]")
 # the prose: a few dozen steps from a handful of samples, growing with the length, most of the episode at 4096
-assert final[1][0] < 50 and final[4][0] < 50 and final[4096][0] > 0.8 * PAPER.max_steps
+assert final[1][0] < 50 and final[4][0] < 50 and final[4096][0] > 0.8 * SPEC.max_steps
 assert final[4096][0] > final[256][0] > final[16][0]
 
 means, lows, highs = (np.array([final[int(n)][k] for n in LENGTHS]) for k in range(3))
 fig, ax = plt.subplots(figsize=(6.5, 3.6))
 ax.plot(LENGTHS, means, "o-", color=colour("LfD"), label="LfD (C4.5 policy)")
 ax.fill_between(LENGTHS, lows, highs, color=colour("LfD"), alpha=0.25, lw=0)
-ax.axhline(PAPER.max_steps, color="k", ls="--", lw=1, label=f"the cap ({PAPER.max_steps} steps)")
+ax.axhline(SPEC.max_steps, color="k", ls="--", lw=1, label=f"the cap ({SPEC.max_steps} steps)")
 ax.set(xscale="log", xlabel="demonstration length (steps)", ylabel="steps balanced",
        title=f"LfD on Cart Pole: mean of {N_TRIALS} trials, 95% CI")
 ax.legend(frameon=False, loc="upper left")

@@ -66,9 +66,9 @@ from IPython.display import Markdown, display
 from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, lfd, plot_against_length, record, rlfd_hat, rlfd_shaping,
                         run_trials, t_interval, train_cartpole_demonstrator)
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
-from rlfd_teach.reproduce import (LOOK_AHEAD, Scale, cartpole_demonstrations, claims_markdown, figure2_claims,
-                                  look_ahead_method, shipped)
+from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
+from rlfd_teach.methods import LOOK_AHEAD
+from rlfd_teach.reproduce import Scale, cartpole_demonstrations, claims_markdown, figure2_claims, shipped
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
@@ -160,7 +160,7 @@ assert 0 <= agreement[4096][1] - agreement[4096][0] < 0.03
 # LfD tree's policy (which does not learn; 20 episodes measure it). About 15 seconds:
 
 # %%
-live_methods = {"RLfD (shaping)": rlfd_shaping(PAPER_SIGMA["cartpole"]), LOOK_AHEAD: look_ahead_method(),
+live_methods = {"RLfD (shaping)": rlfd_shaping(PAPER_SIGMA["cartpole"]), LOOK_AHEAD: rlfd_shaping(PAPER_SIGMA["cartpole"], look_ahead=True),
                 "RLfD (HAT)": rlfd_hat(), "LfD": lfd()}
 live_results = {label: [run_trials(CARTPOLE, method, n_trials=LIVE.n_trials,
                                    n_episodes=LIVE.n_episodes if method.learn else 20, seed=LIVE.seed,
@@ -281,7 +281,7 @@ for shaping, reading in readings.items():
 
 # %%
 # Every number the next paragraphs quote, from the shipped results
-cap = PAPER.max_steps
+cap = SPEC.max_steps
 final_at = {label: dict(zip(lengths, (float(r.final.mean()) for r in results)))
             for label, results in paper_scale.items()}
 average_at = {label: dict(zip(lengths, (float(r.curves.mean()) for r in results)))

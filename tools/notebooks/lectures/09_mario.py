@@ -72,17 +72,17 @@ from IPython.display import Image, display
 from PIL import Image as PILImage
 
 from rlfd_teach import colour, paper_methods, plot_learning_curves, run_trials, smooth, t_interval
-from rlfd_teach.demos.mario_demonstrators import DEMONSTRATOR_TYPES, paper_demonstrators, play_run
-from rlfd_teach.domains.mario import (ACTION_MEANINGS, MARIO, PAPER, abstract_features_of_index, abstraction, engine,
+from rlfd_teach.demonstrators.mario import DEMONSTRATOR_TYPES, paper_demonstrators, play_run
+from rlfd_teach.domains.mario import (ACTION_MEANINGS, MARIO, SPEC, abstract_features_of_index, abstraction, engine,
                                       level_to_text, normalise, render)
-from rlfd_teach.experiments.mario import make_agent
+from rlfd_teach.experiments import make_agent, make_trial
 from rlfd_teach.reproduce import PAPER_POINTS, shipped, welch_greater
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
 plt.rcParams.update({"figure.dpi": 80})
 np.set_printoptions(precision=3, suppress=True)
-LEVEL = PAPER.level()
+LEVEL = SPEC.level()
 
 
 def ci_text(values):
@@ -141,7 +141,7 @@ for event, points in (("distance, per pixel to the right", engine.DISTANCE_POINT
 # `render.draw_frame(level, game)` draws the screen (the score top left, the ticks left top right).
 
 # %%
-from rlfd_teach.demos.mario_demonstrators import HandCodedMario
+from rlfd_teach.demonstrators.mario import HandCodedMario
 
 hand_coded = HandCodedMario()
 hand_coded.reset(np.random.default_rng(0))
@@ -215,7 +215,7 @@ print(f"the start of the level: features {abstraction.abstract_features(engine.n
 # %%
 from rlfd_teach.experiments.mario import prior_table
 
-demonstrators = paper_demonstrators(PAPER)
+demonstrators = paper_demonstrators(SPEC)
 run = play_run(demonstrators["suboptimal RL"], LEVEL, seed=0)
 demo = run.demonstration
 pairs = {(tuple(state), action) for state, action in zip(demo.states.astype(int).tolist(), demo.actions.tolist())}
@@ -242,7 +242,7 @@ print(f"one run of the suboptimal RL agent: {len(demo)} ticks, {run.points:.0f} 
 # ## 4 · The four demonstrators
 #
 # "we look at four types of demonstrators, ordered by the quality of their demonstrations" (section 5.2);
-# `rlfd_teach.demos.mario_demonstrators` builds each of them for MiniMario:
+# `rlfd_teach.demonstrators.mario` builds each of them for MiniMario:
 #
 # | paper | here | paper's points |
 # |---|---|---|
@@ -583,7 +583,7 @@ plt.show()
 # without the files). A few seconds.
 
 # %%
-from rlfd_teach.demos.mario_demonstrators import demonstrations
+from rlfd_teach.demonstrators.mario import demonstrations
 
 live_demos = [r.demonstration for r in demonstrations(demonstrators["suboptimal RL"], LEVEL, 10, seed=2015)]
 live = {label: run_trials(MARIO, method, n_trials=10, n_episodes=300, seed=2015, demonstrations=live_demos,
@@ -606,8 +606,8 @@ plt.show()
 # `render.animation_html(frames)` in a cell of your own (its page is too large to store in the notebook).
 
 # %%
-agent = make_agent(methods["RLfD (shaping)"], demo, PAPER)
-learned, _ = agent.episodes(300, seed=1)
+agent = make_agent(make_trial(MARIO, methods["RLfD (shaping)"], demo))
+learned = agent.episodes(300, seed=1)
 game = engine.new_game(LEVEL)
 frames, terminated, truncated = [render.draw_frame(LEVEL, game)], False, False
 while not (terminated or truncated):
@@ -654,7 +654,7 @@ player.widget
 # `rlfd_teach.reproduce.mario.figure4(out, human_demonstrations=[...])`.
 
 # %%
-from rlfd_teach.demos.mario_demonstrators import replay_points
+from rlfd_teach.demonstrators.mario import replay_points
 
 if player.state.n_steps < 20:
     print(f"{player.state.n_steps} ticks recorded: learning from a run of the simulated human instead")

@@ -67,14 +67,14 @@ import numpy as np
 
 from rlfd_teach import (PAPER_SIGMA, DemoPotential, colour, hand_coded_cartpole, lfd, record, rl, rlfd_shaping,
                         run_trials, smooth, t_interval)
-from rlfd_teach.demos.mario_demonstrators import demonstrations, paper_demonstrators, play_run
+from rlfd_teach.demonstrators.mario import demonstrations, paper_demonstrators, play_run
 from rlfd_teach.domains.cartpole import CARTPOLE
-from rlfd_teach.domains.mario import MARIO, PAPER
-from rlfd_teach.experiments.mario import MarioAgent, prior_table
+from rlfd_teach.domains.mario import MARIO, SPEC
+from rlfd_teach.experiments.mario import prior_table
 
 # %matplotlib inline
 plt.rcParams.update({"figure.dpi": 80})
-LEVEL = PAPER.level()
+LEVEL = SPEC.level()
 N_TRIALS, N_EPISODES, SEED = 10, 300, 2015
 PAPER_SHAPING = rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False)  # Mario: initialise only (section 5.2)
 
@@ -86,16 +86,11 @@ def ci_text(values):
 
 
 def mario_trials(method, tables, n_trials=N_TRIALS, n_episodes=N_EPISODES, seed=SEED):
-    # Trial i: tabular Q(λ) on MiniMario with the prior table tables[i % len(tables)] as b(s, a)
-    # (Q₀ = b when the method initialises). Returns each trial's points per episode, and its greedy final points.
-    curves, finals = np.empty((n_trials, n_episodes)), np.empty(n_trials)
-    for i, trial in enumerate(np.random.SeedSequence(seed).spawn(n_trials)):
-        learn_seed, eval_seed = (int(s) for s in trial.generate_state(2))
-        table = tables[i % len(tables)]
-        agent = MarioAgent(method, PAPER, prior=table, q=table.copy() if method.initialise else np.zeros_like(table))
-        curves[i] = agent.episodes(n_episodes, learn_seed)[0]
-        finals[i] = agent.episodes(1, eval_seed, learn=False, epsilon=0.0)[0].mean()  # the game is deterministic
-    return curves, finals
+    # Trial i: tabular Q(λ) on MiniMario with the prior table tables[i % len(tables)] as b(s, a) (Q₀ = b when the
+    # method initialises): run_trials takes the tables as the prior itself. Returns each trial's points per
+    # episode, and its greedy final points (one episode: the game is deterministic).
+    results = run_trials(MARIO, method, n_trials, n_episodes, seed=seed, prior=tables, eval_episodes=1, progress=False)
+    return results.curves, results.final
 
 
 def row(label, curves, finals):
@@ -155,7 +150,7 @@ def consistency(states, actions):
     return float(np.mean(actions[distances.argmin(axis=1)] == actions))
 
 
-mario_teachers = paper_demonstrators(PAPER)
+mario_teachers = paper_demonstrators(SPEC)
 teachers = {f"Cart Pole, hand-coded, {p:.0%} random moves": (CARTPOLE, record(
     CARTPOLE, hand_coded_cartpole, n_steps=256, random_move_prob=p, seed=0)) for p in (0.0, 0.05, 0.3)}
 if recorder.state.n_steps >= 20:

@@ -41,7 +41,9 @@ import numpy as np
 
 from rlfd_teach import PAPER_SIGMA, DemoPotential, active_tiles, hand_coded_cartpole, make_tile_coder, record
 from rlfd_teach import checks as check
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
+from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach.domains.cartpole import CARTPOLE
+from rlfd_teach.learners.config import PAPER_LEARNER
 from rlfd_teach.domains.gridworld import ACTIONS, greedy_actions, make_gridworld, value_iteration
 
 # %% [markdown]
@@ -81,10 +83,10 @@ check.q_value_reuse(q_value_reuse)
 # demonstrated states does the untrained agent choose the demonstrated action?
 
 # %%
-demo = record(CARTPOLE, hand_coded_cartpole, n_steps=128, random_move_prob=PAPER.random_move_prob, seed=0)
+demo = record(CARTPOLE, hand_coded_cartpole, n_steps=128, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=0)
 states = CARTPOLE.normalise(demo.states)
 potential = DemoPotential(states, demo.actions, sigma=PAPER_SIGMA["cartpole"], n_actions=2)
-coder = make_tile_coder(4, PAPER.n_tilings, PAPER.tiles_per_dim)
+coder = make_tile_coder(4, PAPER_LEARNER["cartpole"].n_tilings, PAPER_LEARNER["cartpole"].tiles_per_dim)
 theta = np.zeros((2, coder.n_features))
 
 chosen = [int(np.argmax(q_value_reuse(theta, active_tiles(coder, s), potential.values(s[np.newaxis])[0], True)))

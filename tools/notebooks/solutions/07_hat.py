@@ -36,7 +36,8 @@ import numpy as np
 from rlfd_teach import PAPER_SIGMA, DemoPotential, hand_coded_cartpole, record, t_interval
 from rlfd_teach import checks as check
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.domains.cartpole import CARTPOLE, PAPER
+from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach.domains.cartpole import CARTPOLE
 from rlfd_teach.reproduce import shipped
 
 # %% [markdown]
@@ -80,7 +81,7 @@ check.hat_prior(hat_prior, seed=707)
 # reading choose the controller's action? And where do they disagree?
 
 # %%
-demo = record(CARTPOLE, hand_coded_cartpole, n_steps=256, random_move_prob=PAPER.random_move_prob, seed=0)
+demo = record(CARTPOLE, hand_coded_cartpole, n_steps=256, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=0)
 new = record(CARTPOLE, hand_coded_cartpole, n_steps=2000, random_move_prob=0.0, seed=1)
 demo_states, new_states = CARTPOLE.normalise(demo.states), CARTPOLE.normalise(new.states)
 

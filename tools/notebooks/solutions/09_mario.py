@@ -37,9 +37,10 @@ import numpy as np
 
 from rlfd_teach import PAPER_SIGMA, rl, rlfd_shaping, t_interval
 from rlfd_teach import checks as check
-from rlfd_teach.demos.mario_demonstrators import demonstrations, train_rl_demonstrator
-from rlfd_teach.domains.mario import MARIO, PAPER, abstract_features_of_index
-from rlfd_teach.experiments.mario import MarioAgent, prior_table
+from rlfd_teach.demonstrators.mario import demonstrations, train_rl_demonstrator
+from rlfd_teach.domains.mario import MARIO, SPEC, abstract_features_of_index
+from rlfd_teach.experiments import run_trials
+from rlfd_teach.experiments.mario import prior_table
 
 # %% [markdown]
 # ## 1 · The tabular index
@@ -167,8 +168,8 @@ check.mario_initial_q(mario_initial_q, seed=919)
 # $\Phi^D$ beats starting from zeros.
 
 # %% tags=["nbval-ignore-output"]
-suboptimal = train_rl_demonstrator("suboptimal", PAPER)
-demos = [run.demonstration for run in demonstrations(suboptimal, PAPER.level(), 10, seed=2015)]
+suboptimal = train_rl_demonstrator("suboptimal", SPEC)
+demos = [run.demonstration for run in demonstrations(suboptimal, SPEC.level(), 10, seed=2015)]
 shaping = rlfd_shaping(PAPER_SIGMA["mario"], initialise=True, shape=False)
 tables = [mario_initial_q(d.states, d.actions, all_features, PAPER_SIGMA["mario"]) for d in demos]
 difference = max(np.abs(t - prior_table(shaping, d)).max() for t, d in zip(tables, demos))
@@ -179,12 +180,9 @@ assert difference < 1e-12, "your table differs from the library's; check the thr
 
 
 def learn(method, tables, n_trials=10, n_episodes=200, seed=9):
-    averages = []
-    for i, trial in enumerate(np.random.SeedSequence(seed).spawn(n_trials)):
-        table = tables[i % len(tables)]
-        agent = MarioAgent(method, PAPER, prior=table, q=table.copy() if method.initialise else np.zeros_like(table))
-        averages.append(agent.episodes(n_episodes, int(trial.generate_state(1)[0]))[0].mean())
-    return t_interval(np.array(averages))
+    # trial i learns with tables[i % len(tables)] as its prior b(s, a): run_trials takes the tables themselves
+    results = run_trials(MARIO, method, n_trials, n_episodes, seed=seed, prior=tables, eval_episodes=0, progress=False)
+    return t_interval(results.curves.mean(axis=1))
 
 
 lines, averages = [], {}
