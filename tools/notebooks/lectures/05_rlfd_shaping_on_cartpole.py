@@ -499,7 +499,8 @@ figure1_results[LOOK_AHEAD] = as_results(figure1, LOOK_AHEAD)
 claim_1 = [claim for claim in figure1_claims(figure1_results, LOOK_AHEAD) if claim.number == 1]
 display(Markdown(claims_markdown("Figure 1, claim 1, with look-ahead advice", claim_1,
                                   heading_level=3)))
-faster = claim_1[0].tests["shaping > 1.1 × RL (average)"]  # its difference and interval: look-ahead minus RL
+# the claim's test (its name starts "shaping > 1.1 × RL"): its difference and interval are look-ahead minus RL
+[faster] = [test for name, test in claim_1[0].tests.items() if name.startswith("shaping > 1.1")]
 rl_share = figure1["RL/average"].mean() / SPEC.max_steps
 # the paragraph below: faster (the interval over the demonstrations is above 0), not "much", and "much" (10% more)
 # would take RL's mean above the cap

@@ -328,13 +328,15 @@ def as_results(data, label):
 figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
 claim_2 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 2]
 display(Markdown(claims_markdown("Figure 1, claim 2", claim_2, heading_level=3)))
-hat_gap = claim_2[0].tests["shaping > HAT + SESOI (average)"]  # shaping - HAT, over the demonstrations
+tests = claim_2[0].tests
+[hat_gap] = [test for name, test in tests.items() if name.startswith("shaping > HAT")]  # shaping − HAT
+[lfd_poor] = [test for name, test in tests.items() if name.startswith("LfD <")]  # LfD below half the cap
 # the paragraph below: claim 2 fails on its first half only (shaping ahead of HAT, but not significantly over the
 # demonstrations), LfD poor; HAT's greedy final the weakest learner's, HAT below RL; and HAT's behaviour while
 # learning (ε = 0.05) ahead of the paper's RLfD (shaping) at the end
 shipped_mean = {label: {key: figure1[f"{label}/{key}"].mean() for key in ("average", "final", "final_explore")}
                 for label in ("RL", "RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)", "LfD")}
-assert not claim_2[0].held and claim_2[0].tests["LfD < cap / 2"]["significant"]
+assert not claim_2[0].held and lfd_poor["significant"]
 assert hat_gap["difference"] > 0 and not hat_gap["significant"] and hat_gap["ci95"][0] < 0 < hat_gap["ci95"][1]
 learners_final = [shipped_mean[label]["final"] for label in shipped_mean if label != "LfD"]
 assert shipped_mean["RLfD (HAT)"]["final"] == min(learners_final)
