@@ -18,6 +18,7 @@ from pathlib import Path
 from playwright.sync_api import Locator, expect
 
 from rlfd_teach.demos import Demonstration
+from rlfd_teach.domains.mario.env import ACTION_MEANINGS
 from rlfd_teach.widgets.recorder import KEY_MOVES, MOVE_NAMES
 
 from .lab import ACTION_TIMEOUT_MS, NotebookPage
@@ -185,15 +186,49 @@ def check_demonstration_recorder(page: NotebookPage, recorder: Locator, notebook
     after(page, recorder.locator(".rlfd-new-episode-button").click, episode, "the new-episode button")
     assert count_in(episode) == first_episode + 1, f"after 'new episode' the recorder shows {episode.inner_text()!r}"
     click(1)
-    status = recorder.locator(".rlfd-save-status")
-    after(page, recorder.locator(".rlfd-save-button").click, status, "the save button")
-    saved = re.fullmatch(r"saved (\d+) steps to (.+)", status.inner_text().strip())
-    assert saved, f"saving said {status.inner_text()!r}"
-    demo = Demonstration.load(notebook_dir / saved.group(2))
+    count, demo = saved_demonstration(page, recorder, notebook_dir)
     total = already + len(moves)
-    assert int(saved.group(1)) == len(demo) == total, f"{total} moves made, {len(demo)} saved"
+    assert count == len(demo) == total, f"{total} moves made, {len(demo)} saved"
     assert demo.actions.tolist()[already:] == moves, f"moves made {moves}, saved {demo.actions.tolist()[already:]}"
     assert demo.episode_starts.tolist()[-1] == new_episode_starts, f"episodes start at {demo.episode_starts}"
+    return {"steps": total, "actions": demo.actions.tolist()}
+
+
+def saved_demonstration(page: NotebookPage, widget: Locator, notebook_dir: Path) -> tuple[int, Demonstration]:
+    """Press the widget's save button; (the number of steps it says it saved, the file loaded back)."""
+    status = widget.locator(".rlfd-save-status")
+    after(page, widget.locator(".rlfd-save-button").click, status, "the save button")
+    saved = re.fullmatch(r"saved (\d+) steps to (.+)", status.inner_text().strip())
+    assert saved, f"saving said {status.inner_text()!r}"
+    return int(saved.group(1)), Demonstration.load(notebook_dir / saved.group(2))
+
+
+def check_mario_player(page: NotebookPage, player: Locator, notebook_dir: Path) -> dict[str, object]:
+    """Play ``mario_player()``: action buttons at one and at two ticks per press, then save.
+
+    Every press must record the dropdown's number of ticks, echo the action the kernel received
+    and redraw the screen; the saved file must end with exactly the actions played, tick by tick.
+    """
+    steps, last_move, screen = (player.locator(f".rlfd-{name}") for name in ("step-count", "last-move", "mario-screen"))
+    already, played = count_in(steps), []
+
+    def press(action: int, ticks: int) -> None:
+        drawn = fingerprint([screen])
+        after(page, player.locator(f".rlfd-mario-action-{action}").click, steps, f"the {ACTION_MEANINGS[action]} button")
+        played.extend([action] * ticks)
+        assert count_in(steps) == already + len(played), (
+            f"{len(played)} ticks played, the player shows {steps.inner_text()!r}")
+        assert last_move.inner_text().endswith(f"({action})"), f"action {action} pressed, shown {last_move.inner_text()!r}"
+        assert fingerprint([screen]) != drawn, "the screen was not redrawn after a press"
+
+    press(ACTION_MEANINGS.index("right"), 1)
+    press(ACTION_MEANINGS.index("right+jump"), 1)
+    player.locator(".rlfd-mario-ticks-per-press select").select_option(label="2")
+    press(ACTION_MEANINGS.index("right+speed"), 2)
+    count, demo = saved_demonstration(page, player, notebook_dir)
+    total = already + len(played)
+    assert count == len(demo) == total, f"{total} ticks played, {len(demo)} saved"
+    assert demo.actions.tolist()[already:] == played, f"played {played}, saved {demo.actions.tolist()[already:]}"
     return {"steps": total, "actions": demo.actions.tolist()}
 
 

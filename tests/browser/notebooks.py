@@ -8,7 +8,9 @@
   cleared, so everything the browser shows comes from this run;
 - :data:`SCRATCH` are small notebooks written at test time, one per widget, so every
   widget is covered even before a course notebook uses it; :data:`TEST_OF_THE_TEST` holds
-  sliders whose label is not the value the kernel gets, and a failing cell.
+  sliders whose label is not the value the kernel gets, and a failing cell;
+- :func:`run_all_course_notebooks` says whether the course notebooks themselves are run in the
+  browser too (``RLFD_BROWSER_RUN_ALL=1``: CI's weekly job; ``make test`` runs them once, in nbval).
 
 A cell tagged :data:`PROBE_TAG` prints, as JSON, the values the kernel holds; the tests
 run it again through the UI after moving the controls.
@@ -16,6 +18,7 @@ run it again through the UI after moving the controls.
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 from pathlib import Path
@@ -27,12 +30,15 @@ ARTIFACTS = ROOT / "test-artifacts" / "browser"
 COURSE_FOLDERS = ("notebooks", "solutions")
 SCRATCH_FOLDER = "scratch"
 PROBE_TAG = "rlfd-probe"
+#: ``RLFD_BROWSER_RUN_ALL=1`` adds the course notebooks with widgets to the browser tests (CI's weekly job).
+RUN_ALL_VARIABLE = "RLFD_BROWSER_RUN_ALL"
 
 #: Constructor of each course dashboard -> CSS class of the container it displays.
 DASHBOARDS = {
     "sigma_explorer": "rlfd-sigma-explorer",
     "demonstration_recorder": "rlfd-recorder",
     "learning_curve_dashboard": "rlfd-dashboard",
+    "mario_player": "rlfd-mario-player",
 }
 USES_WIDGETS = re.compile(r"\brlfd_teach\.widgets\b|\bfrom\s+rlfd_teach\s+import\b[^\n]*\bwidgets\b|\bipywidgets\b")
 
@@ -60,6 +66,11 @@ def course_notebooks(root: Path = ROOT) -> list[Path]:
             if uses_widgets(nbformat.read(path, as_version=4)):
                 found.append(path.relative_to(root))
     return found
+
+
+def run_all_course_notebooks() -> bool:
+    """True when the browser tests run the course notebooks with widgets too (``RLFD_BROWSER_RUN_ALL=1``)."""
+    return os.environ.get(RUN_ALL_VARIABLE) == "1"
 
 
 def cleared(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
@@ -117,6 +128,11 @@ SCRATCH = {
         probe=('print(json.dumps({"length": dashboard.length.value, "sigma": dashboard.sigma.value,\n'
                '                  "trials": dashboard.trials.value, "episodes": dashboard.episodes.value,\n'
                '                  "methods": dashboard.selected_methods()}))'),
+    ),
+    "scratch_mario_player": make_notebook(
+        "import json\nfrom rlfd_teach.widgets import mario_player",
+        "player = mario_player()\nplayer",
+        probe='print(json.dumps({"steps": player.state.n_steps, "actions": list(player.state.actions)}))',
     ),
 }
 

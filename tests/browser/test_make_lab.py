@@ -1,6 +1,7 @@
 """``make lab`` opens the course as a student needs it.
 
-The welcome notebook first, every link reachable, no news prompt, and none of nbgrader's instructor menus.
+The welcome notebook first, every link reachable, no news prompt, none of nbgrader's instructor menus, and a
+predict-then-run answer (a cell with ``jupyter.outputs_hidden``) collapsed until the student asks for it.
 
 The server is started with the Makefile's own options (:func:`~.server.course_lab_options`) in a
 throwaway copy of the repository, so what is checked here is what ``make lab`` serves.
@@ -17,7 +18,7 @@ import pytest
 from playwright.sync_api import expect
 
 from .availability import require_playwright
-from .notebooks import ROOT
+from .notebooks import ROOT, make_notebook, scratch_path, write_notebooks
 
 require_playwright()
 from .lab import ACTION_TIMEOUT_MS, current_path, wait_for_document  # noqa: E402  (needs playwright)
@@ -109,3 +110,38 @@ def test_nbgraders_instructor_tools_are_hidden_from_students(open_notebook, jupy
     assert plugins == []
     with pytest.raises(urllib.error.HTTPError, match="404"):  # nor is its server side: no formgrader to open
         urllib.request.urlopen(f"{jupyter_lab.url}/formgrader", timeout=5.0)
+
+
+#: How the course shows a predict-then-run answer: a neutral first line, then the answer.  JupyterLab's placeholder
+#: for collapsed outputs shows the first non-empty line of the first output, so that line must not be the answer.
+LEAD_IN = "Your prediction, checked:"
+
+
+def answer_notebook(answer: str) -> nbformat.NotebookNode:
+    """A cell shown as usual, then two collapsed answers (``jupyter.outputs_hidden``): with a lead-in line, and without."""
+    notebook = make_notebook("print('shown from the start')", f"print({LEAD_IN!r})\nprint({answer!r})",
+                             f"print({answer!r})")
+    texts = ("shown from the start\n", f"{LEAD_IN}\n{answer}\n", f"{answer}\n")
+    for count, (cell, text) in enumerate(zip(notebook.cells, texts), start=1):
+        cell.execution_count = count
+        cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text=text)]
+    for cell in notebook.cells[1:]:
+        cell.metadata["jupyter"] = {"outputs_hidden": True}
+    return notebook
+
+
+def test_a_predict_then_run_answer_is_hidden_on_open_and_appears_on_click(open_notebook, lab_root):
+    answer = "the answer: 42 episodes"
+    write_notebooks({"scratch_hidden_answer": answer_notebook(answer)}, lab_root / "scratch")
+    page = open_notebook(scratch_path("scratch_hidden_answer"))
+    shown, question, bare = (page.page.locator(".jp-Notebook .jp-CodeCell").nth(index) for index in range(3))
+    outputs = {name: cell.locator(".jp-Cell-outputWrapper") for name, cell in (("question", question), ("bare", bare))}
+    expect(shown.locator(".jp-OutputArea-output")).to_have_text("shown from the start", timeout=ACTION_TIMEOUT_MS)
+    placeholder = question.locator(".jp-OutputPlaceholder")
+    expect(placeholder).to_have_text(LEAD_IN)  # collapsed: only the lead-in shows
+    expect(outputs["question"]).not_to_contain_text(answer)
+    expect(outputs["bare"]).to_contain_text(answer)  # the test of the test: an answer as first line shows when collapsed
+    expect(bare.locator(".jp-OutputArea-output")).to_have_count(0)
+    placeholder.click()
+    expect(question.locator(".jp-OutputArea-output")).to_have_text(f"{LEAD_IN}\n{answer}", timeout=ACTION_TIMEOUT_MS)
+    assert page.console_errors == [], "the browser console shows errors"

@@ -1,11 +1,13 @@
 """The course's widgets in a real browser: JupyterLab in Debian's Chromium, used as a student uses them.
 
-For every notebook with widgets -- the course's (:func:`~.notebooks.course_notebooks`) and the
-scratch notebooks, one per widget -- restart the kernel and run all cells through the Kernel
-menu; then no error output, no widget that failed to render, every dashboard the code builds
-on the page, each dashboard played (:mod:`.checks`), the probe cells printing the values the
-page shows, and no console error.  The test of the test: the same checks flag sliders whose
-label is not the value the kernel gets, a failing cell and a console error.
+For every scratch notebook, one per widget (and, in CI's weekly job with ``RLFD_BROWSER_RUN_ALL=1``,
+every course notebook with widgets, :func:`~.notebooks.course_notebooks`), restart the kernel and
+run all cells through the command palette; then no error output, no widget that failed to render,
+every dashboard the code builds on the page, each dashboard played (:mod:`.checks`), the probe
+cells printing the values the page shows, and no console error.  The course notebooks' own cells
+run once per ``make test``, in nbval; every widget they build has its scratch notebook here.  The
+test of the test: the same checks flag sliders whose label is not the value the kernel gets, a
+failing cell and a console error.
 
 One module, so ``-n 2 --dist loadscope`` keeps it on one worker with one server and one browser.
 """
@@ -14,21 +16,23 @@ import nbformat
 import pytest
 
 from .availability import require_playwright
-from .notebooks import (ARTIFACTS, DASHBOARDS, PROBE_TAG, SCRATCH, artifact_name, course_notebooks,
-                        expected_widgets, make_notebook, scratch_path, uses_widgets)
+from .notebooks import (ARTIFACTS, DASHBOARDS, PROBE_TAG, ROOT, SCRATCH, artifact_name, course_notebooks,
+                        expected_widgets, make_notebook, run_all_course_notebooks, scratch_path, uses_widgets)
 
 require_playwright()
 from . import checks  # noqa: E402  (needs playwright)
 
 pytestmark = pytest.mark.xdist_group("browser")
 
-NOTEBOOKS = [path.as_posix() for path in course_notebooks()] + [scratch_path(stem) for stem in SCRATCH]
+COURSE = [path.as_posix() for path in course_notebooks()]
+NOTEBOOKS = [scratch_path(stem) for stem in SCRATCH] + (COURSE if run_all_course_notebooks() else [])
 
 #: How to play each course dashboard: (page, widget, the notebook's folder) -> the values it shows.
 PLAY = {
     "rlfd-sigma-explorer": lambda page, widget, folder: checks.check_sigma_explorer(page, widget),
     "rlfd-recorder": checks.check_demonstration_recorder,
     "rlfd-dashboard": lambda page, widget, folder: checks.check_learning_curve_dashboard(page, widget),
+    "rlfd-mario-player": checks.check_mario_player,
 }
 
 
@@ -42,6 +46,13 @@ def test_every_widget_notebook_is_found():
     prose = make_notebook("import numpy as np")
     prose.cells.insert(0, nbformat.v4.new_markdown_cell("Next time: `rlfd_teach.widgets.sigma_explorer()`."))
     assert not uses_widgets(prose) and expected_widgets(prose) == set()
+
+
+def test_every_widget_of_the_course_has_its_scratch_notebook():
+    """What the course notebooks build is played here, in scratch notebooks, on every make test."""
+    built = {css for path in COURSE for css in expected_widgets(nbformat.read(ROOT / path, as_version=4))}
+    assert built and built <= {DASHBOARDS[stem.removeprefix("scratch_")] for stem in SCRATCH}
+    assert {"rlfd-sigma-explorer", "rlfd-recorder", "rlfd-dashboard", "rlfd-mario-player"} <= built
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS)
