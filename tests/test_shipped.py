@@ -56,7 +56,7 @@ def test_the_shipped_cartpole_figures_are_what_the_code_computes(name, label, le
     """The first trials of a shipped point, rerun at the paper's scale and seed without the cache, equal it exactly.
 
     Each trial's average and final performance are means of whole step counts, so equality is exact on any CPU
-    whose trajectories are the same (tests/test_notebooks_portable.py perturbs the numeric environment).
+    whose trajectories are the same (make test runs the notebooks in a perturbed one: tests/numeric_perturbation.py).
     """
     from rlfd_teach.experiments import run_trials
     from rlfd_teach.reproduce.cartpole import FIGURE2_LENGTHS, cartpole_demonstrations, figure_methods
