@@ -14,8 +14,8 @@ from rlfd_teach import checks as check
 from rlfd_teach.grading import feedback
 from rlfd_teach.grading.assignment import checks_called, load_assignment
 from rlfd_teach.grading.gradebook import Gradebook, escape_cell, unescape_cell
-from rlfd_teach.grading.grader import Grade
 from rlfd_teach.grading.identity import DUPLICATE, assign
+from rlfd_teach.grading.submission_grade import Grade
 from rlfd_teach.grading.submissions import (
     CORRUPT,
     EMPTY,
@@ -455,7 +455,7 @@ def test_the_terminal_summary_and_the_files_carry_no_escape_sequence_from_a_subm
 
 def test_kernel_cgroups_are_found_where_delegated_and_their_absence_is_said_out_loud(tmp_path, monkeypatch):
     from rlfd_teach.grading import cgroup
-    from rlfd_teach.grading.grader import describe_isolation
+    from rlfd_teach.grading.isolation import describe_isolation
 
     (tmp_path / "unified" / "grader").mkdir(parents=True)
     (tmp_path / "unified" / "grader" / "cgroup.subtree_control").write_text("cpu memory pids\n")

@@ -204,7 +204,7 @@ else:
 def test_the_memory_limit_bounds_the_whole_submission_or_the_grader_says_it_does_not():
     """Issue 25: children and memfd reached 4 GB under --memory 768 (a limit per process, not per submission)."""
     from rlfd_teach.grading import cgroup
-    from rlfd_teach.grading.grader import describe_isolation
+    from rlfd_teach.grading.isolation import describe_isolation
 
     notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(HOARD), nbformat.v4.new_code_cell("x = 1")])
     result = run_submission(notebook, [], LIMITS)

@@ -27,6 +27,7 @@ from ..atomic import write_text
 from .exercises import current_notebook, exercise_folders, runs_in_exercise, task_points
 from .registry import all_tasks
 from .report import NOT_IMPLEMENTED, PASSED, TaskReport
+from .task import REPORT_LISTENERS
 
 BAR_WIDTH = 20
 _FORMAT_VERSION = 1
@@ -119,6 +120,9 @@ class ProgressTable:
                        for row in self.rows)
         head = "".join(cell(text, "th") for text in self.header)
         return f"<div><b>{html.escape(self.title)}</b><table><tr>{head}</tr>{body}</table></div>"
+
+
+REPORT_LISTENERS.append(record)  # every student check is recorded (see checks.task.REPORT_LISTENERS)
 
 
 def _state(result: dict | None) -> str:

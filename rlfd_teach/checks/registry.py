@@ -11,10 +11,23 @@ from __future__ import annotations
 import difflib
 import functools
 import html
-import importlib
-import pkgutil
 
 from .task import Task
+from .tasks import (
+    c45,
+    demo_potential,
+    demonstration_length,
+    hat,
+    mario,
+    mdp_q_learning,
+    rlfd_shaping,
+    shaping,
+    tile_coding,
+)
+
+#: The modules that define the exercises' tasks, each with its ``EXERCISE`` (a new module is added here).
+TASK_MODULES = (mdp_q_learning, tile_coding, shaping, demo_potential, rlfd_shaping, c45, hat, demonstration_length,
+                mario)
 
 
 class TaskCatalogue(dict):
@@ -53,12 +66,10 @@ class TaskCatalogue(dict):
 
 @functools.cache
 def all_tasks() -> TaskCatalogue:
-    """Name → task, for every task defined in a module of ``rlfd_teach.checks.tasks`` (shown as a table)."""
-    package = importlib.import_module(f"{__package__}.tasks")
+    """Name → task, for every task defined in a module of :data:`TASK_MODULES` (shown as a table)."""
     found: dict[str, Task] = {}
     exercises: dict[str, str] = {}
-    for module_info in sorted(pkgutil.iter_modules(package.__path__), key=lambda m: m.name):
-        module = importlib.import_module(f"{package.__name__}.{module_info.name}")
+    for module in sorted(TASK_MODULES, key=lambda module: module.__name__):
         for task in vars(module).values():
             if not isinstance(task, Task):
                 continue

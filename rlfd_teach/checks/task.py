@@ -185,12 +185,17 @@ class Task:
         ``points`` times the share of checks passed and write nothing to stderr,
         so that nbgrader grades the cell by that number, as ``rlfd-teach grade`` does.
         """
-        from .progress import record  # progress reads the registry, which imports this module
-
         report = self.run(function, seed)
         report.show(signal_failure=points is None)
-        record(report)
+        for listener in REPORT_LISTENERS:
+            listener(report)
         return None if points is None else round(float(points) * report.fraction, 2)
+
+
+#: Called with every report a student's ``check.<task>(function)`` produces: :mod:`.progress` adds its
+#: ``record`` here when it is imported (as ``rlfd_teach.checks`` does), so ``check.progress()`` sees the
+#: result while this module needs nothing of the progress file, which reads the registry of tasks.
+REPORT_LISTENERS: list[Callable[[TaskReport], object]] = []
 
 
 class PreparedTask:

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .gradebook import unescape_cell
-from .grader import RAN
+from .submission_grade import RAN
 
 #: Fewest students whose code ran for which outliers are flagged.
 MIN_STUDENTS = 4

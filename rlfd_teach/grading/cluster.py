@@ -10,7 +10,7 @@ The worker runs :func:`grade_on_worker`, which grades the submission exactly as
 the local path does (:meth:`GradingJob.grade
 <rlfd_teach.grading.job.GradingJob.grade>`, a sandboxed kernel of its own,
 evaluation against the reference in the worker's process) and sends back the
-:class:`~rlfd_teach.grading.grader.Grade`.
+:class:`~rlfd_teach.grading.submission_grade.Grade`.
 
 This process stays the only writer of the gradebook and the feedback: each
 grade is recorded here as it arrives, atomically, so a rerun resumes as it does
@@ -48,6 +48,7 @@ from collections.abc import Callable
 from dataclasses import replace
 
 from . import bwrap
+from .isolation import describe_isolation
 from .job import GradingJob
 from .kernel import remove_leftovers
 
@@ -124,8 +125,6 @@ def worker_state(sandboxed: bool, limits) -> dict:
     """What the client checks of each worker: its ``rlfd_teach`` version, its sandbox, the isolation it gives."""
     import rlfd_teach
 
-    from .grader import describe_isolation
-
     reason = bwrap.unavailable_reason() if sandboxed else None
     return {"version": rlfd_teach.__version__, "sandbox": reason,
             "isolation": None if reason else describe_isolation(sandboxed, limits)}
@@ -191,7 +190,7 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
     entries : list of Entry
         The submissions to grade.
     finished : callable
-        Records one :class:`~rlfd_teach.grading.grader.Grade` (this process is the only writer).
+        Records one :class:`~rlfd_teach.grading.submission_grade.Grade` (this process is the only writer).
     idle_limit : float
         Seconds without any worker after which the run stops.
 

@@ -66,7 +66,7 @@ def fenced(text: str) -> str:
 
 
 def markdown(grade) -> str:
-    """The feedback of a :class:`~rlfd_teach.grading.grader.Grade` as Markdown."""
+    """The feedback of a :class:`~rlfd_teach.grading.submission_grade.Grade` as Markdown."""
     score = (f"**Score: {_points(grade.total)} / {_points(grade.max_points)}** "
              f"(status: {escape_markdown(grade.status)})")
     lines = [f"# Feedback on {escape_markdown(grade.assignment)}: {escape_markdown(grade.student)}", "", score, ""]

@@ -9,7 +9,7 @@ pickles in a few kilobytes, so that a Dask worker
 process.  Wherever it is used it rebuilds the assignment from the check
 registry and prepares each task once per process (the grading inputs and the
 reference's answers, :meth:`~rlfd_teach.checks.Task.prepare`), then grades a
-submission with :func:`~rlfd_teach.grading.grader.grade_one`: every path, local
+submission with :func:`~rlfd_teach.grading.submission_grade.grade_one`: every path, local
 or distributed, grades a submission with that one function.
 """
 
@@ -22,6 +22,7 @@ from pathlib import Path
 from ..checks import get_task
 from .assignment import Assignment, GradedTask
 from .kernel import Limits
+from .submission_grade import failed_grade, grade_one
 
 
 @functools.lru_cache(maxsize=8)
@@ -84,7 +85,7 @@ class GradingJob:
         return _prepared(self.name, self.source, self.tasks, self.seed)[1]
 
     async def grade(self, entry, slot: int = 0):
-        """Run and grade one submission (:func:`~rlfd_teach.grading.grader.grade_one`) in kernel slot ``slot``.
+        """Run and grade one submission in kernel slot ``slot`` (:func:`.submission_grade.grade_one`).
 
         Parameters
         ----------
@@ -97,13 +98,9 @@ class GradingJob:
         -------
         Grade
         """
-        from .grader import grade_one
-
         return await grade_one(entry, self.assignment, self.prepared, self.limits, self.given_sources,
                                workdir=self.workdir, sandboxed=self.sandboxed, slot=slot)
 
     def failed(self, entry, reason: str):
         """The ``grader-error`` grade of a submission the grader could not grade, for ``reason``."""
-        from .grader import failed_grade
-
         return failed_grade(entry, self.assignment, self.prepared, reason)

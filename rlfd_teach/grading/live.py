@@ -39,7 +39,7 @@ class ClassBar:
         self.bar = tqdm(total=total, desc=label, unit="nb", disable=not enabled, dynamic_ncols=True)
 
     def count(self, grade) -> None:
-        """Count one recorded :class:`~rlfd_teach.grading.grader.Grade` and redraw the bar."""
+        """Count one recorded :class:`~rlfd_teach.grading.submission_grade.Grade` and redraw the bar."""
         self.statuses[grade.status] += 1
         self.points += grade.total
         self.bar.set_postfix_str(self.postfix(), refresh=False)
