@@ -53,12 +53,14 @@ lab-here:
 	jupyter lab $(LAB_OPTIONS) $(ALLOW_ROOT)
 
 # Every test: unit, theory, reproduction (reduced scale), notebooks (nbval), grading, browser.
-# --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).
+# --dist loadscope keeps each notebook's cells on one worker (one kernel per notebook).  Three workers for two
+# cores: about a quarter of the suite's time is waiting, not computing (the grader's timeouts and sandboxes, the
+# browser's round trips, Dask's killed workers), and a third worker computes meanwhile.
 # nbval runs each notebook once, in the kernel rlfd-perturbed (tests/numeric_perturbation.py, written by
 # conftest.py): this interpreter with numpy's highest SIMD targets off, an older OpenBLAS core and numba for a
 # generic CPU, so every stored output is also proved to hold on other CPUs.
 NBVAL := --nbval --nbval-kernel-name rlfd-perturbed --nbval-sanitize-with tests/nbval_sanitize.cfg
-EVERY_TEST := -m pytest -n 2 --dist loadscope --durations=40 $(NBVAL) tests notebooks solutions
+EVERY_TEST := -m pytest -n 3 --dist loadscope --durations=40 $(NBVAL) tests notebooks solutions
 # The venv's bin first on PATH: tools the tests start by name (nbgrader runs `alembic`) are the locked ones.
 test: setup
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python $(EVERY_TEST)

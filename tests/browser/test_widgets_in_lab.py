@@ -9,7 +9,7 @@ run once per ``make test``, in nbval; every widget they build has its scratch no
 test of the test: the same checks flag sliders whose label is not the value the kernel gets, a
 failing cell and a console error.
 
-One module, so ``-n 2 --dist loadscope`` keeps it on one worker with one server and one browser.
+One module, so ``--dist loadscope`` keeps it on one worker with one server and one browser.
 """
 
 import nbformat
