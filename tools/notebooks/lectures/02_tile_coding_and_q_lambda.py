@@ -46,7 +46,7 @@ import numpy as np
 from matplotlib.patches import Rectangle
 
 import rlfd_teach.domains.cartpole as cartpole
-from rlfd_teach.learners.config import PAPER_LEARNER
+from rlfd_teach import PAPER_LEARNER
 from rlfd_teach import active_tiles, make_tile_coder, rl, run_q_lambda, run_trials, smooth, t_interval
 from rlfd_teach.domains.gridworld import make_gridworld
 

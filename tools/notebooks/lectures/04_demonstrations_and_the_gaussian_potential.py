@@ -54,7 +54,7 @@ from sklearn.neighbors import KDTree
 
 from rlfd_teach import (PAPER_SIGMA, Demonstration, DemoPotential, RandomPolicy, episode_lengths, hand_coded_cartpole,
                         record, rl, rlfd_shaping, time_kdtree_query, train_cartpole_demonstrator)
-from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach import PAPER_RANDOM_MOVE_PROB
 from rlfd_teach.domains.cartpole import CARTPOLE, STATE_NAMES
 
 plt.rcParams.update({"figure.dpi": 90})

@@ -56,8 +56,8 @@ from IPython.display import Markdown, display
 from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, active_tiles, colour, plot_learning_curves, record, rl,
                         rlfd_shaping, run_trials, smooth, t_interval, train_cartpole_demonstrator)
 from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
-from rlfd_teach.experiments import make_agent, make_trial
-from rlfd_teach.methods import LOOK_AHEAD
+from rlfd_teach import make_agent, make_trial
+from rlfd_teach import LOOK_AHEAD
 from rlfd_teach.reproduce import (FIGURE1_LENGTH, Scale, cartpole_demonstrations, claims_markdown,
                                   figure1_claims, shipped, variants)
 

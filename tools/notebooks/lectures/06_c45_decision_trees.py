@@ -70,7 +70,7 @@ from sklearn.tree import export_text as sklearn_export_text
 from rlfd_teach import colour, episode_lengths, lfd, record, run_trials, t_interval, train_cartpole_demonstrator
 from rlfd_teach.c45 import (GOLF_ATTRIBUTES, GOLF_CLASSES, GOLF_VALUES, C45Classifier, added_errors, admissible_cuts,
                             gain, gain_ratio, golf_data, grow_tree, info, mdl_penalty, minimum_split_weight, split_info)
-from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach import PAPER_RANDOM_MOVE_PROB
 from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
 
 plt.rcParams.update({"figure.dpi": 90, "axes.grid": True, "grid.alpha": 0.3})

@@ -64,7 +64,7 @@ from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, build_prior, colour
                         train_cartpole_demonstrator)
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.domains.cartpole import CARTPOLE, STATE_NAMES
-from rlfd_teach.methods import LOOK_AHEAD
+from rlfd_teach import LOOK_AHEAD
 from rlfd_teach.reproduce import (FIGURE1_LENGTH, Scale, cartpole_demonstrations, claims_markdown,
                                   figure1_claims, shipped)
 

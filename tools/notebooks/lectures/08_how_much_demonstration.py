@@ -67,7 +67,7 @@ from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, lfd, plot_against_l
                         run_trials, t_interval, train_cartpole_demonstrator)
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
-from rlfd_teach.methods import LOOK_AHEAD
+from rlfd_teach import LOOK_AHEAD
 from rlfd_teach.reproduce import Scale, cartpole_demonstrations, claims_markdown, figure2_claims, shipped
 
 # %matplotlib inline

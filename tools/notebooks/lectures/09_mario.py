@@ -75,7 +75,7 @@ from rlfd_teach import colour, paper_methods, plot_learning_curves, run_trials, 
 from rlfd_teach.demonstrators.mario import DEMONSTRATOR_TYPES, paper_demonstrators, play_run
 from rlfd_teach.domains.mario import (ACTION_MEANINGS, MARIO, SPEC, abstract_features_of_index, abstraction, engine,
                                       level_to_text, normalise, render)
-from rlfd_teach.experiments import make_agent, make_trial
+from rlfd_teach import make_agent, make_trial
 from rlfd_teach.reproduce import PAPER_POINTS, shipped, welch_greater
 
 # %matplotlib inline

@@ -41,9 +41,9 @@ import numpy as np
 
 from rlfd_teach import PAPER_SIGMA, DemoPotential, active_tiles, hand_coded_cartpole, make_tile_coder, record
 from rlfd_teach import checks as check
-from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach import PAPER_RANDOM_MOVE_PROB
 from rlfd_teach.domains.cartpole import CARTPOLE
-from rlfd_teach.learners.config import PAPER_LEARNER
+from rlfd_teach import PAPER_LEARNER
 from rlfd_teach.domains.gridworld import ACTIONS, greedy_actions, make_gridworld, value_iteration
 
 # %% [markdown]

@@ -36,7 +36,7 @@ import numpy as np
 from rlfd_teach import PAPER_SIGMA, DemoPotential, hand_coded_cartpole, record, t_interval
 from rlfd_teach import checks as check
 from rlfd_teach.c45 import C45Classifier
-from rlfd_teach.demos import PAPER_RANDOM_MOVE_PROB
+from rlfd_teach import PAPER_RANDOM_MOVE_PROB
 from rlfd_teach.domains.cartpole import CARTPOLE
 from rlfd_teach.reproduce import shipped
 

@@ -39,7 +39,7 @@ from rlfd_teach import PAPER_SIGMA, rl, rlfd_shaping, t_interval
 from rlfd_teach import checks as check
 from rlfd_teach.demonstrators.mario import demonstrations, train_rl_demonstrator
 from rlfd_teach.domains.mario import MARIO, SPEC, abstract_features_of_index
-from rlfd_teach.experiments import run_trials
+from rlfd_teach import run_trials
 from rlfd_teach.experiments.mario import prior_table
 
 # %% [markdown]
