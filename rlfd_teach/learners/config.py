@@ -25,13 +25,32 @@ INITIAL_VALUES = ("zero", "pessimistic")
 
 
 @dataclass(frozen=True)
-class TileCodedQLambda:
+class QLambda:
+    """What every learner of the paper is: Watkins's Q(λ) with step size α, discount γ, ε-greedy and trace decay λ.
+
+    Parameters
+    ----------
+    alpha, gamma, epsilon, lam : float
+        α in (0, ∞), γ in (0, 1], ε in [0, 1], λ in [0, 1].
+    """
+
+    alpha: float
+    gamma: float
+    epsilon: float
+    lam: float
+
+    def __post_init__(self):
+        check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
+
+
+@dataclass(frozen=True)
+class TileCodedQLambda(QLambda):
     """Watkins's Q(λ) on tile-coded features, with replacing traces (Cart Pole, section 5.1).
 
     Parameters
     ----------
     alpha, gamma, epsilon, lam : float
-        Step size α, discount γ, exploration ε of ε-greedy, trace decay λ.
+        See :class:`QLambda`; the defaults are the paper's Cart Pole values.
     n_tilings, tiles_per_dim : int
         ``n_tilings`` tilings of ``tiles_per_dim`` tiles per state variable (Sutton's asymmetric offsets).
     initial_q : {"zero", "pessimistic"}
@@ -47,7 +66,7 @@ class TileCodedQLambda:
     initial_q: str = "zero"
 
     def __post_init__(self):
-        check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
+        super().__post_init__()
         check_int("n_tilings", self.n_tilings, 1)
         check_int("tiles_per_dim", self.tiles_per_dim, 1)
         check_choice("initial_q", self.initial_q, INITIAL_VALUES)
@@ -65,22 +84,16 @@ class TileCodedQLambda:
 
 
 @dataclass(frozen=True)
-class TabularQLambda:
+class TabularQLambda(QLambda):
     """Watkins's Q(λ) on a table of states (MiniMario's 7072 abstract states, section 5.2).
 
-    Parameters
-    ----------
-    alpha, gamma, epsilon, lam : float
-        Step size α, discount γ, exploration ε of ε-greedy, trace decay λ.
+    The defaults are the paper's Mario values (see :class:`QLambda`).
     """
 
     alpha: float = 0.01
     gamma: float = 0.9
     epsilon: float = 0.05
     lam: float = 0.5
-
-    def __post_init__(self):
-        check_learning_parameters(self.alpha, self.gamma, self.epsilon, self.lam)
 
 
 #: The paper's learner of each domain.
