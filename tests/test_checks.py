@@ -433,7 +433,7 @@ def test_progress_shows_the_last_result_of_each_task(progress_file):
     check.shaping_reward(correct_shaping)  # the last run counts
     row = _row(check.progress())
     assert row.passed == 2 and row.bar(width=3) == "██░"
-    assert "Your progress: 2 of 30 tasks pass" in repr(check.progress())
+    assert "Your progress: 2 of 32 tasks pass" in repr(check.progress())
     assert json.loads(progress_file.read_text())["tasks"]["shaping_reward"]["status"] == "passed"
 
 
@@ -450,7 +450,7 @@ def test_a_partial_pass_shows_its_checks_and_points_and_never_the_mark_of_a_stub
     assert "◐ shaping_reward 1/2 checks, 1 of 2 points" in detail
     assert "○ demo_potential (3 points)" in detail and "demo_potential 0/" not in detail
     assert "✗ gaussian_similarity 0/3 checks, 0 of 2 points" in detail
-    assert "1 more passes some of its checks" in table.title and "of 69 points" in table.title
+    assert "1 more passes some of its checks" in table.title and "of 85 points" in table.title
     marks = {line.split()[0] for line in detail.split("  ") if line}
     assert marks == {"◐", "○", "✗"}
     assert check.demo_potential.run(stub).summary().startswith("○ demo_potential")

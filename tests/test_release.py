@@ -202,8 +202,11 @@ def nbgrader_course(root: Path, solutions: dict) -> "NbGraderAPI":  # noqa: F821
 
 
 def without_jupytext(text: str) -> dict:
+    """The notebook without its Jupytext pairing and its cells' ``prose`` templates (our release drops both)."""
     notebook = json.loads(text)
     notebook["metadata"].pop("jupytext", None)
+    for cell in notebook["cells"]:
+        cell["metadata"].pop("prose", None)
     return notebook
 
 

@@ -15,6 +15,7 @@ import html
 from .task import Task
 from .tasks import (
     c45,
+    capstone,
     demo_potential,
     demonstration_length,
     hat,
@@ -27,7 +28,7 @@ from .tasks import (
 
 #: The modules that define the exercises' tasks, each with its ``EXERCISE`` (a new module is added here).
 TASK_MODULES = (mdp_q_learning, tile_coding, shaping, demo_potential, rlfd_shaping, c45, hat, demonstration_length,
-                mario)
+                mario, capstone)
 
 
 class TaskCatalogue(dict):
