@@ -26,8 +26,6 @@ REVIEWED: dict[str, dict[str, str]] = {
     "00_welcome": {
         **{section: "the outline table's column of the paper's sections" for section in
            ("2.1", "2.2", "2.3", "3", "4", "5", "5.1", "5.2", "6", "7")},
-        "03": "a notebook's number (the optional deep dives of 03 and 09)",
-        "09": "a notebook's number (the optional deep dives of 03 and 09)",
         "4096": "Figure 2's longest demonstration (the paper's setting), in the outline table",
         "10": "a setting: the notebooks' live runs use 10 or 20 trials",
         "20": "a setting: the notebooks' live runs use 10 or 20 trials",

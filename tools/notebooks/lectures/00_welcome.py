@@ -138,25 +138,65 @@ for method in (rl(), rlfd_shaping(sigma=0.2), rlfd_hat(), lfd()):
 # ## The course map
 #
 # Each stage is a lecture notebook in `notebooks/` (read it, run it, change it) and, for most stages, an exercise in
-# `exercises/` in which you build the stage's piece yourself. The study times are for a student who reads the
-# prose, answers the predict-then-run questions and does the exercise; the optional deep dives of 03 and 09 come on
-# top. Each lecture's first cell states its learning objectives, prerequisites and study time in full.
+# `exercises/` in which you build the stage's piece yourself. The capstone exercise
+# [10_capstone_rlfd](../exercises/10_capstone_rlfd.ipynb) comes after lecture 05 (or at the end): you assemble the
+# whole method in a learner of your own and test it with an ablation.
 #
-# | stage | lecture notebook | paper | you learn | study time: lecture + exercise |
-# |---|---|---|---|---|
-# | 00 | this notebook | 1, 3 | what RLfD is, how the course works | 20 min |
-# | 01 | [MDPs and Q-learning](01_mdps_and_q_learning.ipynb) | 2.1 | MDPs, value iteration as ground truth, ε-greedy Q-learning, learning curves with 95% confidence intervals | 45 + 45 min |
-# | 02 | [Tile coding and Watkins's Q(λ)](02_tile_coding_and_q_lambda.ipynb) | 5.1 | function approximation for Cart Pole, eligibility traces, the RL baseline | 45 + 45 min |
-# | 03 | [Reward shaping](03_reward_shaping.ipynb) | 2.2 | potential-based shaping and why it is safe, what breaks it, look-ahead advice, shaping = initialisation | 40 (+20 optional) + 45 min |
-# | 04 | [Demonstrations and the Gaussian potential](04_demonstrations_and_the_gaussian_potential.ipynb) | 2.3, 3, 6 | recording demonstrations, $\Phi^D$ and its "mountain ranges", σ as a variance, the k-d tree | 50 + 60 min |
-# | 05 | [RLfD by shaping on Cart Pole](05_rlfd_shaping_on_cartpole.ipynb) | 3, 5.1 | how a claim is tested; Figure 1's RL vs shaping; initialise, shape or both; why the paper's recipe plateaus; look-ahead advice | 60 + 60 min |
-# | 06 | [C4.5 decision trees](06_c45_decision_trees.ipynb) | 5 | entropy, gain ratio, thresholds, pruning; the tree as an LfD policy | about 50 + 60 min |
-# | 07 | [HAT](07_hat.ipynb) | 4, 5.1 | HAT's value bonus; Figure 1 complete | about 35 + 30 min |
-# | 08 | [How much demonstration is enough?](08_how_much_demonstration.ipynb) | 5.1 | Figure 2: 1 to 4096 demonstrated steps; local vs global use of demonstrations | about 50 + 45 min |
-# | 09 | [Mario](09_mario.ipynb) | 5.2 | MiniMario, the state abstraction, four demonstrators, Figures 3 and 4 | about 45 (+30–45 optional) + 45 min |
-# | 10 | [Beyond the paper](10_beyond_the_paper.ipynb) | 6, 7 | your own demonstrations, inconsistent teachers, the scale of Φ, ensembles, reading list | about 50 min |
+# | stage | notebook | paper | you learn |
+# |---|---|---|---|
+# | 00 | this notebook | 1, 3 | what RLfD is, how the course works |
+# | 01 | [MDPs and Q-learning](01_mdps_and_q_learning.ipynb) | 2.1 | MDPs, value iteration as ground truth, ε-greedy Q-learning, learning curves with 95% confidence intervals |
+# | 02 | [Tile coding and Watkins's Q(λ)](02_tile_coding_and_q_lambda.ipynb) | 5.1 | function approximation for Cart Pole, eligibility traces, the RL baseline |
+# | 03 | [Reward shaping](03_reward_shaping.ipynb) | 2.2 | potential-based shaping and why it is safe, what breaks it, look-ahead advice, shaping = initialisation |
+# | 04 | [Demonstrations and the Gaussian potential](04_demonstrations_and_the_gaussian_potential.ipynb) | 2.3, 3, 6 | recording demonstrations, $\Phi^D$ and its "mountain ranges", σ as a variance, the k-d tree |
+# | 05 | [RLfD by shaping on Cart Pole](05_rlfd_shaping_on_cartpole.ipynb) | 3, 5.1 | how a claim is tested; Figure 1's RL vs shaping; initialise, shape or both; why the paper's recipe plateaus; look-ahead advice |
+# | 06 | [C4.5 decision trees](06_c45_decision_trees.ipynb) | 5 | entropy, gain ratio, thresholds, pruning; the tree as an LfD policy |
+# | 07 | [HAT](07_hat.ipynb) | 4, 5.1 | HAT's value bonus; Figure 1 complete |
+# | 08 | [How much demonstration is enough?](08_how_much_demonstration.ipynb) | 5.1 | Figure 2: 1 to 4096 demonstrated steps; local vs global use of demonstrations |
+# | 09 | [Mario](09_mario.ipynb) | 5.2 | MiniMario, the state abstraction, four demonstrators, Figures 3 and 4 |
+# | 10 | [Beyond the paper](10_beyond_the_paper.ipynb) | 6, 7 | your own demonstrations, inconsistent teachers, the scale of Φ, ensembles, reading list |
+# | 10 | capstone exercise [10_capstone_rlfd](../exercises/10_capstone_rlfd.ipynb) | 3, 5.1 | build RLfD yourself: your own Q(λ) with a prior (initialise, shape, look-ahead), your $\Phi^D$ over a gridworld, an ablation with an optimistic and a pessimistic start |
 #
-# In all, about 15 hours: a one-semester module at one stage a week, or an intensive week. Stuck on a term? The
+# Each lecture's first cell states its learning objectives, prerequisites and study time; the table of study times
+# below is read from those headers (and from the exercises' headers), so it says what the notebooks say. The times
+# are for a student who reads the prose, answers the predict-then-run questions and does the exercise; optional
+# deep dives come on top.
+
+# %%
+import json
+import re
+from pathlib import Path
+
+
+def header_text(notebook):
+    "The first markdown cell after the generated-from banner of a notebook file: its header."
+    cells = [cell for cell in json.loads(Path(notebook).read_text(encoding="utf-8"))["cells"]
+             if cell["cell_type"] == "markdown"]
+    return "".join(cells[1]["source"])
+
+
+def study_time(notebook):
+    "The study-time statement of a notebook's header, as one line (without its run time)."
+    header = header_text(notebook)
+    found = (re.search(r"^\| \*\*Study time\*\* \| (.*?) \|$", header, re.M)
+             or re.search(r"\*\*Study time:\*\* (.*?\.)(?=\s|\Z)", header, re.S)
+             or re.search(r"\*\*Study time\.\*\* (.*?)(?=\s*Run time|\n\s*\n|\Z)", header, re.S))
+    if found is None:
+        raise ValueError(f"{notebook}: its header states no study time; add a **Study time** line to its header")
+    return " ".join(found.group(1).split())
+
+
+stages = sorted(Path(".").glob("[0-9][0-9]_*.ipynb"))
+rows = [f"| {path.stem[:2]} | [{path.stem}]({path.name}) | {study_time(path)} |" for path in stages]
+rows += [f"| {path.stem[:2]} | exercise [{path.stem}](../exercises/{path.name}) | {study_time(path)} |"
+         for path in sorted(Path("../exercises").glob("1[0-9]_*.ipynb"))]
+study_table = "\n".join(["| stage | notebook | study time, as its header states it |", "|---|---|---|", *rows])
+print(f"{len(rows)} study-time statements read from the notebooks' headers")
+
+# %% [markdown]
+# {{ study_table }}
+#
+# One stage a week makes a one-semester module. Stuck on a term? The
 # [glossary](../docs/glossary.md) defines each one and says which notebook introduces it.
 #
 # Each exercise in `exercises/` has the stage's number, e.g.
