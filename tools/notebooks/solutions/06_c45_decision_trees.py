@@ -33,6 +33,28 @@
 #
 # The running example is Quinlan's golf data (C4.5, Figure 1-2): 14 days, and whether golf was played.
 #
+# **Objectives.** After this exercise you can
+#
+# 1. compute entropy, information gain and gain ratio, and say why C4.5 divides the gain by the split information;
+# 2. choose C4.5's threshold for a continuous attribute and grow a tree by divide and conquer;
+# 3. decide with the pessimistic error estimate whether a subtree is pruned.
+#
+# | what you write | time | difficulty |
+# |---|---|---|
+# | `entropy` | about 5 minutes | easy |
+# | `information_gain` | about 8 minutes | easy |
+# | `gain_ratio` | about 7 minutes | easy |
+# | `best_threshold` | about 12 minutes | medium |
+# | `grow_tree` | about 12 minutes | hard |
+# | `pessimistic_error` | about 8 minutes | medium |
+# | `pruning_errors` | about 8 minutes | medium |
+#
+# **Prerequisites:** lecture [06](../notebooks/06_c45_decision_trees.ipynb) sections 2 to 5 (entropy, gain ratio,
+# thresholds, divide and conquer), and its optional section 6 (pessimistic pruning) for tasks 6 and 7. **Study
+# time:** about 60 minutes. Terms ([C4.5](../docs/glossary.md), [entropy, gain ratio,
+# pruning](../docs/glossary.md), [LfD](../docs/glossary.md)) are explained in the course's
+# [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
 # implementation (`rlfd_teach.c45`): it says ✓, or shows the first input where your answer differs, both values,
@@ -70,7 +92,7 @@ for day, (row, label) in enumerate(zip(X_golf, y_golf), start=1):
 # $\log_2 k$ for $k$ equally frequent classes. The golf data has 9 Play and 5 Don't Play:
 # $\mathrm{info}(T) = -\tfrac{9}{14}\log_2\tfrac{9}{14} - \tfrac{5}{14}\log_2\tfrac{5}{14} = 0.940$ bits.
 #
-# **Task 1.** Write `entropy(labels)`: `labels` is an integer array of class labels; return $\mathrm{info}$ in bits
+# **Task 1** *(about 5 minutes, easy).* Write `entropy(labels)`: `labels` is an integer array of class labels; return $\mathrm{info}$ in bits
 # as a number. (Classes that do not occur contribute nothing.)
 
 # %% nbgrader={"grade": false, "grade_id": "entropy", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -98,7 +120,7 @@ check.entropy(entropy)
 # On the golf data, outlook splits the days into sunny (2 Play, 3 Don't), overcast (4, 0) and rain (3, 2):
 # $\mathrm{gain} = 0.940 - \tfrac{5}{14}0.971 - \tfrac{4}{14}0 - \tfrac{5}{14}0.971 = 0.247$ bits.
 #
-# **Task 2.** Write `information_gain(values, labels)` for a nominal attribute: `values` holds each case's value
+# **Task 2** *(about 8 minutes, easy).* Write `information_gain(values, labels)` for a nominal attribute: `values` holds each case's value
 # (an integer code), `labels` its class. Use your `entropy`.
 
 # %% nbgrader={"grade": false, "grade_id": "information_gain", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -127,7 +149,7 @@ check.information_gain(information_gain)
 # Outlook's 5/4/5 split has split information 1.577 bits, so its gain ratio is $0.247 / 1.577 = 0.156$. A test
 # with a single outcome does not split anything: its split information is 0 and C4.5 gives it gain ratio 0.
 #
-# **Task 3.** Write `gain_ratio(values, labels)`, with the same arguments as `information_gain`.
+# **Task 3** *(about 7 minutes, easy).* Write `gain_ratio(values, labels)`, with the same arguments as `information_gain`.
 
 # %% nbgrader={"grade": false, "grade_id": "gain_ratio", "locked": false, "schema_version": 3, "solution": true, "task": false}
 def gain_ratio(values, labels):
@@ -162,7 +184,7 @@ for column in (0, 3):
 # On the sunny days, humidity is 70, 70 | 85, 90, 95 (Play, Play | Don't, Don't, Don't): the best cut is between 70
 # and 85, and $t = 70$.
 #
-# **Task 4.** Write `best_threshold(values, labels)`: `values` is a float array (the attribute, unsorted),
+# **Task 4** *(about 12 minutes, medium).* Write `best_threshold(values, labels)`: `values` is a float array (the attribute, unsorted),
 # `labels` the classes. Return $t$, the largest value on the left-hand side of the best admissible cut. (The checks
 # only use attributes that have such a cut.)
 
@@ -213,7 +235,7 @@ for column in (1, 2):
 # `[(0, 2.5, -1), (-1, 0.0, 0), (1, 7.0, -1), (-1, 0.0, 1), (-1, 0.0, 0)]` reads "if $x_0 \le 2.5$ then class 0,
 # else if $x_1 \le 7$ then class 1 else class 0".
 #
-# **Task 5.** Write `grow_tree(X, y, rows)`: `X` has shape `(n_cases, n_features)`, `y` holds the class labels
+# **Task 5** *(about 12 minutes, hard).* Write `grow_tree(X, y, rows)`: `X` has shape `(n_cases, n_features)`, `y` holds the class labels
 # $0, 1, \dots$ and `rows` the row indices of the cases at this node (`np.arange(len(y))` at the root). Return the
 # list of the subtree's nodes. A leaf's label is its most frequent class, the smallest label on ties
 # (`np.argmax(np.bincount(...))`).
@@ -292,7 +314,7 @@ print(f"\n{len(tree)} nodes; training accuracy {accuracy:.3f}")
 #
 # $$U_{CF}(E, N) = \frac{f + \frac{z^2}{2N} + z\sqrt{\frac{f}{N} - \frac{f^2}{N} + \frac{z^2}{4N^2}}}{1 + \frac{z^2}{N}}.$$
 #
-# **Task 6.** Write `pessimistic_error(n_cases, n_errors, confidence_factor)` for integers $N \ge 1$ and
+# **Task 6** *(about 8 minutes, medium).* Write `pessimistic_error(n_cases, n_errors, confidence_factor)` for integers $N \ge 1$ and
 # $0 \le E \le N$, returning the rate $U_{CF}(E, N)$.
 
 # %% nbgrader={"grade": false, "grade_id": "pessimistic_error", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -324,7 +346,7 @@ check.pessimistic_error(pessimistic_error)
 # errors; one leaf in its place holds 16 cases of which 1 is of another class, and $16 \cdot U_{25\%}(1, 16)$ is
 # smaller (Quinlan's table gives 2.512; J48's exact $z$ gives 2.476), so the subtree is pruned.
 #
-# **Task 7.** Write `pruning_errors(leaf_class_counts, confidence_factor)`: row $\ell$ of `leaf_class_counts` holds
+# **Task 7** *(about 8 minutes, medium).* Write `pruning_errors(leaf_class_counts, confidence_factor)`: row $\ell$ of `leaf_class_counts` holds
 # the number of training cases of each class at leaf $\ell$ of a subtree. Return the array
 # `[errors as a subtree, errors as one leaf]` of the predicted numbers of errors. Use your `pessimistic_error`.
 
@@ -367,3 +389,16 @@ for counts in ([[6, 0], [9, 0], [0, 1]], [[20, 1], [2, 15]], [[3, 1], [1, 2], [4
 # The library's versions, in the order of Quinlan's book: `rlfd_teach.c45.criteria` (info, gain, split info, gain
 # ratio, $U_{CF}$), `rlfd_teach.c45.splits`, `rlfd_teach.c45.grow` and `rlfd_teach.c45.prune`;
 # `rlfd_teach.c45.C45Classifier` puts them together as a scikit-learn estimator.
+#
+# **Concept question.** A test on the day's date puts every case of the golf data in a subset of its own. Which
+# test would plain information gain choose then, and what does the gain ratio do about it?
+#
+# <details><summary>Answer</summary>
+#
+# Plain gain would choose the date: every subset is pure, so the test gains all of $\mathrm{info}(T)$, the most any
+# test can gain, while it tells nothing about a new day. Its split information is as large as a partition of those
+# cases can have, so dividing by it gives the date a small gain ratio, and a test with few, informative outcomes wins.
+# </details>
+#
+# **Next:** [exercises/07_hat](07_hat.ipynb), where the tree becomes HAT's prior.
+

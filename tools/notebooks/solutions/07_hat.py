@@ -27,6 +27,25 @@
 # 1. `hat_prior`: HAT's prior $b(s, a)$ from a C4.5 tree fitted to a demonstration;
 # 2. `t_confidence_interval`: the 95% confidence interval of a mean over trials, as in every figure of the course.
 #
+# **Objectives.** After this exercise you can
+#
+# 1. build HAT's prior $b(s, a)$ from a C4.5 tree, with one column per action;
+# 2. tell the tree's global reading of a demonstration from $\Phi^D$'s local one;
+# 3. compute a 95% Student-t confidence interval over trials, and say why not the normal's.
+#
+# | what you write | time | difficulty |
+# |---|---|---|
+# | `hat_prior` | about 20 minutes | medium |
+# | `t_confidence_interval` | about 15 minutes | easy |
+# | the two comparisons (not graded) and the concept question | about 5 minutes | easy |
+#
+# **Prerequisites:** lecture [07](../notebooks/07_hat.ipynb) sections 2 and 4 (the prior $b(s, a)$ and what $B$ and
+# $C$ mean; Figure 1 complete), exercise [06](06_c45_decision_trees.ipynb) (the C4.5 tree), lecture
+# [01](../notebooks/01_mdps_and_q_learning.ipynb) section 4 (learning curves with 95% confidence intervals).
+# **Study time:** about 40 minutes. Terms ([HAT](../docs/glossary.md), [B and C](../docs/glossary.md),
+# [local and global use of demonstrations](../docs/glossary.md)) are explained in the course's
+# [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it.
 
@@ -55,7 +74,7 @@ from rlfd_teach.reproduce import shipped
 # with $[\cdot]$ 1 when the condition holds and 0 otherwise. A demonstration need not show every action; the table
 # still has one column per action.
 #
-# **Task 1.** Write `hat_prior(demo_states, demo_actions, states, B, C, n_actions)`: fit a `C45Classifier()` (default
+# **Task 1** *(about 20 minutes, medium).* Write `hat_prior(demo_states, demo_actions, states, B, C, n_actions)`: fit a `C45Classifier()` (default
 # parameters) to `demo_states` (shape `(n, d)`, already normalised) and `demo_actions` (integers), and return the
 # array $b(s, a)$ of shape `(len(states), n_actions)` for the rows of `states`.
 
@@ -106,7 +125,7 @@ print(f"the two readings disagree in {np.mean(global_choice != local_choice):.0%
 # (`scipy.stats.t.ppf(q, n - 1)`) and $c$ the confidence level, 0.95 here. The $t$ quantile, not the normal's 1.96,
 # because $s$ is itself estimated from the same few trials: with 5 trials $t_{0.975, 4} = 2.78$.
 #
-# **Task 2.** Write `t_confidence_interval(samples, confidence)`: `samples` is a 1-D array of per-trial results (at
+# **Task 2** *(about 15 minutes, easy).* Write `t_confidence_interval(samples, confidence)`: `samples` is a 1-D array of per-trial results (at
 # least two), `confidence` a level such as 0.95. Return the tuple `(mean, low, high)`.
 
 # %% nbgrader={"grade": false, "grade_id": "t_confidence_interval", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -155,5 +174,17 @@ assert np.allclose(t_confidence_interval(figure1["RL/average"], 0.95), t_interva
 #   with few trials the normal's 1.96 makes it too narrow.
 #
 # The library's versions: `rlfd_teach.priors.build_prior(rlfd_hat(B, C), demonstration, normalise)` and
-# `rlfd_teach.experiments.t_interval`. Next: [exercises/08_how_much_demonstration](08_how_much_demonstration.ipynb),
-# the statistics behind Figure 2's claims.
+# `rlfd_teach.experiments.t_interval`.
+#
+# **Concept question.** In a state far from every demonstrated state, what does each prior say: HAT's $b(s, a)$ and
+# $\Phi^D(s, a)$?
+#
+# <details><summary>Answer</summary>
+#
+# $\Phi^D$ is close to 0 for every action there (a flat plain): it expresses no preference, and the learner's own
+# start decides. The tree still names an action, by extending its thresholds to the whole state space, so HAT's
+# prior gives $B$ to that action everywhere: a global bias, right or wrong, far from anything the teacher did.
+# </details>
+#
+# **Next:** [exercises/08_how_much_demonstration](08_how_much_demonstration.ipynb), the statistics behind Figure 2's
+# claims.

@@ -28,6 +28,25 @@
 # 2. `smallest_sufficient_length`: the shortest demonstration that reaches a threshold (claims 3 and 5);
 # 3. `welch_p_value`: the one-sided Welch t-test behind "better than" (claims 1, 2 and 6).
 #
+# **Objectives.** After this exercise you can
+#
+# 1. compute the speed of learning as a mean over trials with its 95% interval, and say why the trial is the unit;
+# 2. turn "needs fewer demonstrated samples" into a smallest sufficient length with a threshold fixed in advance;
+# 3. compute a one-sided Welch t-test and read its p-value.
+#
+# | what you write | time | difficulty |
+# |---|---|---|
+# | `average_performance` | about 15 minutes | easy |
+# | `smallest_sufficient_length` | about 10 minutes | easy |
+# | `welch_p_value` | about 15 minutes | medium |
+# | the claims on the shipped results and the concept question | about 5 minutes | easy |
+#
+# **Prerequisites:** lecture [08](../notebooks/08_how_much_demonstration.ipynb) sections 2 and 3 (Figure 2 live and at
+# the paper's scale, its claims), exercise [07](07_hat.ipynb) task 2 (the t interval), lecture
+# [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb) (how a claim is tested). **Study time:** about 45 minutes.
+# Terms ([claim, criterion](../docs/glossary.md), [sample efficiency, demonstration length](../docs/glossary.md))
+# are explained in the course's [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. Then use your functions on the paper-scale results shipped with the package.
 
@@ -55,7 +74,7 @@ print("lengths:", lengths, "| scale:", figure2["meta"]["scale"])
 #
 # $$\bar x \pm t_{0.975,\, n-1}\, \frac{s}{\sqrt n}, \qquad x_i = \frac{1}{E} \sum_{e=1}^{E} \text{steps}_{i, e}.$$
 #
-# **Task 1.** Write `average_performance(curves, confidence)`: `curves` has shape `(n_trials, n_episodes)`, the steps
+# **Task 1** *(about 15 minutes, easy).* Write `average_performance(curves, confidence)`: `curves` has shape `(n_trials, n_episodes)`, the steps
 # balanced in each episode of each trial; return `(mean, low, high)` of the trials' averages at the given
 # confidence level.
 
@@ -99,7 +118,7 @@ print(f"episodes taken as 3000 samples:  {curves.mean():.1f} [{flat_low:.1f}, {f
 # the 500-step cap. "Reaches" means $\ge$, and the smallest length counts even if a longer demonstration happens to
 # fall below the threshold again.
 #
-# **Task 2.** Write `smallest_sufficient_length(lengths, values, threshold)`: `lengths` is an increasing list of
+# **Task 2** *(about 10 minutes, easy).* Write `smallest_sufficient_length(lengths, values, threshold)`: `lengths` is an increasing list of
 # demonstration lengths, `values[k]` the value measured at `lengths[k]`; return the smallest length whose value is at
 # least `threshold`. (The checks always give you a threshold that some length reaches; the library's version returns
 # `None` when none does.)
@@ -156,7 +175,7 @@ for label in learners:
 # with the sample variances $s^2$, and the one-sided p-value for $H_1$: mean($a$) > mean($b$) is
 # $P(T_\nu \ge t)$, `scipy.stats.t.sf(t, ν)`.
 #
-# **Task 3.** Write `welch_p_value(a, b)`: `a` and `b` are 1-D arrays of per-trial results (at least two each, not
+# **Task 3** *(about 15 minutes, medium).* Write `welch_p_value(a, b)`: `a` and `b` are 1-D arrays of per-trial results (at least two each, not
 # both constant); return the one-sided p-value.
 
 # %% nbgrader={"grade": false, "grade_id": "welch_p_value", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -206,3 +225,16 @@ for shaping in ("RLfD (shaping)", "RLfD (shaping, look-ahead)"):
 #
 # The library's versions: `rlfd_teach.experiments.Results.average_performance`,
 # `rlfd_teach.reproduce.claims.smallest_length` and `rlfd_teach.reproduce.claims.welch_greater`.
+#
+# **Concept question.** Twenty trials of a method reuse the same five demonstrations, four trials each. How many
+# independent samples does a claim about the method rest on, and why?
+#
+# <details><summary>Answer</summary>
+#
+# Five, one per demonstration: the four trials that learn from one demonstration share its luck (a good or a poor
+# teacher run), so they are not independent of each other. Averaging them first and testing the five
+# demonstrations' means is what the reproduction's claims do.
+# </details>
+#
+# **Next:** [exercises/09_mario](09_mario.ipynb), the Mario learner's state and its initial Q-table.
+

@@ -29,6 +29,23 @@
 #
 # Then you build the whole 7072 × 12 table with your functions and let the paper's learner start from it.
 #
+# **Objectives.** After this exercise you can
+#
+# 1. map the paper's six Mario features to a row of a Q-table and back;
+# 2. normalise them to the $[0, 1]^6$ vector that $\Phi^D$ compares;
+# 3. initialise a tabular learner with $Q_0 = \Phi^D$ and check that it speeds up learning.
+#
+# | what you write | time | difficulty |
+# |---|---|---|
+# | `mario_state_index` | about 15 minutes | medium |
+# | `mario_state_vector` | about 10 minutes | easy |
+# | `mario_initial_q` | about 20 minutes | medium |
+#
+# **Prerequisites:** lecture [09](../notebooks/09_mario.ipynb) sections 2 and 3 (the state abstraction, from a
+# demonstration to $Q_0 = \Phi^D$), exercise [04](04_demo_potential.ipynb) (your $g$ and $\Phi^D$). **Study time:**
+# about 45 minutes. Terms ([state abstraction](../docs/glossary.md), [Φᴰ](../docs/glossary.md),
+# [initialise and shape](../docs/glossary.md)) are explained in the course's [glossary](../docs/glossary.md).
+#
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it.
 
@@ -60,7 +77,7 @@ from rlfd_teach.experiments.mario import prior_table
 #   + \begin{cases} 21\,(d_y + 10) + (d_x + 10) & \text{an enemy in the window,}\\
 #                   441 & \text{no enemy } (d_x = d_y = 11).\end{cases}$$
 #
-# **Task 1.** Write `mario_state_index(features)`: `features` is a sequence of six integers in the order above;
+# **Task 1** *(about 15 minutes, medium).* Write `mario_state_index(features)`: `features` is a sequence of six integers in the order above;
 # return the index, an integer in $0, \dots, 7071$.
 
 # %% nbgrader={"grade": false, "grade_id": "mario_state_index", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -101,7 +118,7 @@ print(f"index(features(i)) == i for all {MARIO.n_states} states: {np.array_equal
 # so the window spreads over $[0, 20/21]$, and "no enemy" ($d_x = d_y = 11$) lands at exactly 1, one more, distant,
 # position just beyond the far corner.
 #
-# **Task 2.** Write `mario_state_vector(features)`: return $\bar s$ as a NumPy array of six floats.
+# **Task 2** *(about 10 minutes, easy).* Write `mario_state_vector(features)`: return $\bar s$ as a NumPy array of six floats.
 
 # %% nbgrader={"grade": false, "grade_id": "mario_state_vector", "locked": false, "schema_version": 3, "solution": true, "task": false}
 def mario_state_vector(features):
@@ -126,7 +143,7 @@ check.mario_state_vector(mario_state_vector)
 # the max over the demonstrated samples *with the same action* $a$ (0 when $a$ was never demonstrated), with
 # Σ = σI, so σ is a variance.
 #
-# **Task 3.** Write `mario_initial_q(demo_features, demo_actions, query_features, sigma)`: `demo_features` is an
+# **Task 3** *(about 20 minutes, medium).* Write `mario_initial_q(demo_features, demo_actions, query_features, sigma)`: `demo_features` is an
 # array `(n, 6)` of demonstrated abstract states (raw features, not normalised), `demo_actions` their actions
 # (integers 0 to 11), `query_features` an array `(m, 6)` of states to evaluate. Return the array of shape `(m, 12)`
 # whose row $i$ is $Q_0$ of query $i$. Use your `mario_state_vector`.
@@ -203,4 +220,18 @@ assert averages["Q₀ = your Φᴰ"] > averages["RL"], "your Φᴰ should speed 
 #   table `prior_table(rlfd_shaping(0.5, initialise=True, shape=False), demonstration)` of the library.
 #
 # The library's versions: `rlfd_teach.domains.mario.observation_index`, `observation_vector` and
-# `rlfd_teach.experiments.mario.prior_table`. Next: [notebooks/10_beyond_the_paper](../notebooks/10_beyond_the_paper.ipynb).
+# `rlfd_teach.experiments.mario.prior_table`.
+#
+# **Concept question.** Why does $\Phi^D$ compare the normalised vectors $\bar s$ and not the states' table
+# indices?
+#
+# <details><summary>Answer</summary>
+#
+# The Gaussian treats a small distance as "similar". Neighbouring indices need not be similar states (one boolean
+# flips, and the index jumps by a whole block), and states one block apart can differ in little; the index order
+# is a bookkeeping choice. In $\bar s$ each feature is a coordinate on the same $[0, 1]$ scale, so distance means
+# difference in the features, and σ has the same meaning in every direction.
+# </details>
+#
+# **Next:** the capstone exercise [exercises/10_capstone_rlfd](10_capstone_rlfd.ipynb), where you build RLfD
+# yourself, and lecture [10 · Beyond the paper](../notebooks/10_beyond_the_paper.ipynb).
