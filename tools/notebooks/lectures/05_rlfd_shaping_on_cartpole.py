@@ -134,6 +134,123 @@ assert made_up["80 steps worse"][0]["p"] > 0.999 and not made_up["80 steps worse
 # relative improvement) for the real runs.
 
 # %% [markdown]
+# ### The same data, per trial and per demonstration
+#
+# Why insist on the demonstration? Take the shipped Figure 1 runs of RLfD (shaping) and RLfD (HAT): 100 trials
+# each, and trial $i$ of either method learned from demonstration $i \bmod 10$, the *same* ten demonstrations for
+# both. Each trial's number is its steps balanced per episode, averaged over learning. Treated as 100 independent
+# observations per method, the trials give one p-value; averaged per demonstration first (ten numbers per method,
+# paired by demonstration), they give another.
+#
+# **Predict, then run.** Is HAT worse than shaping? How small will the one-sided p be when the 100 trials are
+# counted as 100 observations, and how small when the ten demonstrations are?
+#
+# <details><summary>Answer (open after running the next three cells)</summary>
+#
+# Per trial, p is tiny: HAT looks clearly worse. Per demonstration it is not even under α = 0.05, and after the
+# correction for the other tests of Figure 1 it is further from it. The two tests see the same means; what differs
+# is how much they believe those means. HAT's ten demonstration means spread from far below shaping's to far above,
+# and the ten trials of one demonstration agree with each other: 100 trials carry barely more information than ten.
+# A small simulation with no true difference shows that counting trials rejects far more often than the 5% a test
+# at α = 0.05 promises.
+# </details>
+
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cells;
+# their outputs stay folded until you click them)*
+
+# %% jupyter={"outputs_hidden": true}
+from rlfd_teach.reproduce.statistics import Sample, contrast, trial_level
+
+
+def as_results(data, label):
+    # A method's shipped per-trial numbers as Results, each trial's curve replaced by its average over episodes.
+    return Results(curves=data[f"{label}/average"].astype(float)[:, np.newaxis],
+                   final=data[f"{label}/final"].astype(float), final_explore=data[f"{label}/final_explore"])
+
+
+figure1 = shipped.load("cartpole-fig1")
+arms = {label: Sample.by_demonstration(figure1[f"{label}/average"], source="Figure 1's demonstrations")
+        for label in ("RLfD (shaping)", "RLfD (HAT)")}
+fig, ax = plt.subplots(figsize=(7.5, 3.4))
+for offset, (label, sample) in zip((-0.15, 0.15), arms.items()):
+    ax.scatter(sample.clusters + offset, sample.values, s=9, alpha=0.35, color=colour(label))
+    ax.scatter(np.arange(10) + offset, sample.means(), s=60, marker="D", color=colour(label),
+               edgecolor="black", label=f"{label}: mean of each demonstration's 10 trials")
+ax.set(xlabel="demonstration", ylabel="steps per episode (average over learning)", xticks=range(10),
+       title="Figure 1: one dot per trial, a diamond per demonstration")
+ax.legend(frameon=False, fontsize=8, loc="lower left")
+ax.grid(alpha=0.3)
+plt.show()
+
+# %% jupyter={"outputs_hidden": true}
+print("Your prediction, checked:")
+per_trial = trial_level(arms["RLfD (shaping)"], arms["RLfD (HAT)"])  # 100 + 100 trials, Welch
+per_demo = contrast(arms["RLfD (shaping)"], arms["RLfD (HAT)"])  # 10 paired demonstration means
+for name, test in (("per trial (pseudo-replicated)", per_trial), ("per demonstration", per_demo)):
+    print(f"  {name:30s} shaping − HAT = {test['difference']:+5.1f} steps, 95% CI "
+          f"[{test['ci95'][0]:+6.1f}, {test['ci95'][1]:+6.1f}], df = {test['df']:5.1f}, p = {test['p']:.2g}")
+figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
+claim_2 = next(claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 2)
+hat_test = next(test for name, test in claim_2.tests.items() if "HAT" in name)
+print(f"  claim 2's test (shaping > HAT by the 5-step SESOI): per trial p = {hat_test['trial_level']['p']:.2g}, "
+      f"per demonstration p = {hat_test['p']:.2g}, Holm-adjusted over Figure 1's tests p = {hat_test['p_holm']:.2g}")
+
+
+def intraclass(sample):
+    # The share of a trial's variance that lies between demonstrations (one-way ANOVA estimate, equal cluster sizes).
+    per = sample.values.size // sample.means().size
+    within = np.mean([sample.values[sample.clusters == k].var(ddof=1) for k in np.unique(sample.clusters)])
+    between = max(sample.means().var(ddof=1) - within / per, 0.0)
+    return between / (between + within), per
+
+
+icc, per_demo_trials = intraclass(arms["RLfD (HAT)"])
+effective_n = 100 / (1 + (per_demo_trials - 1) * icc)
+print(f"  HAT's intraclass correlation {icc:.2f}: its 100 trials are worth about {effective_n:.0f} independent ones")
+# the paragraph below: per trial p < 0.001, per demonstration not significant, before and after Holm
+assert per_trial["p"] < 0.001 and hat_test["trial_level"]["p"] < 0.001
+assert per_demo["p"] > 0.05 and hat_test["p_holm"] > 0.05 and per_demo["paired"]
+assert icc > 0.5 and effective_n < 20
+
+# %% jupyter={"outputs_hidden": true}
+def null_rejections(n_sims=2000, n_demos=10, trials_each=10, spread=1.0, noise=1.0, seed=5):
+    # Both methods equally good; each (method, demonstration) pair has its own effect. How often does each test reject?
+    rng = np.random.default_rng(seed)
+    rejected = np.zeros(2)
+    for _ in range(n_sims):
+        effects = np.tile(rng.normal(0, spread, size=(2, n_demos)), trials_each)  # trial i: demonstration i mod 10
+        values = effects + rng.normal(0, noise, size=effects.shape)
+        a, b = (Sample.by_demonstration(v, n_demos, source="simulated") for v in values)
+        rejected += [trial_level(a, b)["p"] < 0.05, contrast(a, b)["p"] < 0.05]
+    return rejected / n_sims
+
+
+SPREAD, NOISE = 1.0, 1.0  # the demonstrations' effects and the trials' own noise (standard deviations)
+null_per_trial, null_per_demo = null_rejections(spread=SPREAD, noise=NOISE)
+print(f"no true difference, 10 demonstrations × 10 trials, intraclass correlation "
+      f"{SPREAD**2 / (SPREAD**2 + NOISE**2):.2f}, 2000 simulated studies:\n"
+      f"  the per-trial test rejects in {null_per_trial:.0%}, the per-demonstration test in {null_per_demo:.1%}"
+      f" (a test at α = 0.05 should reject in 5%)")
+# the paragraph below: counting trials rejects far too often; counting demonstrations keeps its 5%
+assert null_per_trial > 0.15 and 0.02 <= null_per_demo <= 0.10
+
+# %% [markdown]
+# The means are the same in both analyses; the uncertainty is not. The trial-level test computes its standard
+# error as if each of the 100 trials were a fresh draw, but ten trials of one demonstration share that
+# demonstration's luck: under HAT, the **intraclass correlation** (the share of a trial's variance that lies
+# between demonstrations) is {{ icc:.2f }}. With $m$ trials per demonstration and correlation $\rho$, $N$ trials
+# are worth $N / (1 + (m - 1)\rho)$ independent ones (the *design effect*), here about {{ effective_n:.0f }}:
+# close to the ten demonstrations, nowhere near 100. Counted as 100 observations, the trials give
+# p = {{ per_trial['p']:.1g }}; counted as ten demonstrations, p = {{ per_demo['p']:.2f }}, and claim 2's
+# Holm-adjusted p is {{ hat_test['p_holm']:.2f }}. What the paper's "HAT does worse" would need is more
+# *demonstrations*, not more trials of the same ones.
+#
+# The simulation makes the same point without any reinforcement learning: two equally good methods, each
+# demonstration with its own effect. Per trial, "significant at 5%" comes up in {{ null_per_trial:.0% }} of the
+# simulated studies; per demonstration, in {{ null_per_demo:.1% }}, as a 5% test should.
+
+# %% [markdown]
 # ## 1 · The set-up of Figure 1
 #
 # "We will use a range of different demonstrations, varying in length and demonstrator [...]. For each type, we
@@ -322,13 +439,6 @@ assert shortfall > 0 and overtaken < 200 and recipe[-200:].mean() < recipe[50:10
 assert figure1["RLfD (shaping)/final_explore"].mean() < figure1["RLfD (shaping)/final"].mean() - 50
 
 
-def as_results(data, label):
-    # A method's shipped per-trial numbers as Results, each trial's curve replaced by its average over episodes.
-    return Results(curves=data[f"{label}/average"].astype(float)[:, np.newaxis],
-                   final=data[f"{label}/final"].astype(float), final_explore=data[f"{label}/final_explore"])
-
-
-figure1_results = {label: as_results(figure1, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
 claim_1 = [claim for claim in figure1_claims(figure1_results, "RLfD (shaping)") if claim.number == 1]
 report = claims_markdown("Figure 1, claim 1, as the paper describes RLfD (shaping)", claim_1, heading_level=3)
 display(Markdown(report))  # an H3 heading: a report inside this notebook's section 4

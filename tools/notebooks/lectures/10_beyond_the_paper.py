@@ -45,7 +45,7 @@
 # [09](09_mario.ipynb) (MiniMario). The [glossary](../docs/glossary.md) explains the course's terms; the paper is
 # [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** About 70 minutes of reading with the two predict-then-run questions, plus 15 minutes if you
+# **Study time.** About 75 minutes of reading with the three predict-then-run questions, plus 15 minutes if you
 # record demonstrations of your own; there is no exercise, but every section ends in an experiment to extend.
 #
 # 1. your own demonstrations, in Cart Pole and in MiniMario, and how consistent they are;
@@ -499,13 +499,72 @@ assert min(sigma_average[s] for s in (0.02, 0.5, 2.0)) <= averaged[0].mean() < s
 # the reward's form, $\theta_0$ (zero, or *pessimistic*: the return of the worst episode) and how "initialise" is
 # realised under tile coding; then it combines the *promising* changes by a rule fixed before any run. Every
 # reading is judged by exactly the criteria of Figures 1 and 2 (claims 3–6 at lengths 2, 8, 128 and 2048), never
-# tuned per reading. The course ships one run of the sweep; its verdicts, as a table and a heat map:
+# tuned per reading. The course ships one run of the sweep.
+#
+# ### Before the verdicts: one claim, many readings, many chances
+#
+# A sweep is many tests. Each claim is tested under every reading of the sweep, and a test at α = 0.05 rejects a
+# true null hypothesis once in twenty: a claim that holds under *no* reading would still look "significant" under
+# about one reading of a grid this size by chance alone. So the study treats each claim across all its readings as
+# one **family** and keeps the chance of even one false "holds" in it at 5%, by Holm's step-down procedure (Holm,
+# 1979): sort the family's $m$ p-values, compare the smallest with $\alpha/m$, the next with $\alpha/(m-1)$, and
+# so on, stopping at the first that fails. Equivalently, the $i$-th smallest p is adjusted to
+# $\max_{j \le i} (m - j + 1)\,p_{(j)}$ and compared with α. A very small p survives the multiplication; a p of a
+# few per cent among twenty tests does not.
+#
+# **Predict, then run.** Claim 2 (HAT does worse than shaping, and LfD alone is far from the cap) has a test under
+# every reading. Under how many readings is its raw p < 0.05, and under how many is its Holm-adjusted p < 0.05?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# Several readings give claim 2 a raw p < 0.05, but most of those p-values are only moderately small, and
+# multiplied by the number of tests still standing they exceed α: only one reading survives. Claims whose evidence
+# is overwhelming (claim 1 under a pessimistic θ₀) keep their verdict. The correction removes the marginal
+# "holds", the ones a sweep of this size would produce by chance.
+# </details>
 
-# %%
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
 from rlfd_teach.reproduce import claims_heat_map, shipped
+from rlfd_teach.reproduce.statistics import ALPHA, holm
 
+print("Your prediction, checked:")
 sweep = shipped.load("cartpole-sensitivity")
 meta = sweep["meta"]
+raw_held, holm_held = {}, {}
+print(f"  {'claim':5s} {'tests':>5s} {'raw p < 0.05':>13s} {'Holm p < 0.05':>14s}")
+for number in ("1", "2", "3", "4", "5", "6"):
+    tested = [reading["claims"][number] for reading in meta["readings"] if reading["claims"][number]["p"] is not None]
+    if not tested:
+        continue  # claims 3 and 4 are thresholds on point estimates, with no test to correct
+    raw_held[number] = sum(claim["p"] < ALPHA for claim in tested)
+    holm_held[number] = sum(claim["p_holm"] < ALPHA for claim in tested)
+    print(f"  {number:5s} {len(tested):5d} {raw_held[number]:13d} {holm_held[number]:14d}")
+claim_1_p = [reading["claims"]["1"]["p"] for reading in meta["readings"]]
+print(f"  claim 1's family: Holm's step-down of its {len(claim_1_p)} raw p-values gives the digest's adjusted ones")
+# the paragraph below: the correction is Holm's over the readings; it removes claim 2's marginal rejections only
+assert np.allclose(holm(claim_1_p), [reading["claims"]["1"]["p_holm"] for reading in meta["readings"]])
+assert raw_held["2"] >= 4 and holm_held["2"] == 1 and sum(raw_held.values()) > sum(holm_held.values())
+STRONG, MARGINAL = 0.001, 0.01  # claim 1's raw p-values: very small, and merely under α
+claim_1_holm = {reading["claims"]["1"]["p"]: reading["claims"]["1"]["p_holm"] for reading in meta["readings"]}
+assert all(adjusted < ALPHA for p, adjusted in claim_1_holm.items() if p < STRONG)
+assert all(adjusted > ALPHA for p, adjusted in claim_1_holm.items() if MARGINAL < p < ALPHA)
+assert any(MARGINAL < p < ALPHA for p in claim_1_holm)
+assert holm_held["1"] < raw_held["1"]
+
+# %% [markdown]
+# Of the {{ len(meta['readings']) }} readings, claim 2's raw p is under α for {{ raw_held['2'] }} and its
+# Holm-adjusted p for {{ holm_held['2'] }}; over all the tested claims, {{ sum(raw_held.values()) }} raw
+# rejections become {{ sum(holm_held.values()) }}. Claim 1 keeps {{ holm_held['1'] }} of its {{ raw_held['1'] }}:
+# every raw p under {{ STRONG }} survives the correction, and the ones between {{ MARGINAL }} and α do not. The
+# verdicts below are the corrected ones.
+#
+# The shipped sweep's verdicts, as a table and a heat map:
+
+# %%
 readings = {reading["label"]: reading for reading in meta["readings"]}
 print(f"the shipped sweep: {meta['scale']['n_trials']} trials × {meta['scale']['n_episodes']} episodes per point, "
       f"{len(readings)} readings\n")
