@@ -38,9 +38,12 @@ def _cached(trial: Trial, key: str, use_cache: bool) -> dict | None:
     return result_cache.load(key, _expected_shapes(trial)) if use_cache else None
 
 
-def _run_one(trial: Trial, use_cache: bool) -> dict:
-    """One trial, served from the cache when it is there, stored in it when computed (runs on any worker)."""
-    key = trial.key()
+def _run_one(trial: Trial, use_cache: bool, key: str) -> dict:
+    """One trial, served from the cache when it is there, stored in it when computed (runs on any worker).
+
+    ``key`` is ``trial.key()`` as the client computed it, so a worker neither hashes the trial again nor
+    scans the code path in its own process, and stores the outcome under the very key the client reads.
+    """
     stored = _cached(trial, key, use_cache)
     if stored is not None:
         return stored
@@ -123,7 +126,7 @@ def run_plans(plans: list[TrialPlan], backend, bar=None) -> list[Results]:
     for (trial, use_cache), key in zip(trials, keys):
         if key not in outcomes:
             outcomes[key] = _cached(trial, key, use_cache)
-    missing = {key: job for job, key in zip(trials, keys) if outcomes[key] is None}
+    missing = {key: (*job, key) for job, key in zip(trials, keys) if outcomes[key] is None}
     count_reused(bar, len(trials) - len(missing))
     for key, outcome in zip(missing, backend.map(_run_one, list(missing.values()), bar)):
         outcomes[key] = outcome
