@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..experiments.backends import trial_backend, using
 from ..validation import check_choice, check_int, check_n_jobs
-from . import ablation, cartpole, mario, sensitivity, shipped
+from . import ablation, cartpole, holdout, mario, sensitivity, shipped
 from .ablation import variants
 from .cartpole import FIGURE1_LENGTH, cartpole_demonstrations
 from .cartpole_claims import figure1_claims, figure2_claims
@@ -31,6 +31,7 @@ REPRODUCTIONS = {
     "cartpole-fig2": cartpole.figure2,
     "cartpole-ablation": ablation.ablation,
     "cartpole-sensitivity": sensitivity.sensitivity,
+    "cartpole-holdout": holdout.holdout,
     "mario-fig3": mario.figure3,
     "mario-fig4": mario.figure4,
 }

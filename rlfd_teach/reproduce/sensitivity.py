@@ -133,6 +133,21 @@ QUESTIONS = {
 }
 
 
+def task_change(reading: Reading) -> str | None:
+    """Why ``reading`` changes the task itself rather than a choice the paper leaves open (None if it does not).
+
+    Every reading is flagged wherever it appears: −1 per step pays an agent to fail early, and a cap other
+    than 500 changes the episode budget (a trial's steps are fixed, so a long cap runs fewer episodes).
+    """
+    reasons = []
+    if reading.reward == "cost":
+        reasons.append("−1 per step: an agent gains by failing early")
+    if reading.cap != DEFAULT.cap:
+        reasons.append(f"a {reading.cap}-step cap changes the task: success is {reading.cap} steps balanced, in "
+                       f"{reading.n_episodes(Scale())} episodes at the paper's scale")
+    return "; ".join(reasons) or None
+
+
 def single_readings() -> list[Reading]:
     """The default, then each other choice of each question alone."""
     return [DEFAULT] + [dataclasses.replace(DEFAULT, **{name: value})
@@ -459,6 +474,33 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
     decide_readings(verdicts)
 
     smallest = smallest_readings(verdicts)
+    summary = {
+        "figure": "cartpole-sensitivity", "scale": scale.__dict__, "lengths": list(LENGTHS),
+        "questions": {name: list(choices) for name, choices in QUESTIONS.items()},
+        "readings": readings_summary(verdicts),
+        "promising": [reading.label for reading in chosen],
+        "smallest readings where all claims hold": [reading.label for reading in smallest],
+    }
+    preamble = (scale_note(scale) + "\n\n" + all_held_answer(smallest) + "\n\nPromising single changes (stage 2 "
+                "combines them): " + (", ".join(r.label for r in chosen) or "none") + ".\n\n" + claims_table(verdicts))
+    write_study(out, "sensitivity", results, verdicts, summary, "Cart Pole: under which reading do the paper's claims "
+                "hold?", preamble, with_curves=[DEFAULT, *smallest])
+    return summary
+
+
+def all_held_answer(smallest: list[Reading]) -> str:
+    """The study's answer in one sentence: the fewest changes under which all six claims hold, or that none does."""
+    return ("All six claims hold under: " + "; ".join(f"**{r.label}**" for r in smallest) + "."
+            if smallest else "**No reading in the grid makes all six claims hold.**")
+
+
+def write_study(out: Path, name: str, results: dict, verdicts: dict, summary: dict, title: str, preamble: str,
+                with_curves: list[Reading]) -> None:
+    """A study of readings on disk: the heat map, every trial's curves and rows, summary.md and the digest.
+
+    ``results`` and ``verdicts`` by reading as :meth:`Sweep.run` and :func:`decide_readings` give them;
+    the shipped digest keeps Figure 1's curves of the readings ``with_curves``.
+    """
     arrays, trial_rows = {"lengths": np.array(LENGTHS)}, []
     for reading, r in results.items():
         arrays[f"{reading.label}/RL/curves"] = r["RL"].curves
@@ -469,23 +511,10 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
                 arrays[f"{reading.label}/{label}/{kind}"] = np.stack([getattr(x, kind) for x in r[label]])
             for length, x in zip(LENGTHS, r[label]):
                 trial_rows += [[reading.label, *row] for row in summary_rows(label, length, x)]
-    summary = {
-        "figure": "cartpole-sensitivity", "scale": scale.__dict__, "lengths": list(LENGTHS),
-        "questions": {name: list(choices) for name, choices in QUESTIONS.items()},
-        "readings": readings_summary(verdicts),
-        "promising": [reading.label for reading in chosen],
-        "smallest readings where all claims hold": [reading.label for reading in smallest],
-    }
-    answer = ("All six claims hold under: " + "; ".join(f"**{r.label}**" for r in smallest) + "."
-              if smallest else "**No reading in the grid makes all six claims hold.**")
-    preamble = (scale_note(scale) + "\n\n" + answer + "\n\nPromising single changes (stage 2 combines them): "
-                + (", ".join(r.label for r in chosen) or "none") + ".\n\n" + claims_table(verdicts))
     claims = {None: verdicts[DEFAULT],
               **{reading.label: verdicts[reading] for reading in verdicts if reading != DEFAULT}}
-    write_reproduction(out, "sensitivity", claims_heat_map(summary["readings"]), arrays, ["reading", *TRIAL_HEADER],
-                       trial_rows, None, summary, claims, "Cart Pole: under which reading do the paper's claims hold?",
-                       preamble,
-                       shipped_arrays=shipped_arrays(results, [DEFAULT, *smallest]),
+    write_reproduction(out, name, claims_heat_map(summary["readings"]), arrays, ["reading", *TRIAL_HEADER],
+                       trial_rows, None, summary, claims, title, preamble,
+                       shipped_arrays=shipped_arrays(results, with_curves),
                        reading_title="The same claims under the reading '{label}'",
                        reading_note="Each change is from the default reading (docs/reproduction.md); same criteria.")
-    return summary
