@@ -23,6 +23,10 @@ Its **user**: when the grader runs as root, bubblewrap keeps only the
 :mod:`rlfd_teach.grading.sandbox` becomes an unprivileged uid of its own
 (:func:`sandbox_uid`) before any student code runs; otherwise bubblewrap maps
 the grader's user to uid 65534 in a user namespace of its own.
+
+Its **system calls**: with ``--seccomp FD`` bubblewrap reads the grader's
+seccomp filter (:mod:`rlfd_teach.grading.seccomp`) from a pipe and loads it
+just before it starts the kernel, which inherits it with everything it starts.
 """
 
 from __future__ import annotations
@@ -127,8 +131,12 @@ def view_arguments(readable: list[str], channel: str | None, disk_mb: int) -> li
     return arguments
 
 
-def command(channel: str | None, readable: list[str], disk_mb: int) -> list[str]:
-    """The ``bwrap ...`` prefix of the kernel's command line (the kernel's own command follows it)."""
+def command(channel: str | None, readable: list[str], disk_mb: int, seccomp_fd: int | None = None) -> list[str]:
+    """The ``bwrap ...`` prefix of the kernel's command line (the kernel's own command follows it).
+
+    ``seccomp_fd`` is a descriptor the kernel's process inherits, from which
+    bubblewrap reads the seccomp filter (``None``: no filter).
+    """
     path = executable() or "bwrap"
     namespaces = ["--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts", "--unshare-cgroup-try",
                   "--die-with-parent", "--new-session", "--hostname", "sandbox", "--cap-drop", "ALL"]
@@ -136,4 +144,5 @@ def command(channel: str | None, readable: list[str], disk_mb: int) -> list[str]
         user = ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID"]
     else:
         user = ["--unshare-user", "--uid", str(NOBODY), "--gid", str(NOBODY)]
-    return [path, *namespaces, *user, *view_arguments(readable, channel, disk_mb), "--"]
+    calls = [] if seccomp_fd is None else ["--seccomp", str(seccomp_fd)]
+    return [path, *namespaces, *user, *calls, *view_arguments(readable, channel, disk_mb), "--"]

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import os
 
-from . import cgroup, landlock
+from . import cgroup, landlock, seccomp
 from .runner import Limits
 
 
 def describe_isolation(sandboxed: bool = True, limits: Limits = Limits()) -> str:
     """What the sandbox enforces on this machine, in a few words."""
-    groups = cgroup.controllers().describe()
+    groups = f"{cgroup.controllers().describe()}; {seccomp.describe()}"
     if not sandboxed:
         return ("NO SANDBOX (--unsafe-no-sandbox): resource limits only; submissions can read and write "
                 f"whatever your user can, and reach the network; {groups}")

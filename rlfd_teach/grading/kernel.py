@@ -41,7 +41,7 @@ from jupyter_client.manager import AsyncKernelManager
 from nbclient import NotebookClient
 
 from ..checks.wire import OUTCOMES_MIME
-from . import bwrap, cgroup
+from . import bwrap, cgroup, seccomp
 from .agent import AgentClient
 from .sandbox import write_config
 
@@ -289,8 +289,9 @@ def _log_tail(folder: Path) -> str:
         return ""
 
 
-def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool, slot: int) -> tuple[list, dict]:
-    """The kernel's command line and the folders it will use (home, tmp)."""
+def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool, slot: int,
+                    seccomp_fd: int | None = None) -> tuple[list, dict]:
+    """The kernel's command line and the folders it will use (home, tmp); bubblewrap reads ``seccomp_fd``."""
     root = bwrap.WRITABLE if sandboxed else str(folder)
     home, tmp = f"{root}/home", f"{root}/tmp"
     readable = readable_paths()
@@ -299,11 +300,12 @@ def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool
                           cpu_seconds=int(limits.total_timeout * 2 + 60), file_mb=limits.file_mb,
                           processes=limits.processes, home=home, tmp=tmp, uid=uid,
                           readable=readable + ["/usr", "/proc", "/dev"],  # /proc: of its own PID namespace only
-                          writable=[bwrap.WRITABLE, os.devnull], sockets=[str(channel)], confine=sandboxed)
+                          writable=[bwrap.WRITABLE, os.devnull], sockets=[str(channel)], confine=sandboxed,
+                          seccomp_filter=seccomp_fd is not None if sandboxed else seccomp.unavailable_reason() is None)
     if uid is not None:
         os.chown(channel, uid, uid)  # the kernel makes its sockets here
     kernel = [sys.executable, "-m", "rlfd_teach.grading.sandbox", str(config), "-f", "{connection_file}"]
-    prefix = bwrap.command(str(channel), readable, limits.disk_mb) if sandboxed else []
+    prefix = bwrap.command(str(channel), readable, limits.disk_mb, seccomp_fd) if sandboxed else []
     return prefix + kernel, {"home": home, "tmp": tmp, "uid": uid}
 
 
@@ -341,19 +343,23 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
     channel.chmod(0o755)
     log = open(folder / "kernel.log", "wb")
     client = manager = agent = group = None
+    calls = seccomp.program_fd() if sandboxed and seccomp.unavailable_reason() is None else None
     try:
-        argv, where = _kernel_command(folder, channel, limits, sandboxed, slot)
+        argv, where = _kernel_command(folder, channel, limits, sandboxed, slot, calls)
         if cgroup.controllers().available:
             group = cgroup.KernelCgroup(cgroup.controllers(), limits.memory_mb << 20, limits.processes)
             argv = group.command(argv)
         else:  # the weaker mode, said out loud (once per process, on stderr)
             warnings.warn(f"rlfd-teach grade: {cgroup.controllers().describe()}", RuntimeWarning, stacklevel=1)
+        if seccomp.unavailable_reason() is not None:  # the same
+            warnings.warn(f"rlfd-teach grade: {seccomp.describe()}", RuntimeWarning, stacklevel=1)
         manager = SandboxKernelManager(argv, connection_file=str(channel / "kernel.json"), transport="ipc",
                                        ip=str(channel / "k"))
         manager.context.setsockopt(zmq.MAXMSGSIZE, MAX_MESSAGE_BYTES)  # every socket of this kernel's
         manager.context.setsockopt(zmq.RCVHWM, QUEUED_MESSAGES)
         await manager.start_kernel(cwd=str(channel), env=kernel_environment(where["home"], where["tmp"]),
-                                   stdout=log, stderr=log, extra_arguments=["--HistoryManager.hist_file=:memory:"])
+                                   stdout=log, stderr=log, extra_arguments=["--HistoryManager.hist_file=:memory:"],
+                                   pass_fds=() if calls is None else (calls,))
         client = CappedClient(notebook, output_bytes=limits.output_kb << 10, km=manager, allow_errors=True,
                               interrupt_on_timeout=True, record_timing=False,
                               store_widget_state=False, iopub_timeout=10, raise_on_iopub_timeout=False,
@@ -383,6 +389,8 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
                 pass
             await manager.cleanup_resources()
         log.close()
+        if calls is not None:
+            os.close(calls)
         if group is not None:
             group.remove()
         remove_tree(channel)

@@ -11,7 +11,9 @@ student code, the process
    keeps its own copy of the connection file there;
 3. caps its resources with ``setrlimit``: address space (memory), CPU seconds (a
    backstop), the size of any file it writes, and the number of processes
-   (and threads) its uid may have;
+   (and threads) its uid may have; and checks that bubblewrap loaded the seccomp
+   filter (:mod:`rlfd_teach.grading.seccomp`) the grader asked for, or refuses to
+   go on;
 4. confines itself with Landlock (:mod:`rlfd_teach.grading.landlock`), a second
    wall where the Linux kernel offers it: files readable only in the folders of
    the view, writable only in the tmpfs, only sockets may be made in the channel
@@ -22,8 +24,9 @@ student code, the process
 6. then becomes an ordinary ``ipykernel``, talking to the grader over
    Unix-domain sockets in the channel folder.
 
-Without bubblewrap (``--unsafe-no-sandbox``) only steps 3, 5 and 6 apply, and a thread
-ends the kernel as soon as the grader is gone.  CONFIG is a JSON file written by
+Without bubblewrap (``--unsafe-no-sandbox``) only steps 3, 5 and 6 apply, the
+process loads the seccomp filter itself, and a thread ends the kernel as soon as
+the grader is gone.  CONFIG is a JSON file written by
 :func:`write_config`.
 """
 
@@ -38,21 +41,24 @@ import threading
 import time
 from pathlib import Path
 
-from . import agent, landlock
+from . import agent, landlock, seccomp
 
 
 def write_config(path: Path, *, memory_mb: int, cpu_seconds: int, file_mb: int, processes: int,
                  home: str, tmp: str, uid: int | None, readable: list[str], writable: list[str],
-                 sockets: list[str], confine: bool) -> Path:
+                 sockets: list[str], confine: bool, seccomp_filter: bool = False) -> Path:
     """Write the sandbox's settings to ``path`` (JSON) and return it.
 
     ``uid`` is the unprivileged uid (and gid) to become when started as root;
-    ``confine=False`` (no bubblewrap) applies the resource limits only.
+    ``confine=False`` (no bubblewrap) applies the resource limits only;
+    ``seccomp_filter`` says the kernel must run under the seccomp filter (loaded
+    by bubblewrap, or by the process itself when ``confine=False``).
     """
     path.write_text(json.dumps({"memory_mb": memory_mb, "cpu_seconds": cpu_seconds, "file_mb": file_mb,
                                 "processes": processes, "home": home, "tmp": tmp, "uid": uid,
                                 "readable": readable, "writable": writable, "sockets": sockets,
-                                "confine": confine, "grader_pid": os.getpid()}))
+                                "confine": confine, "grader_pid": os.getpid(),
+                                "seccomp": seccomp.filter_count() if seccomp_filter else None}))
     return path
 
 
@@ -105,6 +111,10 @@ def enter(config: dict, kernel_args: list[str]) -> dict:
     kernel_args[position] = str(own_copy)
     os.chdir(home)
     limit_resources(config)
+    if config["seccomp"] is not None and not config["confine"]:
+        seccomp.install()
+    elif config["seccomp"] is not None and seccomp.filter_count() <= config["seccomp"]:  # the grader's own count
+        raise OSError("bubblewrap did not load the seccomp filter")
     if not config["confine"]:
         exit_with_the_grader(config["grader_pid"])
         return {"abi": 0, "filesystem": False, "network": False, "signals": False}
@@ -126,7 +136,8 @@ def main(argv: list[str]) -> None:
     except (OSError, ValueError) as error:  # never run student code with less isolation than promised
         print(f"rlfd-teach sandbox: could not apply the limits: {error}", file=sys.stderr)
         sys.exit(3)
-    print(f"rlfd-teach sandbox: {json.dumps({**applied, 'uid': os.getuid()})}", file=sys.stderr, flush=True)
+    report = {**applied, "seccomp": config["seccomp"] is not None, "uid": os.getuid()}
+    print(f"rlfd-teach sandbox: {json.dumps(report)}", file=sys.stderr, flush=True)
     from ipykernel.kernelapp import launch_new_instance
 
     launch_new_instance(argv=kernel_args)
