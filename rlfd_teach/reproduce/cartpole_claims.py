@@ -28,6 +28,10 @@ from .statistics import Sample, resample_clusters
 FIGURE1_LENGTH = 128
 #: The lengths below which claim 4 says LfD is never near-optimal ("only with the longest").
 LONGEST_FROM = 1024
+#: The longest demonstration length Figure 2's claims are judged at, in Figure 2 and in the sensitivity study alike
+#: ("for the longest demonstrations", claims 4-6): the study runs 2, 8, 128 and 2048 steps (4096 would double its
+#: cost), so Figure 2 judges at 2048 too and only draws 4096.  One claim, one criterion, wherever it is tested.
+LONGEST_JUDGED = 2048
 #: "Just two samples" (claim 8).
 TWO_SAMPLES = 2
 HAT, LFD = "RLfD (HAT)", "LfD"
@@ -168,9 +172,11 @@ def figure2_claims(lengths, per_length: dict, shaping: str, cap: int = SPEC.max_
 
     ``cap`` as above; ``rl``: RL's Results, for the second half of claim 5 ("and does so much faster
     than basic RL"): without it claim 5 is not judged (held = None).  ``family`` as for
-    :func:`figure1_claims`.
+    :func:`figure1_claims`.  Only the lengths up to :data:`LONGEST_JUDGED` are judged.
     """
-    lengths = [int(length) for length in lengths]
+    judged = [k for k, length in enumerate(lengths) if int(length) <= LONGEST_JUDGED]
+    lengths = [int(lengths[k]) for k in judged]
+    per_length = {label: [results[k] for k in judged] for label, results in per_length.items()}
     compared = (shaping, HAT, LFD)
     cm_average = {label: _cluster_means(per_length[label], n_demos, _average) for label in compared}
     cm_final = {label: _cluster_means(per_length[label], n_demos, lambda r: r.final) for label in compared}

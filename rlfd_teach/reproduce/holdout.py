@@ -128,5 +128,41 @@ def holdout(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     return summary
 
 
-__all__ = ["EXPLORATORY", "HOLDOUT_SEED_OFFSET", "confirmation", "exploratory_selection", "holdout",
-           "holdout_readings", "holdout_scale"]
+DOCS_BLOCK = ("<!-- hold-out table: written by rlfd_teach.reproduce.holdout.docs_block from the shipped digest -->",
+              "<!-- end of the hold-out table -->")
+
+
+def _gain(claim: dict | None) -> str:
+    if claim is None:
+        return "–"
+    low, high = claim["ci95"]
+    return f"{claim['effect']:+.0%} [{low:+.0%}, {high:+.0%}]"
+
+
+def docs_block(meta: dict) -> str:
+    """docs/reproduction.md's hold-out table from the shipped digest's ``"meta"``: study beside hold-out, per reading.
+
+    Per reading: what it changes in the task (if anything), the claims held in the study and in the
+    hold-out, claim 1's effect [95% CI per demonstration] in each, and whether the selection is confirmed.
+    """
+    scale = Scale(**meta["scale"])
+    lines = [DOCS_BLOCK[0],
+             f"Hold-out: seed {scale.seed} (the study's: {meta['exploratory seed']}), {scale.n_trials} trials "
+             f"({scale.demos_used} fresh demonstrations) × {scale.n_episodes} episodes per point; "
+             f"{len(meta['readings'])} readings, Holm within each claim across them.", "",
+             "| reading | changes the task? | claims held: study → hold-out | claim 1, shaping's gain over RL: "
+             "study → hold-out | confirmed |", "|---|---|---|---|---|"]
+    for row in meta["confirmation"]:
+        study_held = "–" if row["held (study)"] is None else ", ".join(row["held (study)"]) or "none"
+        confirmed = {None: "(reference)", True: "**yes**", False: "no"}[row["confirmed"]]
+        lines.append(f"| {row['label']} | {row['task change'] or 'no'} | {study_held} → "
+                     f"{', '.join(row['held (hold-out)']) or 'none'} | {_gain(row['claim 1 (study)'])} → "
+                     f"{_gain(row['claim 1 (hold-out)'])} | {confirmed} |")
+    smallest = meta["smallest readings where all claims hold"]
+    lines += ["", "In the hold-out, all six claims hold under: " + (", ".join(smallest) or "no reading") + ".",
+              DOCS_BLOCK[1]]
+    return "\n".join(lines)
+
+
+__all__ = ["DOCS_BLOCK", "EXPLORATORY", "HOLDOUT_SEED_OFFSET", "confirmation", "docs_block", "exploratory_selection",
+           "holdout", "holdout_readings", "holdout_scale"]

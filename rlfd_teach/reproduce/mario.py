@@ -46,6 +46,8 @@ DEMONSTRATOR_RUNS = 100
 PAPER_POINTS = {"suboptimal RL": 962.0, "hand-coded": 1250.4, "human": 1923.6, "near-optimal RL": 2619.4}
 #: "A small initial improvement": the first tenth of the learning episodes.
 EARLY_FRACTION = 0.1
+#: The per-trial windows Figure 3's claims 3 and 4 are judged on, shipped beside average and final.
+WINDOW_KINDS = ("early", "late", "last")
 LEARNERS = ("RLfD (shaping)", "RLfD (HAT)", "LfD")
 
 
@@ -130,18 +132,21 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
                          title=f"MiniMario, single-run suboptimal RL demonstrations ({scale.n_trials} trials, 95% CI)")
     speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
     early = max(1, round(EARLY_FRACTION * scale.n_episodes))
-    claims = figure3_claims(_per_trial(results, early), scale.demos_used, early)
+    per_trial = _per_trial(results, early)
+    claims = figure3_claims(per_trial, scale.demos_used, early)
+    windows = {f"{label}/{kind}": values for label, kinds in per_trial.items() for kind, values in kinds.items()
+               if kind in WINDOW_KINDS}
     curve_rows = []
     for label, r in results.items():
         mean, low, high = r.mean_curve()
         curve_rows += [[label, e + 1, float(mean[e]), float(low[e]), float(high[e])] for e in range(r.n_episodes)]
     trials = [trial for label, r in results.items() for trial in trial_rows(label, row["label"], r)]
-    summary = {"figure": "mario-fig3", "scale": scale.__dict__, "level_seed": SPEC.level_seed,
+    summary = {"figure": "mario-fig3", "scale": scale.__dict__, "early_episodes": early, "level_seed": SPEC.level_seed,
                "difficulty": SPEC.difficulty, "demonstrator": _describe(row),
                "methods": {label: {"average": ci_summary(speed[label]), "final": ci_summary(r.final),
                                    "final_explore": ci_summary(r.final_explore)} for label, r in results.items()}}
-    write_reproduction(out, "figure3", figure, _arrays(results), TRIAL_HEADER, trials, curve_rows, summary,
-                       claims, "MiniMario, Figure 3: the paper's claims tested", _preamble(scale, [row]))
+    write_reproduction(out, "figure3", figure, {**_arrays(results), **windows}, TRIAL_HEADER, trials, curve_rows,
+                       summary, claims, "MiniMario, Figure 3: the paper's claims tested", _preamble(scale, [row]))
     return summary
 
 

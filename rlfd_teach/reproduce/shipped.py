@@ -18,11 +18,15 @@ from pathlib import Path
 import numpy as np
 
 from ..experiments.results import t_interval
+from .summaries import PAPER_DEMONSTRATIONS
 
 DATA_PACKAGE = "rlfd_teach.data"
 #: Parts of a summary that are shipped whole, when a reproduction has them: the sensitivity study's verdicts
-#: (claims held, effect and p per reading), which its stage-2 readings and its answer are made of.
-VERDICT_KEYS = ("readings", "promising", "smallest readings where all claims hold")
+#: (claims held, effect and p per reading), which its stage-2 readings and its answer are made of, and the
+#: hold-out's confirmation of them.
+VERDICT_KEYS = ("readings", "promising", "smallest readings where all claims hold", "confirmation", "exploratory seed")
+#: Parts of a summary that say how to judge the shipped arrays (Figure 3's early window, in episodes).
+SETTING_KEYS = ("figure", "scale", "early_episodes")
 
 
 def compact(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, np.ndarray]:
@@ -32,7 +36,7 @@ def compact(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, np.ndarra
     ``n_demos``): over the per-demonstration mean curves, or over the trials of RL, which uses none.
     A ``label/average`` given in ``arrays`` (e.g. per length) is kept, not replaced by the curves' own.
     """
-    meta = {key: summary[key] for key in ("figure", "scale", *VERDICT_KEYS) if key in summary}
+    meta = {key: summary[key] for key in (*SETTING_KEYS, *VERDICT_KEYS) if key in summary}
     small = {"meta": np.array(json.dumps(meta, sort_keys=True))}
     n_demos = min(summary["scale"]["n_demos"], summary["scale"]["n_trials"]) if "scale" in summary else None
     for key, value in arrays.items():
@@ -58,6 +62,14 @@ def _per_demonstration(curves: np.ndarray, n_demos: int | None, label: str) -> n
     trials = curves.shape[-2]
     ids = np.arange(trials) % n_demos
     return np.stack([curves[..., ids == d, :].mean(axis=-2) for d in range(n_demos)], axis=-2)
+
+
+def digest_name(name: str, n_demos: int) -> str:
+    """The shipped name of reproduction ``name`` with ``n_demos`` demonstrations per type.
+
+    ``name`` at the paper's 10; ``"name.30demos"`` for a powered replication with 30, shipped beside the faithful one.
+    """
+    return name if n_demos == PAPER_DEMONSTRATIONS else f"{name}.{n_demos}demos"
 
 
 def shipped_path(name: str) -> Path:

@@ -10,13 +10,16 @@ from ..experiments.results import Results, t_interval
 from ..plots import colour
 from .statistics import Sample, demonstration_of
 
+#: The paper's design (section 5): "10 distinct demonstrations, each of which is used in 10 distinct trials".
+PAPER_DEMONSTRATIONS, TRIALS_PER_DEMONSTRATION = 10, 10
+
 
 @dataclass(frozen=True)
 class Scale:
     """How big a reproduction is: the paper's scale by default."""
 
-    n_trials: int = 100
-    n_demos: int = 10
+    n_trials: int = PAPER_DEMONSTRATIONS * TRIALS_PER_DEMONSTRATION
+    n_demos: int = PAPER_DEMONSTRATIONS
     n_episodes: int = 1000
     n_jobs: int = 2
     seed: int = 2015
@@ -84,8 +87,12 @@ def rl_band(ax, values) -> None:
 def scale_note(scale: Scale) -> str:
     """The sentence that opens summary.md: the scale, and a warning when it is not the paper's."""
     paper = scale == Scale(n_jobs=scale.n_jobs)
+    powered = scale == Scale(n_trials=TRIALS_PER_DEMONSTRATION * scale.n_demos, n_demos=scale.n_demos,
+                             n_jobs=scale.n_jobs) and scale.n_demos > PAPER_DEMONSTRATIONS
+    verdict = (" — the paper's scale." if paper else f" — a POWERED replication: the paper's design with "
+               f"{scale.n_demos} distinct demonstrations instead of {PAPER_DEMONSTRATIONS}." if powered
+               else " — REDUCED scale: treat verdicts as indicative only.")
     return (f"Scale: {scale.n_trials} trials ({scale.demos_used} demonstrations), {scale.n_episodes} episodes, "
-            f"seed {scale.seed}" + (" — the paper's scale." if paper else " — REDUCED scale: treat verdicts as "
-                                    "indicative only.")
+            f"seed {scale.seed}" + verdict
             + " Criteria are fixed in advance and identical at every scale (see rlfd_teach/reproduce/claims.py); "
               "see docs/reproduction.md for what reproduces and why.")

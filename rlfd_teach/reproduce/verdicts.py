@@ -20,6 +20,7 @@ from . import shipped
 from .ablation import ablation_claims, measures_table
 from .cartpole_claims import figure1_claims, figure2_claims, threshold_replications
 from .claims import ALPHA, EQUIVALENCE_MARGIN, MUCH, SESOI_CAP_FRACTION
+from .mario import WINDOW_KINDS
 from .mario_claims import figure3_claims, figure4_claims, ranking_replications
 from .sensitivity import CLAIM_NUMBERS, reanalyse
 from .statistics import t_power
@@ -70,7 +71,9 @@ def shipped_claims() -> dict:
     out[("ablation", None)] = ablation_claims(_arms(ablation, labels, ("average", "final", "final_explore")),
                                               identical)
     figure3 = shipped.load("mario-fig3")
-    out[("Figure 3", None)] = figure3_claims(_arms(figure3, ("RL", SHAPING, HAT, LFD)))
+    windows = tuple(kind for kind in WINDOW_KINDS if f"RL/{kind}" in figure3)
+    out[("Figure 3", None)] = figure3_claims(_arms(figure3, ("RL", SHAPING, HAT, LFD), ("average", "final", *windows)),
+                                             early_episodes=figure3["meta"].get("early_episodes"))
     figure4 = shipped.load("mario-fig4")
     order, arms = _figure4(figure4)
     out[("Figure 4", None)] = figure4_claims(
