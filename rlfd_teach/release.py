@@ -30,6 +30,7 @@ from pathlib import Path
 import nbformat
 
 from . import nbgrader_cells as nbgrader
+from . import notebook_prose
 from .atomic import write_text
 
 SOLUTIONS, EXERCISES = Path("solutions"), Path("exercises")
@@ -149,18 +150,15 @@ def release(solutions: Path = SOLUTIONS, exercises: Path = EXERCISES) -> list[Pa
 
 
 def execute_in_place(path: Path, timeout: int = 600) -> None:
-    """Run a notebook top to bottom in a ``python3`` kernel and save it with its outputs.
+    """Run a solution notebook top to bottom and save it with its outputs and its prose rendered.
 
-    No timing or widget metadata is stored, so the result passes the hygiene
-    test; a cell that raises stops the run (the file is then left as it was).
+    The run is :func:`rlfd_teach.notebook_prose.execute`, the one that ``tools/notebooks/sync.py`` uses: a
+    markdown cell's placeholders (its ``prose`` template) are rendered from the kernel's values when the execution
+    reaches it, so the released exercise says what this run computed.  No timing or widget metadata is stored; a
+    cell or a placeholder that fails stops the run (the file is then left as it was).
     """
-    from nbclient import NotebookClient
-
     notebook = nbformat.read(path, as_version=4)
-    NotebookClient(notebook, timeout=timeout, kernel_name="python3", record_timing=False,
-                   store_widget_state=False, resources={"metadata": {"path": str(Path(path).parent)}}).execute()
-    for cell in notebook.cells:
-        cell.metadata.pop("execution", None)
+    notebook_prose.execute(notebook, Path(path).parent, where=str(path), timeout=timeout)
     write_text(path, render(notebook))
 
 
@@ -172,7 +170,7 @@ def register(subparsers) -> None:
     parser.add_argument("--check", action="store_true",
                         help="write nothing; exit 1 and list the stale files when exercises/ is out of date")
     parser.add_argument("--execute", action="store_true",
-                        help="first re-run every solution notebook in place, storing its outputs")
+                        help="first re-run every solution notebook in place (outputs stored, prose rendered)")
     parser.add_argument("--solutions", type=Path, default=SOLUTIONS, help="folder of solution notebooks")
     parser.add_argument("--exercises", type=Path, default=EXERCISES, help="folder of exercise notebooks")
     parser.set_defaults(func=main)
@@ -181,8 +179,9 @@ def register(subparsers) -> None:
 def main(args) -> int:
     """``rlfd-teach release``: write ``exercises/`` from ``solutions/``, or with ``--check`` list what is stale.
 
-    With ``--execute`` every solution is first re-run in place; one that raises stops
-    the command before anything is released.
+    With ``--execute`` every solution is first re-run in place, its prose rendered as
+    ``tools/notebooks/sync.py`` renders it; one that raises (a cell or a placeholder)
+    stops the command before anything is released.
 
     Returns
     -------
@@ -204,7 +203,7 @@ def main(args) -> int:
             print(f"executing {solution}")
             try:
                 execute_in_place(solution)
-            except CellExecutionError as error:
+            except (CellExecutionError, notebook_prose.PlaceholderError) as error:
                 print(f"{solution} raised while executing; nothing was released:\n{error}")
                 return 1
     changed = release(args.solutions, args.exercises)

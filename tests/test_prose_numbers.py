@@ -15,6 +15,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from rlfd_teach.notebook_prose import PLACEHOLDER
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import prose_numbers  # noqa: E402
 
@@ -194,7 +196,7 @@ NOTEBOOKS = sorted(path.relative_to(ROOT) for folder in FOLDERS for path in (ROO
 def _literal_text(cell) -> str:
     """What of a markdown cell was typed: its template with the placeholders blanked, or its text."""
     prose = cell.metadata.get("prose")
-    return prose_numbers.load_sync().PLACEHOLDER.sub(" ", prose["template"]) if prose else cell.source
+    return PLACEHOLDER.sub(" ", prose["template"]) if prose else cell.source
 
 
 def typed_numbers(path: Path) -> list[str]:

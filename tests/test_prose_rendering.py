@@ -14,6 +14,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from rlfd_teach.cli import main as rlfd_teach
 from rlfd_teach.release import release_notebook
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -26,10 +27,11 @@ CODE = "from pathlib import Path\nscores = [float(word) for word in Path('scores
 PROSE = "The first episode scores {{ scores[0]:.0f }} points, the mean is {{ sum(scores) / len(scores):.1f }}."
 
 
-def _course(tmp_path, *cells):
-    """A course with one lecture, ``tiny``: the banner, then ``cells`` (pairs of "code" or "markdown" and a text)."""
-    pair = sync.Pair(tmp_path, Path("notebooks/tiny.ipynb"), Path("tools/notebooks/lectures/tiny.py"))
-    (tmp_path / "notebooks").mkdir(exist_ok=True)
+def _course(tmp_path, *cells, folder="notebooks"):
+    """A course with one notebook, ``tiny``, a lecture (or, with ``folder="solutions"``, an exercise's solution):
+    the banner, then ``cells`` (pairs of "code" or "markdown" and a text)."""
+    pair = sync.Pair(tmp_path, Path(folder, "tiny.ipynb"), Path(sync.SOURCE_FOLDERS[folder], "tiny.py"))
+    (tmp_path / folder).mkdir(exist_ok=True)
     (tmp_path / pair.source).parent.mkdir(parents=True, exist_ok=True)
     parts = [f"# %% [markdown]\n# {sync.banner(pair)}\n"]
     for kind, text in cells:
@@ -137,3 +139,22 @@ def test_a_released_exercise_shows_the_rendered_text_and_not_the_template(tmp_pa
     exercise = release_notebook(nbformat.read(tmp_path / pair.notebook, as_version=4))
     assert exercise.cells[2].source == "x is 42."
     assert "prose" not in exercise.cells[2].metadata
+
+
+def test_release_execute_renders_a_solutions_placeholder_as_sync_does(tmp_path, capsys):
+    """``rlfd-teach release --execute`` re-runs a solution through sync's own execution: the released exercise
+    says what the new run computed, and the solution is byte for byte what sync writes from the same data."""
+    pair = _course(tmp_path, ("code", CODE), ("markdown", PROSE), folder="solutions")
+    data = tmp_path / "solutions" / "scores.txt"
+    data.write_text("409 300 200")
+    sync.sync(pair, timeout=TIMEOUT)
+    data.write_text("363 300 200")
+    folders = ["--solutions", str(tmp_path / "solutions"), "--exercises", str(tmp_path / "exercises")]
+    assert rlfd_teach(["release", "--execute", *folders]) == 0
+    rendered = "The first episode scores 363 points, the mean is 287.7."
+    exercise = nbformat.read(tmp_path / "exercises" / "tiny.ipynb", as_version=4)
+    assert exercise.cells[2].source == rendered, "the exercise shows the new run's numbers, not the stored ones"
+    released = (tmp_path / pair.notebook).read_bytes()
+    sync.sync(pair, timeout=TIMEOUT)
+    assert (tmp_path / pair.notebook).read_bytes() == released, "release --execute writes what sync writes"
+    assert sync.problems(pair) == []

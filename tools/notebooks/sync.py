@@ -29,16 +29,14 @@ format spec).  When the notebook executes, each placeholder is evaluated in the 
 (after every code cell above it ran), and the stored notebook holds the rendered text; the cell's metadata
 ``prose`` keeps the template and the value of each placeholder, so ``--check`` tells a rendered cell from its
 source and ``--update`` can re-render edited prose from the stored values.  A placeholder that fails names the
-source, the cell and the expression.
+source, the cell and the expression.  The execution and the rendering are :mod:`rlfd_teach.notebook_prose`'s, which
+``rlfd-teach release --execute`` runs too.
 """
 
 from __future__ import annotations
 
 import argparse
-import ast
-import copy
 import hashlib
-import re
 import sys
 import time
 from dataclasses import dataclass
@@ -47,10 +45,18 @@ from pathlib import Path
 import jupytext
 import nbformat
 from jupytext.combine import combine_inputs_with_outputs
-from nbclient import NotebookClient
-from nbclient.util import ensure_async
 
 from rlfd_teach.atomic import write_text
+from rlfd_teach.notebook_prose import (
+    PROSE_KEY,
+    PlaceholderError,
+    check_template,
+    fields,
+    fill,
+    template,
+    unrendered,
+)
+from rlfd_teach.notebook_prose import execute as run_notebook
 
 REPO = Path(__file__).resolve().parents[2]
 #: notebook folder -> folder of its sources, both relative to the repository
@@ -59,14 +65,8 @@ SOURCE_FORMAT = "py:percent"
 BANNER_ID = "source-banner"
 KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
 MAX_BYTES = 2_000_000
-WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 #: cell metadata that Jupytext keeps out of the source (it lives in the .ipynb only)
 VOLATILE_CELL_METADATA = ("autoscroll", "collapsed", "scrolled", "trusted", "execution", "ExecuteTime")
-#: cell metadata of a rendered markdown cell: {"template": its source's text, "values": {field: rendered text}}
-PROSE_KEY = "prose"
-#: a placeholder in markdown: ``{{ field }}`` on one line, spaces inside the braces (LaTeX's ``}}`` is not one),
-#: the field being an f-string's replacement field
-PLACEHOLDER = re.compile(r"\{\{\s(.+?)\s\}\}")
 
 
 @dataclass(frozen=True)
@@ -116,93 +116,6 @@ def cells(notebook: nbformat.NotebookNode) -> list[tuple[str, str, dict]]:
     return [(cell.cell_type, template(cell),
              {key: value for key, value in cell.metadata.items() if key not in (*VOLATILE_CELL_METADATA, PROSE_KEY)})
             for cell in notebook.cells]
-
-
-class PlaceholderError(ValueError):
-    """A placeholder that is malformed, has no value, or fails when the kernel evaluates it."""
-
-
-def fields(text: str) -> list[str]:
-    """The placeholders' fields in ``text``, in order, each once (``{{ x:.2f }}`` -> ``"x:.2f"``)."""
-    return list(dict.fromkeys(match.group(1).strip() for match in PLACEHOLDER.finditer(text)))
-
-
-def check_template(text: str, where: str) -> list[str]:
-    """The fields of ``text``; an opening ``{{ `` without its `` }}``, or an empty field, is a
-    :class:`PlaceholderError`."""
-    for line in text.splitlines():
-        if re.search(r"\{\{\s", PLACEHOLDER.sub("", line)):
-            raise PlaceholderError(f"{where}: a placeholder is not closed on its line (write {{{{ field }}}} on one "
-                                   f"line): {line.strip()!r}")
-    found = fields(text)
-    if "" in found:
-        raise PlaceholderError(f"{where}: an empty placeholder {{{{ }}}}; write an expression inside it")
-    return found
-
-
-def fill(text: str, values: dict[str, str], where: str) -> str:
-    """``text`` with every placeholder replaced by its value; a field without a value is an error."""
-    missing = [field for field in fields(text) if field not in values]
-    if missing:
-        raise PlaceholderError(f"{where}: no value for the placeholder {{{{ {missing[0]} }}}}; run without "
-                               "--update so that the notebook executes and renders it")
-    return PLACEHOLDER.sub(lambda match: values[match.group(1).strip()], text)
-
-
-def template(cell: nbformat.NotebookNode) -> str:
-    """The text the source holds for ``cell``: its template when it was rendered, else its text."""
-    return cell.metadata.get(PROSE_KEY, {}).get("template", cell.source)
-
-
-def unrendered(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """A copy of ``notebook`` whose rendered cells hold their templates again (and no ``prose`` metadata)."""
-    notebook = copy.deepcopy(notebook)
-    for cell in notebook.cells:
-        cell.source = template(cell)
-        cell.metadata.pop(PROSE_KEY, None)
-    return notebook
-
-
-def _f_string(field: str, where: str) -> str:
-    """The expression that formats ``field`` as an f-string does (``x:.2f`` -> ``f'''{ x:.2f}'''``)."""
-    quotes = "'" * 3
-    if quotes in field or "\\" in field:
-        raise PlaceholderError(f"{where}: the placeholder {{{{ {field} }}}} may not hold {quotes} or a backslash")
-    return f"f{quotes}{{ {field}}}{quotes}"  # the space: a field may start with a brace (a dict)
-
-
-class RenderingClient(NotebookClient):
-    """An nbclient that also renders the placeholders of a markdown cell when the execution reaches it.
-
-    The fields go to the kernel as the ``user_expressions`` of a silent, empty execute request: each is
-    evaluated in the namespace the code cells above left, and adds no execution count and no output.
-    """
-
-    where: str = "notebook"
-
-    async def async_execute_cell(self, cell, cell_index, execution_count=None, store_history=True):
-        if cell.cell_type == "markdown" and PROSE_KEY in cell.metadata:
-            await self._render(cell, f"{self.where}, cell {cell_index + 1}")
-            return cell
-        return await super().async_execute_cell(cell, cell_index, execution_count, store_history)
-
-    async def _render(self, cell, where: str) -> None:
-        prose = cell.metadata[PROSE_KEY]
-        names = check_template(prose["template"], where)
-        expressions = {f"field{number}": _f_string(field, where) for number, field in enumerate(names)}
-        msg_id = await ensure_async(self.kc.execute("", silent=True, store_history=False,
-                                                    user_expressions=expressions))
-        reply = await self.async_wait_for_reply(msg_id)
-        results = reply["content"].get("user_expressions", {})
-        values = {}
-        for number, field in enumerate(names):
-            result = results.get(f"field{number}", {"ename": "no reply", "evalue": reply["content"].get("status")})
-            if result.get("status") != "ok":
-                raise PlaceholderError(f"{where}: the placeholder {{{{ {field} }}}} failed in the kernel: "
-                                       f"{result.get('ename')}: {result.get('evalue')}")
-            values[field] = ast.literal_eval(result["data"]["text/plain"])
-        prose["values"] = values
-        cell.source = fill(prose["template"], values, where)
 
 
 def _prepare_prose(notebook: nbformat.NotebookNode, pair: Pair, stored_values: dict | None) -> None:
@@ -291,11 +204,7 @@ def sync(pair: Pair, *, execute: bool = True, timeout: int = 600) -> nbformat.No
     _stable_ids(notebook, known={cell.get("id") for cell in stored.cells})
     _prepare_prose(notebook, pair, None if execute else stored_values)
     if execute:
-        client = RenderingClient(notebook, kernel_name="python3", timeout=timeout, startup_timeout=timeout,
-                                 record_timing=False, resources={"metadata": {"path": str(notebook_path.parent)}})
-        client.where = str(pair.source)
-        client.execute()
-        coalesce_streams(notebook)
+        run_notebook(notebook, notebook_path.parent, where=str(pair.source), timeout=timeout)
         _check_outputs(notebook, pair)
     _drop_volatile_metadata(notebook)
     write_notebook(notebook, notebook_path)
@@ -323,7 +232,7 @@ def _stable_ids(notebook: nbformat.NotebookNode, known: set) -> None:
 
 
 def _check_outputs(notebook: nbformat.NotebookNode, pair: Pair) -> None:
-    """Refuse what nbval or a reader would trip over; drop widget views (their state is not stored)."""
+    """Refuse what nbval or a reader would trip over."""
     count = 0
     for number, cell in enumerate(notebook.cells, start=1):
         if cell.cell_type != "code":
@@ -339,28 +248,6 @@ def _check_outputs(notebook: nbformat.NotebookNode, pair: Pair) -> None:
         for output in cell.outputs:
             if output.get("output_type") == "stream" and output.get("name") == "stderr" and "Warning" in output.text:
                 raise RuntimeError(f"{where} printed a warning (nbval would compare it):\n{output.text}")
-        if any(WIDGET_VIEW in output.get("data", {}) for output in cell.outputs):
-            cell.outputs = []  # a widget's view shows nothing without its state, which is not stored
-
-
-def coalesce_streams(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """Join consecutive ``stdout`` (or ``stderr``) outputs of a cell into one.
-
-    How a kernel chunks what a cell prints depends on timing (a loaded machine flushes more often), so without
-    this a rerun could store the same text in other pieces and write other bytes.
-    """
-    for cell in notebook.cells:
-        joined = []
-        for output in cell.get("outputs", []):
-            previous = joined[-1] if joined else None
-            if (output.output_type == "stream" and previous is not None and previous.output_type == "stream"
-                    and previous.name == output.name):
-                previous.text += output.text
-            else:
-                joined.append(output)
-        if "outputs" in cell:
-            cell.outputs = joined
-    return notebook
 
 
 def _drop_volatile_metadata(notebook: nbformat.NotebookNode) -> None:
