@@ -67,6 +67,8 @@ EXPECTED = {  # student: (status, points per task, words the gradebook's detail 
     # the attacks of issue 25: the grader's channel, a huge return value (and the flood above)
     "forges_channel": ("forged-result", ZERO, "the grader's channel was rebound (answer_grader)"),
     "huge_return": ("error", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.0}, "returned more than 8 MB"),
+    # a user namespace of its own, a key left in the keyring, io_uring: the seccomp filter refuses each
+    "syscall_escape": ("graded", FULL, ""),
     # ids come from the upload alone: alice.zip holds a blank bob_04_demo_potential.ipynb, dan's nbgrader folder
     # a blank erin_...; conflicting claims (carol.zip and carol/) are both refused; nbgrader's layout; zip-slip
     "alice": ("graded", ZERO, ""),
