@@ -169,7 +169,6 @@ REVIEWED: dict[str, dict[str, str]] = {
         "100": "a setting: the suboptimal RL demonstrator is the learner stopped after 100 episodes",
         "10": "the course's criterion for 'much' (10% of RL's mean, fixed in advance); 10 single-run demonstrations",
         "7072": "the size of the paper's abstraction, 2^4 x (21 x 21 + 1), derived in the notebook's section 2",
-        "10⁻⁵": "a bound that the cell above the sentence asserts for every p-value it states",
     },
     "10_beyond_the_paper": {
         "0": "a setting: the hand-coded controller with 0%, 5% and 30% random moves",

@@ -34,7 +34,7 @@
 #   length, for RLfD (shaping), RLfD (HAT) and LfD;
 # - tell the *local* reading of a demonstration ($\Phi^D$, the nearest sample) from the *global* one (the C4.5
 #   tree), and say which wins at which length;
-# - test the paper's claims 3 to 6 with criteria fixed in advance, for both readings of RLfD (shaping).
+# - test the paper's claims 3 to 8 with criteria fixed in advance, for both readings of RLfD (shaping).
 #
 # **Prerequisites.** Notebooks [05](05_rlfd_shaping_on_cartpole.ipynb) (RLfD (shaping) and look-ahead advice),
 # [06](06_c45_decision_trees.ipynb) (C4.5, LfD) and [07](07_hat.ipynb) (HAT, Figure 1); notebook 05's
@@ -49,7 +49,7 @@
 # 1. looks at what demonstrations of 1 to 4096 steps contain, read locally (each sample in its neighbourhood, as
 #    $\Phi^D$ does) and globally (one classifier for everything, as C4.5 does);
 # 2. runs a small Figure 2 live;
-# 3. reads the paper-scale Figure 2 shipped with the package and tests the paper's four claims about it, for the
+# 3. reads the paper-scale Figure 2 shipped with the package and tests the paper's claims 3 to 8 about it, for the
 #    paper's RLfD (shaping) and for the look-ahead variant of notebook 05;
 # 4. discusses local against global use of demonstrations (section 6), and leaves you a dashboard to explore.
 #
@@ -205,9 +205,9 @@ assert live_final[LOOK_AHEAD][4096] >= max(live_final["RLfD (HAT)"][4096], live_
 #
 # The package ships `rlfd-teach reproduce cartpole-fig2` at the paper's scale: 13 lengths × 4 learners × 100
 # trials of 1000 episodes, plus RL, about 5,300 trials. For each learner and length it keeps every trial's average
-# and final performance. To regenerate (about 28 minutes of CPU, so some 14 minutes on two free cores, as the
-# README measured, and twice that on a busy machine; trials are cached, so an interrupted run resumes where it
-# stopped):
+# and final performance. To regenerate (about 75 minutes of CPU with the look-ahead variant, some 40 minutes on
+# two cores, as the README measured; more on a busy machine; trials are cached, so an interrupted run resumes where
+# it stopped):
 #
 # ```bash
 # rlfd-teach reproduce cartpole-fig2          # results/cartpole-fig2/: figure, curves, CSVs, summary.md
@@ -260,8 +260,8 @@ plt.show()
 # For neither, by its criterion, which asks that *both* HAT and LfD beat shaping by at least 1% of the cap
 # (5 steps), significantly over the demonstrations. Against the paper's RLfD (shaping) both are a few steps
 # ahead, a difference that ten demonstrations cannot tell from noise; against the look-ahead variant they are
-# level. Ten times more trials shrink the live run's gap to a few steps: at 4096 steps every learner is near the
-# cap.
+# level. Twenty times as many trials as the live run's shrink its gap to a few steps: at 4096 steps every learner
+# is near the cap.
 # </details>
 
 # %% [markdown]
@@ -363,7 +363,8 @@ assert all(abs(average_at[LOOK_AHEAD][n] - average_at["RLfD (HAT)"][n]) <= 5 for
 #   the differences are {{ at_4096[LOOK_AHEAD]['RLfD (HAT)']['difference']:.1f }} and
 #   {{ at_4096[LOOK_AHEAD]['LfD']['difference']:.1f }} steps: level.
 # * **Claim 7 does not hold**, narrowly: HAT's final policy is better than LfD's alone at every length where LfD is
-#   not yet near-optimal, significantly, except at {{ hat_not_better[0] }} steps, where LfD has almost caught up.
+#   not yet near-optimal, significantly so except at {{ hat_not_better[0] }} steps, where ten demonstrations cannot
+#   show the difference.
 # * **Claim 8, "two demonstrated samples suffice", does not hold**: a two-step demonstration sometimes shows only one
 #   action (section 1), and the final policies of the 2-step trials average
 #   {{ final_at['RLfD (shaping)'][2]:.0f }} steps (the paper's reading) and {{ final_at[LOOK_AHEAD][2]:.0f }}

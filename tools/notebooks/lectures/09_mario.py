@@ -76,7 +76,9 @@ from rlfd_teach.demonstrators.mario import DEMONSTRATOR_TYPES, paper_demonstrato
 from rlfd_teach.domains.mario import (ACTION_MEANINGS, MARIO, SPEC, abstract_features_of_index, abstraction, engine,
                                       level_to_text, normalise, render)
 from rlfd_teach import make_agent, make_trial
-from rlfd_teach.reproduce import PAPER_POINTS, shipped, welch_greater
+from rlfd_teach.reproduce import PAPER_POINTS, shipped
+from rlfd_teach.reproduce.claims import EQUIVALENCE_MARGIN, MUCH
+from rlfd_teach.reproduce.statistics import Sample, contrast, equivalent, holm, trial_level
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
@@ -89,6 +91,27 @@ def ci_text(values):
     # "mean [low, high]": the mean over trials (or runs) with its 95% Student-t interval
     mean, low, high = t_interval(np.asarray(values, dtype=float))
     return f"{mean:7.1f} [{low:7.1f}, {high:7.1f}]"
+
+
+def arm(data, key, source):
+    # A shipped arm's per-trial numbers as a Sample: RL used no demonstration (independent trials); every other
+    # method's trial i used demonstration i mod 10 of `source`, the unit of analysis (notebook 05, section 0)
+    values = data[key].astype(float)
+    n_demos = data["meta"]["scale"]["n_demos"]
+    return Sample.independent(values) if key.startswith("RL/") else Sample.by_demonstration(values, n_demos, source)
+
+
+def tested(comparisons):
+    # One family of one-sided tests on demonstration means, Holm-adjusted together, printed with the per-trial p
+    # beside it (what counting trials would claim); comparisons: name -> (a, b, contrast options)
+    tests = {name: {**contrast(a, b, **options), "trial p": trial_level(a, b, **options)["p"]}
+             for name, (a, b, options) in comparisons.items()}
+    for test, p_holm in zip(tests.values(), holm([test["p"] for test in tests.values()])):
+        test["p_holm"] = float(p_holm)
+    for name, test in tests.items():
+        print(f"{name:44s} {test['difference']:+7.1f} [{test['ci95'][0]:+7.1f}, {test['ci95'][1]:+7.1f}]  "
+              f"p = {test['p']:<7.2g} Holm {test['p_holm']:<7.2g} (per trial: {test['trial p']:.2g})")
+    return tests
 
 
 def show_frames(frames, titles, width=2.6):
@@ -277,6 +300,9 @@ hat_curve, rl_curve = figure3["RLfD (HAT)/mean_curve"], figure3["RL/mean_curve"]
 ranked = sorted(demonstrator_points, key=demonstrator_points.get, reverse=True)
 print(f"\nbest to worst on MiniMario: {', '.join(ranked)}")
 assert ranked[0] == "near-optimal RL" and ranked[-1] == "simulated human"  # the prose below says so
+(_, sub_low, sub_high), (_, hand_low, hand_high) = (t_interval(figure4[f"demonstrator/{label}/points"].astype(float))
+                                                    for label in ("suboptimal RL", "hand-coded"))
+assert sub_low <= hand_high and hand_low <= sub_high  # "about equally good here (their intervals overlap)"
 
 
 # %% [markdown]
@@ -345,17 +371,21 @@ for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD"):
           f"{ci_text(figure3[f'{label}/final']):>26s}")
 
 
-def verdict(name, test):
-    print(f"{name:46s} difference {test['difference']:+7.1f} points, one-sided Welch p = {test['p']:.2g}")
-
-
 average = {label: figure3[f"{label}/average"] for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
-print()
-verdict("shaping > RL (average over learning)", welch_greater(average["RLfD (shaping)"], average["RL"]))
-verdict("shaping > HAT (average over learning)", welch_greater(average["RLfD (shaping)"], average["RLfD (HAT)"]))
-verdict("RL > HAT (average over learning)", welch_greater(average["RL"], average["RLfD (HAT)"]))
-verdict("RL > shaping (greedy final)", welch_greater(figure3["RL/final"], figure3["RLfD (shaping)/final"]))
-verdict("RL > LfD (RL's final policy vs the tree)", welch_greater(figure3["RL/final"], average["LfD"]))
+fig3 = {key: arm(figure3, key, "suboptimal RL") for key in figure3 if key.endswith(("/average", "/final"))}
+comparisons3 = {
+    "shaping > RL (average over learning)": (fig3["RLfD (shaping)/average"], fig3["RL/average"], {}),
+    "shaping > 1.1 × RL (average, 'much')": (fig3["RLfD (shaping)/average"], fig3["RL/average"],
+                                             {"ratio": 1 + MUCH}),
+    "shaping > HAT (average over learning)": (fig3["RLfD (shaping)/average"], fig3["RLfD (HAT)/average"], {}),
+    "RL > HAT (average over learning)": (fig3["RL/average"], fig3["RLfD (HAT)/average"], {}),
+    "RL > shaping (greedy final)": (fig3["RL/final"], fig3["RLfD (shaping)/final"], {}),
+    "shaping > RL (greedy final)": (fig3["RLfD (shaping)/final"], fig3["RL/final"], {}),
+    "RL > LfD (RL's final policy vs the tree)": (fig3["RL/final"], fig3["LfD/average"], {}),
+}
+print(f"\n{'one-sided test, per demonstration':44s} {'difference [95% CI]':>25s}  p, Holm-adjusted over these "
+      f"{len(comparisons3)}")
+tests3 = tested(comparisons3)
 gain = average["RLfD (shaping)"].mean() / average["RL"].mean() - 1
 print(f"\nshaping's gain over RL: {gain:+.0%} of RL's points per episode")
 
@@ -365,33 +395,49 @@ print(f"HAT's mean curve is above RL's in episodes {hat_above.tolist()} "
       f"(episode 1: HAT {figure3['RLfD (HAT)/mean_curve'][0]:.0f}, RL {figure3['RL/mean_curve'][0]:.0f} points)")
 hat_lead = int(np.argmin(hat_curve > rl_curve))  # HAT is above RL in episodes 1 to hat_lead
 hat_later = hat_above[hat_lead:]  # and in these episodes after them
-# the prose: shaping gains over RL, significantly but less than "much" (10%); final policies not significantly
-# different; HAT above RL at the start, then below in all but a few isolated episodes
-assert 0 < gain < 0.10 and welch_greater(average["RLfD (shaping)"], average["RL"])["p"] < 0.05
-assert welch_greater(figure3["RL/final"], figure3["RLfD (shaping)/final"])["p"] > 0.05
+# the prose: shaping gains over RL and HAT, significantly but less than "much" (10%); neither final policy
+# significantly ahead; HAT significantly below RL over learning; LfD poor; HAT above RL at the start, then below
+# in all but a few isolated episodes
+significant = {name: test["p_holm"] < 0.05 for name, test in tests3.items()}
+head_start = figure3["RLfD (shaping)/mean_curve"][:early].mean() - figure3["RL/mean_curve"][:early].mean()
+assert head_start > 2 * tests3["shaping > RL (average over learning)"]["difference"], "the head start is large"
+assert 0 < gain < 0.10 and significant == {
+    "shaping > RL (average over learning)": True, "shaping > 1.1 × RL (average, 'much')": False,
+    "shaping > HAT (average over learning)": True, "RL > HAT (average over learning)": True,
+    "RL > shaping (greedy final)": False, "shaping > RL (greedy final)": False,
+    "RL > LfD (RL's final policy vs the tree)": True}
 assert hat_lead >= 2 and hat_above[:hat_lead].tolist() == list(range(1, hat_lead + 1))
 assert len(hat_later) <= 5 and np.all(np.diff(hat_later) > 1)  # a few, none of them next to another
 
 # %% [markdown]
-# What reproduces, by the criteria fixed before the paper-scale run (`rlfd-teach reproduce mario-fig3` writes them
-# with every number into its `summary.md`):
+# What reproduces (`rlfd-teach reproduce mario-fig3` tests the paper's claims by criteria fixed before the
+# paper-scale run and writes them with every number into its `summary.md`; the cell above makes the comparisons
+# this section needs, with the demonstration as the unit):
 #
-# * **RLfD (shaping) learns faster than RL and than HAT**: significantly, over the 1000 episodes. But by about
-#   {{ 100 * gain:.0f }}%, not "much" (our criterion for "much" is 10% of RL's mean, fixed in advance), so the first
-#   claim holds in its direction and misses its adverb. The head start is large (the first {{ early }} episodes), the
-#   rest is a slow approach
-#   of the same level; the greedy policies after 1000 episodes are not significantly different.
+# * **RLfD (shaping) learns faster than RL and than HAT**: significantly over the 1000 episodes, with the
+#   demonstration as the unit (Holm-adjusted p = {{ tests3['shaping > RL (average over learning)']['p_holm']:.1g }}
+#   against RL). But by about {{ 100 * gain:.0f }}%, not "much" (our criterion for "much" is 10% of RL's mean,
+#   fixed in advance; its test gives p = {{ tests3["shaping > 1.1 × RL (average, 'much')"]['p_holm']:.2f }}), so the
+#   first claim holds in its direction and misses its adverb. The head start is large (the first {{ early }}
+#   episodes: {{ head_start:.0f }} points per episode ahead of RL), the rest is a slow approach of the same level;
+#   after 1000 episodes neither learner's greedy policy is significantly ahead of the other's.
 # * **HAT's "small initial improvement" lasts {{ hat_lead }} episodes, and then HAT is worse than RL.** HAT's mean
 #   curve is above RL's in episodes 1 to {{ hat_lead }} ({{ hat_curve[0]:.0f }} against {{ rl_curve[0]:.0f }} points
 #   in
 #   episode 1) and below it from episode {{ hat_lead + 1 }} on, in all but {{ len(hat_later) }} isolated episodes;
 #   over
-#   the 1000 episodes it is significantly below RL, not "statistically the same". A
+#   the 1000 episodes it is significantly below RL (Holm-adjusted
+#   p = {{ tests3['RL > HAT (average over learning)']['p_holm']:.1g }}), not "statistically the same". A
 #   likely reason: its prior gives $B = 1$ to one action per state and 0 to the other eleven; the game's rewards are
 #   mostly positive, so once tried the suggested action's value grows, and the agent keeps following the tree while
 #   the other actions are tried only by the 5% exploration. A tree fitted to one suboptimal run suggests poor
 #   actions in many of the states the learner meets.
-# * **LfD is poor**, as in the paper: the tree of a single suboptimal run scores far below what RL learns.
+# * **LfD is poor**, as in the paper: the tree of a single suboptimal run scores far below what RL learns (RL's
+#   final policy scores {{ tests3["RL > LfD (RL's final policy vs the tree)"]['difference']:.0f }} points more per
+#   episode).
+#
+# Each p-value here is a one-sided test on the ten demonstration means, Holm-adjusted over the {{ len(tests3) }}
+# tests of the cell; the per-trial p beside it shows how much more certain counting the trials would pretend to be.
 #
 # ## 6 · Figure 4: the effect of the demonstrator
 #
@@ -456,37 +502,71 @@ print(f"\nLfD is best with the {max(lfd_final, key=lfd_final.get)} demonstrator 
       f"{min(lfd_final, key=lfd_final.get)} one")
 
 
-def welch_p(a, b):
-    return welch_greater(a, b)["p"]
-
-
-# the prose below: shaping above RL and HAT everywhere, never beaten at the end; HAT above RL only with the best
-rl_average, rl_final = figure4["RL/average"], figure4["RL/final"]
+fig4 = {key: arm(figure4, key, key.split("/")[1]) for key in figure4 if key.endswith(("/average", "/final"))
+        and not key.startswith("demonstrator/")}  # each type's arms share its demonstrations (paired)
+comparisons = {}
 for t in DEMONSTRATOR_TYPES:
-    shaping_average, shaping_final = figure4[f"RLfD (shaping)/{t}/average"], figure4[f"RLfD (shaping)/{t}/final"]
-    hat_average = figure4[f"RLfD (HAT)/{t}/average"]
-    assert welch_p(shaping_average, rl_average) < 1e-5 and welch_p(shaping_average, hat_average) < 1e-5, t
-    assert all(welch_p(final, shaping_final) > 0.05
-               for final in (rl_final, figure4[f"RLfD (HAT)/{t}/final"], figure4[f"LfD/{t}/final"])), t
-    assert (welch_p(hat_average, rl_average) < 0.05) == (t == "near-optimal RL"), t
+    shaping, hat, rl_arm = (fig4[key] for key in (f"RLfD (shaping)/{t}/average", f"RLfD (HAT)/{t}/average",
+                                                  "RL/average"))
+    comparisons |= {f"shaping > RL, {t}": (shaping, rl_arm, {}), f"shaping > HAT, {t}": (shaping, hat, {}),
+                    f"HAT > RL, {t}": (hat, rl_arm, {})}
+    comparisons |= {f"{other} final > shaping's, {t}": (fig4["RL/final" if other == "RL" else f"{other}/{t}/final"],
+                                                       fig4[f"RLfD (shaping)/{t}/final"], {})
+                    for other in ("RL", "RLfD (HAT)", "LfD")}
+print(f"\n{'one-sided test, per demonstration':44s} {'difference [95% CI]':>25s}  p, Holm-adjusted over these "
+      f"{len(comparisons)}")
+tests4 = tested(comparisons)
+same_final = {f"{t}, shaping ≡ {other}": equivalent(fig4[f"RLfD (shaping)/{t}/final"],
+                                                    fig4["RL/final" if other == "RL" else f"{other}/{t}/final"],
+                                                    EQUIVALENCE_MARGIN)["p"]
+              for t in DEMONSTRATOR_TYPES for other in ("RL", "RLfD (HAT)")}
+print(f"\nfinal policies equivalent within ±{EQUIVALENCE_MARGIN:.0%} (TOST per demonstration): "
+      f"smallest p = {min(same_final.values()):.2f}")
+
+
+def significant_for(test_name):
+    # The demonstrator types for which the test `test_name, <type>` is significant after Holm
+    return [t for t in DEMONSTRATOR_TYPES if tests4[f"{test_name}, {t}"]["p_holm"] < 0.05]
+
+
+# the prose below: shaping above RL for every type, above HAT for some; HAT above RL for none; no learner's final
+# policy significantly better than shaping's, and none shown equivalent either
+faster_than_hat = significant_for("shaping > HAT")
+assert significant_for("shaping > RL") == list(DEMONSTRATOR_TYPES) and significant_for("HAT > RL") == []
+assert 0 < len(faster_than_hat) < len(DEMONSTRATOR_TYPES) and "hand-coded" not in faster_than_hat
+assert all(significant_for(f"{other} final > shaping's") == [] for other in ("RL", "RLfD (HAT)", "LfD"))
+assert min(same_final.values()) > 0.05
+hat_near_optimal = tests4["HAT > RL, near-optimal RL"]
+assert hat_near_optimal["difference"] > 0
+assert all(tests4[f"HAT > RL, {t}"]["difference"] < hat_near_optimal["difference"]
+           for t in DEMONSTRATOR_TYPES if t != "near-optimal RL")
 assert max(lfd_final, key=lfd_final.get) == "near-optimal RL" and min(lfd_final, key=lfd_final.get) == "simulated human"
 
 # %% [markdown]
 # Read against the paper's section 5.2:
 #
-# * "RLfD (shaping) shows a higher sample-efficiency while converging on equally good policies": **yes**. For
-#   every demonstrator type shaping's average over learning is significantly above RL's and HAT's (one-sided
-#   Welch tests, p < 10⁻⁵), and no learner's final policy is significantly better than shaping's. Notice that
-#   shaping gains about as much from the simulated human, the weakest demonstrator, as from the others: a
-#   demonstration used as a bias need not be good, only informative about where to look first.
+# * "RLfD (shaping) shows a higher sample-efficiency while converging on equally good policies": **in part**.
+#   For every demonstrator type shaping's average over learning is significantly above RL's (one-sided tests on
+#   the demonstration means, Holm-adjusted over the cell's {{ len(tests4) }} tests); above HAT's significantly
+#   only with the {{ ' and the '.join(faster_than_hat) }} demonstrations. No learner's final policy is
+#   significantly better than shaping's, but that is not the same as *equally good* (notebook 05, section 0):
+#   an equivalence test within ±{{ EQUIVALENCE_MARGIN:.0% }} (TOST, per demonstration) cannot show it for any
+#   type, even uncorrected (smallest p = {{ min(same_final.values()):.2f }}); ten demonstrations are too few.
+#   Notice that shaping gains about as much from the simulated human, the weakest demonstrator, as from the
+#   others: a demonstration used as a bias need not be good, only informative about where to look first.
 # * "The consistency (or summarizability) of a demonstration clearly affects the LfD technique, with the simple
 #   hand-coded policy demonstrations yielding the best LfD performance, while the very inconsistent human
 #   demonstrations yield the worst": **half**. LfD is worst with the simulated human, whose demonstrations are the
 #   most inconsistent, but best with the *near-optimal RL agent*, not the hand-coded one, and it is poor with
 #   every demonstrator (all its bars are far below RL's band).
 # * "using these low quality policies to bootstrap learning in RLfD (HAT) yields improved performance compared to
-#   just RL": **only with the near-optimal demonstrator**; with the other three HAT is no better than RL or worse,
-#   as in Figure 3.
+#   just RL": **no**, not significantly for any demonstrator. With the near-optimal one HAT is ahead of RL by
+#   {{ hat_near_optimal['difference']:.0f }} points per episode (95% interval over the demonstrations
+#   [{{ hat_near_optimal['ci95'][0]:.0f }}, {{ hat_near_optimal['ci95'][1]:.0f }}], not adjusted for the other
+#   tests; Holm-adjusted over all {{ len(tests4) }}, p = {{ hat_near_optimal['p_holm']:.2f }}; counted per trial it
+#   would look certain,
+#   p = {{ hat_near_optimal['trial p']:.0e }}); with the other three it is no better than RL or worse, as in
+#   Figure 3.
 #
 # The demonstrators' order differs from the paper's (section 4 above), so Figure 4 is not the same experiment with
 # different numbers: the types are the paper's, their qualities are MiniMario's.
