@@ -37,7 +37,8 @@
 # |---|---|
 # | **You will be able to** | say what the sparse Cart Pole reward and truncation at 500 steps mean for the learner; compute the active tiles of a state and explain how tile coding generalises; explain the step size α = 0.25/16; run Watkins's Q(λ) by hand (traces, the cut after an exploratory action); read the RL baseline's curve and its two measures |
 # | **Prerequisites** | [01](01_mdps_and_q_learning.ipynb) (Q-learning, ε-greedy, confidence intervals); linear functions of features |
-# | **Study time** | about 45 minutes of reading and running, plus about 45 minutes for [exercises/02_tile_coding_and_q_lambda](../exercises/02_tile_coding_and_q_lambda.ipynb) |
+#
+# **Study time:** about 45 minutes of reading and running; then [exercises/02_tile_coding_and_q_lambda](../exercises/02_tile_coding_and_q_lambda.ipynb).
 
 # %%
 # %matplotlib inline
@@ -156,6 +157,10 @@ for ax, (label, coder) in zip(axes, (("asymmetric offsets (library)", paper_code
                                      ("uniform offsets", uniform_coder))):
     reference = active_tiles(coder, centre)
     shared = np.array([[np.sum(active_tiles(coder, np.array([x, y])) == reference) for x in grid] for y in grid])
+    # the next paragraph: only states less than one tile width from the centre in every coordinate share tiles with
+    # it, and those within half a tile width all do (checked away from the boundaries, where rounding decides)
+    apart = np.maximum(*np.meshgrid(np.abs(grid - 0.5), np.abs(grid - 0.5))) * coder.tiles_per_dim  # in tile widths
+    assert np.all(shared[apart > 1.01] == 0) and np.all(shared[apart < 0.5] > 0)
     image = ax.imshow(shared, origin="lower", extent=(grid[0], grid[-1], grid[0], grid[-1]), vmin=0, vmax=16,
                       cmap="magma")
     ax.set(title=label, xlabel="state variable 1")
@@ -166,8 +171,8 @@ plt.show()
 
 # %% [markdown]
 # Uniform offsets stretch generalisation along the diagonal; asymmetric offsets make it roughly even in every
-# direction. In both, a state one tile width (0.1) away still shares some tiles with the centre, and beyond that
-# nothing.
+# direction. In both, only a state less than one tile width (0.1) from the centre in every coordinate can share a
+# tile with it; a tile width or more away in any one coordinate, it shares none.
 #
 # **The step size.** With 16 active features, one update $\theta[a, i] \mathrel{+}= \alpha\delta$ for each
 # $i \in F(s)$ moves $Q(s, a)$ by $16\,\alpha\,\delta$. The paper's $\alpha = 0.25/16$ therefore moves $Q(s, a)$ a
@@ -237,10 +242,15 @@ print(corridor)
 fig, ax = plt.subplots(figsize=(7, 3))
 lambdas = (0.0, 0.5, 0.9, 1.0)
 width = 0.2
-for k, lam in enumerate(lambdas):
-    first = run_q_lambda(corridor, alpha=0.5, epsilon=0.1, lam=lam, n_episodes=1, seed=3)
+first_episodes = {lam: run_q_lambda(corridor, alpha=0.5, epsilon=0.1, lam=lam, n_episodes=1, seed=3)
+                  for lam in lambdas}
+for k, (lam, first) in enumerate(first_episodes.items()):
     ax.bar(np.arange(corridor.n_states) + (k - 1.5) * width, first.q.max(axis=1), width, label=f"λ = {lam}")
 print(f"the first episode took {first.steps[0]} steps (the same walk for every λ: nothing is learned before the goal)")
+learned_cells = {lam: np.count_nonzero(first.q.max(axis=1)) for lam, first in first_episodes.items()}
+# the answer and the paragraph below: the same walk; one cell with λ = 0, several with λ = 0.9
+assert len({first.steps[0] for first in first_episodes.values()}) == 1
+assert learned_cells[0.0] == 1 and learned_cells[0.9] > 2
 ax.set(xlabel="corridor cell (goal = 9)", ylabel="max_a Q(s, a)", xticks=range(corridor.n_states),
        title="values after one episode of Q(λ), α = 0.5, γ = 0.9")
 ax.legend(frameon=False, loc="upper left")
@@ -301,8 +311,11 @@ final = {label: results.final_performance()[0] for label, results in by_lambda.i
 assert min(average["λ = 0.25"], average["λ = 0.9"]) > average["λ = 0.0"] + 50, "traces win by a wide margin"
 assert min(final["λ = 0.25"], final["λ = 0.9"]) > final["λ = 0.0"] + 50
 assert average["λ = 0.25"] == max(average.values()) and final["λ = 0.9"] == max(final.values())
+widths = {label: np.subtract(*results.final_performance()[:0:-1]) for label, results in by_lambda.items()}
+assert widths["λ = 0.9"] == min(widths.values()), "λ = 0.9: the steadiest greedy policy (the narrowest interval)"
 paper_lambda = by_lambda["λ = 0.25"].curves
-assert paper_lambda[:, :3].mean() < 30 and paper_lambda[:, 6:12].mean() > 100, "a few episodes of dropping the pole"
+assert paper_lambda[:, :3].mean(axis=0).max() < 30, "a few dozen steps at most in each of the first three episodes"
+assert paper_lambda[:, 6:12].mean() > 100, "after several failures, a hundred steps and more"
 
 # %% [markdown]
 # The *average performance over the learning episodes* (the paper's measure of the speed of learning, Figure 2a)
@@ -318,7 +331,7 @@ assert paper_lambda[:, :3].mean() < 30 and paper_lambda[:, 6:12].mean() > 100, "
 # and more. Demonstrations can say it, and the next two notebooks show how to let them speak without taking over.
 #
 # **Full scale.** The paper uses 100 trials of 1000 episodes:
-# `run_trials("cartpole", rl(), n_trials=100, n_episodes=1000, n_jobs=2)` takes about 20 seconds on two free
+# `run_trials("cartpole", rl(), n_trials=100, n_episodes=1000, n_jobs=2)` takes under a minute on two free
 # cores (`rlfd-teach bench --suite fig1` measures it on yours; results are cached on disk, so a second call is
 # instant). `rlfd-teach bench` measures the learner's speed on your
 # machine against a plain-Python Q(λ) over the Gymnasium env (`rlfd_teach.learners.reference`).
