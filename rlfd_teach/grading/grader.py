@@ -31,6 +31,7 @@ from .isolation import describe_isolation
 from .job import GradingJob
 from .kernel import remove_leftovers
 from .live import ClassBar
+from .pool import KernelPool, warm_imports
 from .runner import Limits
 from .safe_text import printable
 from .submission_grade import RAN, Grade
@@ -51,6 +52,8 @@ class Summary:
     isolation: str = ""
     shard: object = None  # the Shard graded, or None for the whole class
     other_shards: int = 0  # submissions left to the other shards
+    kernels: int = 0  # kernels started here (warm spares included; none on the Dask path)
+    kernel_cpu_s: float | None = None  # their CPU seconds, where a cgroup per kernel lets them be counted
 
     @property
     def n_graded(self) -> int:
@@ -85,7 +88,8 @@ class Summary:
 
 def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", jobs: int = 2, regrade: bool = False,
           seed: int | None = None, limits: Limits = Limits(), progress: bool = True,
-          unsafe_no_sandbox: bool = False, workdir=None, scheduler: str | None = None, shard=None) -> Summary:
+          unsafe_no_sandbox: bool = False, workdir=None, scheduler: str | None = None, shard=None,
+          warm: bool = True) -> Summary:
     """Grade every submission in ``submissions`` (files, folders, zips) and write the gradebook and feedback.
 
     Parameters
@@ -116,6 +120,9 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
         (:mod:`~rlfd_teach.grading.cluster`), and this process alone writes the gradebook and feedback.
     shard : Shard, optional
         Grade only the students of this shard (:mod:`~rlfd_teach.grading.shards`).
+    warm : bool
+        Start each slot's next kernel while its current one runs (:mod:`~rlfd_teach.grading.pool`);
+        ``False`` starts each kernel when it is needed (fewer kernels at once: less memory).
 
     Returns
     -------
@@ -128,7 +135,8 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
     if not isinstance(assignment, Assignment):
         assignment = load_assignment(assignment)
     remove_leftovers(workdir)
-    job = GradingJob.of(assignment, _given_sources(assignment), seed, limits, not unsafe_no_sandbox, workdir)
+    given = _given_sources(assignment)
+    job = GradingJob.of(assignment, frozenset(given), seed, limits, not unsafe_no_sandbox, workdir)
     gradebook = Gradebook(out, assignment.task_names)
     entries, ignored = assign(collect(submissions), assignment.name, gradebook.files())
     for entry in entries:  # a contested id keeps no earlier row: its claimants are refused alike
@@ -161,16 +169,19 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
         slots: asyncio.Queue = asyncio.Queue()
         for slot in range(max(1, int(jobs))):
             slots.put_nowait(slot)
+        pool = KernelPool(limits, workdir, not unsafe_no_sandbox, warm_imports(given), warm, needed=len(todo))
 
         async def one(entry):
             slot = await slots.get()
             try:
-                result = await job.grade(entry, slot)
+                result = await job.grade(entry, slot, pool)
             finally:
                 slots.put_nowait(slot)
             finished(result)
 
-        await asyncio.gather(*(one(entry) for entry in todo))
+        async with pool:  # on the way out, also on an error or Ctrl-C, every spare kernel is stopped
+            await asyncio.gather(*(one(entry) for entry in todo))
+        summary.kernels, summary.kernel_cpu_s = pool.started, pool.cpu_s
 
     with gradebook.lock(), ClassBar(f"grading {assignment.name}", len(todo), assignment.max_points, summary.skipped,
                                     progress) as bar:
@@ -188,11 +199,11 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
     return summary
 
 
-def _given_sources(assignment: Assignment) -> frozenset:
-    """The sources of the released exercise's cells: what the student was given, not wrote."""
+def _given_sources(assignment: Assignment) -> tuple[str, ...]:
+    """The sources of the released exercise's cells, in order: what the student was given, not wrote."""
     import nbformat
 
     from ..release import release_notebook
 
     released = release_notebook(nbformat.read(assignment.source, as_version=4), name=str(assignment.source))
-    return frozenset(cell.source for cell in released.cells)
+    return tuple(cell.source for cell in released.cells)

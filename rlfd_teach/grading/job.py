@@ -84,7 +84,7 @@ class GradingJob:
         """Each task prepared with the job's seed (computed once per process)."""
         return _prepared(self.name, self.source, self.tasks, self.seed)[1]
 
-    async def grade(self, entry, slot: int = 0):
+    async def grade(self, entry, slot: int = 0, pool=None):
         """Run and grade one submission in kernel slot ``slot`` (:func:`.submission_grade.grade_one`).
 
         Parameters
@@ -93,13 +93,16 @@ class GradingJob:
             The submission and the id it is recorded under.
         slot : int
             The kernel slot, unique among the kernels running at once on this machine.
+        pool : KernelPool, optional
+            Where the kernels come from (:mod:`~rlfd_teach.grading.pool`, started with this job's limits);
+            None: each is started when needed.
 
         Returns
         -------
         Grade
         """
         return await grade_one(entry, self.assignment, self.prepared, self.limits, self.given_sources,
-                               workdir=self.workdir, sandboxed=self.sandboxed, slot=slot)
+                               workdir=self.workdir, sandboxed=self.sandboxed, slot=slot, pool=pool)
 
     def failed(self, entry, reason: str):
         """The ``grader-error`` grade of a submission the grader could not grade, for ``reason``."""

@@ -39,6 +39,7 @@ import zmq
 from jupyter_client.kernelspec import KernelSpec
 from jupyter_client.manager import AsyncKernelManager
 from nbclient import NotebookClient
+from nbformat import NotebookNode
 
 from ..checks.wire import OUTCOMES_MIME
 from . import bwrap, cgroup, seccomp
@@ -109,9 +110,10 @@ def readable_paths() -> list[str]:
 def remove_leftovers(workdir=None, unnamed_after_s: float = 86400.0) -> list[Path]:
     """Delete the sandbox folders of graders that are no longer running; return them.
 
-    Only real folders (``lstat``: never a symbolic link) owned by this user are
-    touched: the temporary folder is everyone's, and a link planted there must
-    not make the grader act on what it points to.  A folder without its grader's
+    Only real folders (``lstat``: never a symbolic link) owned by this user (or,
+    for a root grader, by a kernel's uid: :func:`_owned`) are touched: the
+    temporary folder is everyone's, and a link planted there must not make the
+    grader act on what it points to.  A folder without its grader's
     pid in its name (an older grader's) goes once it is ``unnamed_after_s``
     seconds old.
     """
@@ -123,13 +125,22 @@ def remove_leftovers(workdir=None, unnamed_after_s: float = 86400.0) -> list[Pat
             info = os.lstat(folder)
         except OSError:
             continue
-        if not (stat.S_ISDIR(info.st_mode) and info.st_uid == os.geteuid()):
+        if not (stat.S_ISDIR(info.st_mode) and _owned(info.st_uid)):
             continue
         stale = not _alive(int(owner)) if owner.isdigit() else time.time() - info.st_mtime > unnamed_after_s
         if stale:
             remove_tree(folder)
             removed.append(folder)
     return removed + cgroup.remove_leftovers(_alive)
+
+
+def _owned(uid: int) -> bool:
+    """Whether a folder of ``uid`` is this grader's: its own user's, or (as root) a kernel's sandbox uid.
+
+    A root grader gives each kernel's channel folder to the kernel's uid until its sockets are made, so a
+    grader killed meanwhile leaves one owned by a uid of :func:`~rlfd_teach.grading.bwrap.sandbox_uid`'s range.
+    """
+    return uid == os.geteuid() or (os.geteuid() == 0 and uid >= bwrap.UID_BASE)
 
 
 def _alive(pid: int) -> bool:
@@ -320,11 +331,50 @@ class Kernel:
     agent: AgentClient
     cgroup: cgroup.KernelCgroup | None
     isolation: dict | None
+    cpu_s: float | None = None  # CPU seconds its processes used, read just before they were killed
+
+    def cpu_seconds(self) -> float | None:
+        """CPU seconds the kernel's processes have used so far (their reaped children too); None without a cgroup.
+
+        Read from ``/proc/<pid>/stat`` of every process in the kernel's cgroup: the
+        one place that lists them all, since the kernel lives in a PID namespace
+        of its own and dies with it, unreaped by the grader.
+        """
+        if self.cgroup is None:
+            return None
+        ticks = 0
+        try:
+            pids = (next(iter(self.cgroup.folders.values())) / "cgroup.procs").read_text().split()
+        except OSError:
+            return None
+        for pid in pids:
+            try:
+                fields = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()
+            except OSError:
+                continue  # gone meanwhile
+            ticks += sum(int(value) for value in fields[11:15])  # utime, stime, cutime, cstime
+        return ticks / os.sysconf("SC_CLK_TCK")
+
+
+async def shell_reply(client, msg_id: str, timeout: float) -> dict | None:
+    """The kernel's reply on the shell channel to the request ``msg_id`` within ``timeout`` s, or None."""
+    deadline = time.monotonic() + timeout
+    while (remaining := deadline - time.monotonic()) > 0:
+        try:
+            reply = await client.get_shell_msg(timeout=remaining)
+        except Exception:  # noqa: BLE001 -- queue.Empty on timeout
+            return None
+        if reply.get("parent_header", {}).get("msg_id") == msg_id:
+            return reply
+    return None
 
 
 @asynccontextmanager
 async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bool = True, slot: int = 0):
     """A started sandboxed kernel: ``async with sandboxed_kernel(...) as kernel`` (a :class:`Kernel`).
+
+    ``notebook`` may be ``None`` when the kernel is started before its notebook
+    is known (:mod:`rlfd_teach.grading.pool`: set ``kernel.client.nb`` then).
 
     ``sandboxed=False`` runs the kernel without bubblewrap (resource limits only).
     ``slot`` numbers the kernels running at once (each gets a uid of its own,
@@ -342,7 +392,7 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
     channel = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-c-")).resolve()
     channel.chmod(0o755)
     log = open(folder / "kernel.log", "wb")
-    client = manager = agent = group = None
+    client = manager = agent = group = kernel = None
     calls = seccomp.program_fd() if sandboxed and seccomp.unavailable_reason() is None else None
     try:
         argv, where = _kernel_command(folder, channel, limits, sandboxed, slot, calls)
@@ -360,7 +410,8 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
         await manager.start_kernel(cwd=str(channel), env=kernel_environment(where["home"], where["tmp"]),
                                    stdout=log, stderr=log, extra_arguments=["--HistoryManager.hist_file=:memory:"],
                                    pass_fds=() if calls is None else (calls,))
-        client = CappedClient(notebook, output_bytes=limits.output_kb << 10, km=manager, allow_errors=True,
+        client = CappedClient(notebook or NotebookNode(cells=[], metadata={}), output_bytes=limits.output_kb << 10,
+                              km=manager, allow_errors=True,
                               interrupt_on_timeout=True, record_timing=False,
                               store_widget_state=False, iopub_timeout=10, raise_on_iopub_timeout=False,
                               error_on_timeout={"ename": "CellTimeoutError", "evalue": "", "traceback": []})
@@ -374,8 +425,11 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
         client.watch_connections()
         if where["uid"] is not None:
             os.chown(channel, 0, 0)  # its sockets are made: the kernel may create nothing more here
-        yield Kernel(client, agent, group, _read_isolation(folder / "kernel.log"))
+        kernel = Kernel(client, agent, group, _read_isolation(folder / "kernel.log"))
+        yield kernel
     finally:
+        if kernel is not None:
+            kernel.cpu_s = kernel.cpu_seconds()
         if agent is not None:
             await agent.close()
         if client is not None:

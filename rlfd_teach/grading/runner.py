@@ -3,7 +3,8 @@
 For every attempt at a submission :func:`~rlfd_teach.grading.kernel.sandboxed_kernel`
 starts a fresh kernel in a sandbox of its own (bubblewrap's namespaces, an
 unprivileged user, memory, CPU, process, file-size and disk limits, Landlock as a
-second wall), and we execute the notebook's cells in it one by one with
+second wall; or a :class:`~rlfd_teach.grading.pool.KernelPool` hands over one
+it started ahead, used for that attempt alone), and we execute the notebook's cells in it one by one with
 nbclient, each under a time limit and all under a total one.  The instructor's check
 cells are not executed; instead, for each task, the grader's agent in the kernel
 (:mod:`rlfd_teach.grading.agent`, started before any student code and out of
@@ -37,7 +38,7 @@ from nbformat.v4 import new_code_cell
 
 from ..checks.wire import OUTCOMES_MIME
 from .agent import MAX_REPLY_BYTES, ChannelError
-from .kernel import MAX_MESSAGE_BYTES, KernelStartError, Limits, sandboxed_kernel
+from .kernel import MAX_MESSAGE_BYTES, KernelStartError, Limits, sandboxed_kernel, shell_reply
 
 __all__ = ["GradingCall", "Incident", "KernelStartError", "Limits", "RunResult", "SubmissionRun",
            "run_submission"]
@@ -99,8 +100,10 @@ class SubmissionRun:
     """Execute one notebook's cells and grading calls; :meth:`run` gives a :class:`RunResult`."""
 
     def __init__(self, notebook: NotebookNode, calls: list[GradingCall], limits: Limits,
-                 skip_cell=lambda cell: False, workdir: str | None = None, sandboxed: bool = True, slot: int = 0):
+                 skip_cell=lambda cell: False, workdir: str | None = None, sandboxed: bool = True, slot: int = 0,
+                 pool=None):
         self.limits, self.calls, self.workdir, self.sandboxed, self.slot = limits, calls, workdir, sandboxed, slot
+        self.pool = pool  # a KernelPool (kernels started ahead, with its own limits), or None: start one per attempt
         self.cells = []  # (label, cell, grading call or None)
         for position, cell in enumerate(notebook.cells, start=1):
             if cell.get("cell_type") != "code" or skip_cell(cell):
@@ -145,7 +148,9 @@ class SubmissionRun:
     async def _attempt(self, result: RunResult, skipped: set[int], deadline: float) -> int | None:
         """Run the cells not in ``skipped`` in a new kernel; the index of a fatal cell, or None."""
         notebook = NotebookNode(cells=[cell or new_code_cell("") for _, cell, _ in self.cells], metadata={})
-        async with sandboxed_kernel(notebook, self.limits, self.workdir, self.sandboxed, self.slot) as kernel:
+        kernels = (self.pool.kernel(notebook, self.slot) if self.pool is not None
+                   else sandboxed_kernel(notebook, self.limits, self.workdir, self.sandboxed, self.slot))
+        async with kernels as kernel:
             result.isolation = kernel.isolation
             return await self._execute_cells(kernel, result, skipped, deadline)
 
@@ -291,16 +296,7 @@ def well_formed(response) -> bool:
 
 async def _responsive(client) -> bool:
     """Whether the kernel answers a kernel_info request within :data:`RESPONSIVE_GRACE` seconds."""
-    msg_id = client.kc.kernel_info()
-    deadline = time.monotonic() + RESPONSIVE_GRACE
-    while (remaining := deadline - time.monotonic()) > 0:
-        try:
-            reply = await client.kc.get_shell_msg(timeout=remaining)
-        except Exception:  # queue.Empty on timeout
-            return False
-        if reply.get("parent_header", {}).get("msg_id") == msg_id:
-            return True
-    return False
+    return await shell_reply(client.kc, client.kc.kernel_info(), RESPONSIVE_GRACE) is not None
 
 
 def _exit_text(code) -> str:

@@ -1,0 +1,115 @@
+"""The pool of warm sandboxed kernels: one kernel per submission, nothing shared in a slot, nothing left behind."""
+
+import asyncio
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import nbformat
+import psutil
+import pytest
+from test_grading_reliability import LIMITS
+
+from rlfd_teach.grading import cgroup
+from rlfd_teach.grading.kernel import FOLDER_PREFIX
+from rlfd_teach.grading.pool import KernelPool, warm_imports
+from rlfd_teach.grading.runner import SubmissionRun
+
+pytestmark = pytest.mark.xdist_group("grading-kernels")
+
+IMPORTS = ("import matplotlib.pyplot as plt", "from rlfd_teach import checks as check")
+
+LEAVE = '''import builtins, os, sys, tempfile
+import numpy
+open(os.path.expanduser("~/note"), "w").write("from the one before")
+open(os.path.join(tempfile.gettempdir(), "note"), "w").write("from the one before")
+numpy.rlfd_note = builtins.rlfd_note = sys.rlfd_note = "from the one before"
+os.environ["RLFD_NOTE"] = "from the one before"
+raise RuntimeError(f"uid {os.getuid()}")'''
+FIND = '''import builtins, os, sys, tempfile
+import numpy
+found = [where for where, there in (
+    ("home", os.path.exists(os.path.expanduser("~/note"))),
+    ("tmp", os.path.exists(os.path.join(tempfile.gettempdir(), "note"))),
+    ("a module global", hasattr(numpy, "rlfd_note") or hasattr(sys, "rlfd_note")),
+    ("builtins", hasattr(builtins, "rlfd_note")), ("environment", "RLFD_NOTE" in os.environ),
+    ("the warm-up's names", "plt" in globals() or "check" in globals()),
+    ("no warm-up", "matplotlib.pyplot" not in sys.modules)) if there]
+raise RuntimeError(f"LEAK {found}" if found else f"uid {os.getuid()}")'''
+
+
+def _uid(result) -> str:
+    (incident,) = result.incidents
+    assert "uid" in incident.detail and "LEAK" not in incident.detail, incident.detail
+    return incident.detail.rpartition("uid ")[2]
+
+
+def leftovers(pid: int) -> list:
+    """Kernel processes, sandbox folders and cgroups of the grader ``pid``."""
+    mark = f"{FOLDER_PREFIX}{pid}-"
+    found = [p.pid for p in psutil.process_iter(["cmdline"])
+             if any(mark in part for part in p.info["cmdline"] or [])]
+    found += list(Path(tempfile.gettempdir()).glob(f"{mark}*"))
+    found += [folder for _, base in cgroup.controllers().folders for folder in Path(base).glob(f"{mark}*")]
+    return found
+
+
+def test_warm_imports_are_the_exercise_s_top_level_imports_once_in_order():
+    cells = ["import numpy as np\nx = 1\ndef f():\n    import os", "%matplotlib inline\nimport sys",
+             "from rlfd_teach import checks as check\nimport numpy as np", "from __future__ import annotations"]
+    assert warm_imports(cells) == ("import numpy as np", "from rlfd_teach import checks as check")
+
+
+def test_each_submission_gets_a_kernel_of_its_own_and_the_pool_leaves_nothing_behind():
+    """Issue 25: nothing survives from one submission to the next in a slot, though the next kernel is warm."""
+    notebooks = [nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(code)]) for code in (LEAVE, FIND)]
+
+    async def run() -> tuple:
+        async with KernelPool(LIMITS, imports=IMPORTS) as pool:
+            results = [await SubmissionRun(notebook, [], LIMITS, pool=pool, slot=0).run() for notebook in notebooks]
+            started = pool.started  # the two used and the spare
+            with pytest.raises(ZeroDivisionError):
+                async with pool.kernel(notebooks[0], 0):
+                    raise ZeroDivisionError  # an error while a kernel is out: it is destroyed all the same
+        return results, started, pool
+
+    results, started, pool = asyncio.run(run())
+    uids = [_uid(result) for result in results]
+    assert uids[0] != uids[1] and started == 3 and pool.started == 4
+    assert pool.cpu_s is None or pool.cpu_s > 0
+    time.sleep(0.5)
+    assert leftovers(os.getpid()) == []
+
+
+STOPPED = """
+import sys
+from rlfd_teach.grading.grader import grade
+from rlfd_teach.grading.runner import Limits
+grade([sys.argv[1]], sys.argv[2], out=sys.argv[3], feedback=None, jobs=2, progress=False,
+      limits=Limits(cell_timeout=60, total_timeout=120, memory_mb=1024))
+"""
+
+
+def test_ctrl_c_stops_the_running_and_the_warm_kernels_with_their_folders_and_cgroups(tmp_path):
+    from test_grading_reliability import SOLUTION
+
+    sleeper = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import time\ntime.sleep(60)")])
+    for name in ("a", "b", "c", "d"):
+        nbformat.write(sleeper, tmp_path / f"{name}.ipynb")
+    grader = subprocess.Popen([sys.executable, "-c", STOPPED, tmp_path, SOLUTION, tmp_path / "gradebook.csv"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and len([p for p in leftovers(grader.pid) if isinstance(p, int)]) < 3:
+            time.sleep(0.2)  # two kernels running, spares starting
+        assert len(leftovers(grader.pid)) >= 3
+        grader.send_signal(signal.SIGINT)
+        _, stderr = grader.communicate(timeout=60)
+    finally:
+        grader.kill()
+    assert b"KeyboardInterrupt" in stderr
+    assert leftovers(grader.pid) == []
