@@ -220,9 +220,17 @@ def test_the_memory_limit_bounds_the_whole_submission_or_the_grader_says_it_does
 KEYRING_SYSCALLS = {"x86_64": (248, 250), "aarch64": (217, 219)}  # add_key, keyctl
 
 
-def test_nothing_a_submission_leaves_with_its_uid_reaches_the_next_one_in_its_slot():
-    """Issue 25: the Linux kernel keeps a user keyring per uid, across namespaces; each kernel gets a fresh uid."""
+def test_nothing_a_submission_leaves_with_its_uid_reaches_the_next_one_in_its_slot(monkeypatch):
+    """Issue 25: the Linux kernel keeps a user keyring per uid, across namespaces; each kernel gets a fresh uid.
+
+    The fresh uid is the layer under test, so the seccomp filter, which refuses
+    ``add_key`` outright (``test_grading_seccomp.py``), is off here.
+    """
     import platform
+
+    from rlfd_teach.grading import seccomp
+
+    monkeypatch.setattr(seccomp, "unavailable_reason", lambda: "off for this test")
 
     add_key, keyctl = KEYRING_SYSCALLS[platform.machine()]
     plant = f'''import ctypes
