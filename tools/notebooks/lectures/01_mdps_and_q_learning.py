@@ -32,7 +32,7 @@
 #    (and of this course) reports results;
 # 5. what Q-learning's convergence guarantee asks for.
 #
-# Everything runs in a few seconds; every number is seeded and comes out the same on every run. The course's key terms are
+# Everything runs in well under a minute; every number is seeded and comes out the same on every run. The course's key terms are
 # defined in its [glossary](../docs/glossary.md); the paper is Brys et al.,
 # [IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
@@ -40,7 +40,8 @@
 # |---|---|
 # | **You will be able to** | write an MDP as arrays; compute $Q^*$ by value iteration and use it as ground truth; write the Q-learning update and ε-greedy action selection with random tie-breaking; read a learning curve with a 95% confidence interval; state what Q-learning's convergence guarantee assumes |
 # | **Prerequisites** | Python and NumPy; expected values and the Student $t$ interval at the level of an introductory statistics course; [00 · Welcome](00_welcome.ipynb) |
-# | **Study time** | about 45 minutes of reading and running, plus about 45 minutes for [exercises/01_mdps_and_q_learning](../exercises/01_mdps_and_q_learning.ipynb) |
+#
+# **Study time:** about 45 minutes of reading and running; then [exercises/01_mdps_and_q_learning](../exercises/01_mdps_and_q_learning.ipynb).
 
 # %%
 # %matplotlib inline
@@ -182,6 +183,7 @@ learned = greedy_actions(run.q)
 live = ~world.mdp.terminal
 optimal_states = np.all(~learned | solution.greedy, axis=1)[live]  # every greedy action is an optimal one
 learned_path = greedy_path(world, run.q)
+assert len(learned_path) - 1 == shortest and optimal_states.sum() < live.sum()  # a shortest path; wrong elsewhere
 print(f"\ngreedy actions of the learned Q (optimal in {optimal_states.sum()} of {live.sum()} states):")
 print(render_policy(world, learned))
 print(f"\nits greedy path takes {len(learned_path) - 1} moves:")
@@ -251,7 +253,9 @@ at_end = {eps: curves[:, -20:].mean() for eps, curves in steps.items()}
 # the list below: the same first episode for every ε, hundreds of steps long; at the end the least exploration
 # wins, and with ε = 0.3 the episodes stay longer than the shortest path on average
 assert all(np.array_equal(curves[:, 0], steps[epsilons[0]][:, 0]) for curves in steps.values())
-assert steps[epsilons[0]][:, 0].mean() > 100
+assert steps[epsilons[0]][:, 0].mean() > 200  # "hundreds of steps" for the first reward
+# "too little exploration learns about as fast here": ε = 0.01 against ε = 0.1 over episodes 2 to 30
+assert 0.75 < steps[0.01][:, 1:30].mean() / steps[0.1][:, 1:30].mean() < 1.25
 assert at_end[0.01] < at_end[0.1] < at_end[0.3] and at_end[0.3] > shortest + 3
 
 # %% [markdown]
@@ -291,6 +295,7 @@ checkpoints = np.unique(np.logspace(1, 5, 13).astype(int))
 rules = {"constant α = 0.1": dict(alpha=0.1), "decaying α = 1 / n(s, a)^0.7": dict(alpha=1.0, alpha_decay=0.7)}
 
 fig, ax = plt.subplots(figsize=(7, 3.6))
+mean_error = {}
 for label, step_size in rules.items():
     errors = np.array([[np.abs(run_q_learning(explored_lake, epsilon=1.0, n_episodes=int(k), seed=s, max_steps=100,
                                               **step_size).q - q_star).max()
@@ -300,6 +305,12 @@ for label, step_size in rules.items():
     ax.plot(checkpoints, mean, marker="o", ms=3, label=label)
     ax.fill_between(checkpoints, low, high, alpha=0.25, lw=0)
     print(f"{label:30s} ‖Q − Q*‖∞ after {checkpoints[-1]} episodes: {mean[-1]:.3f}")
+    mean_error[label] = mean
+constant, decaying = mean_error.values()
+# the next paragraph: over the last five checkpoints (from about 5000 episodes on) the constant step's error stays
+# within a band, while the decaying step's keeps falling, to a fraction of the constant's
+assert constant[-5:].max() < 1.6 * constant[-5:].min() and np.all(np.diff(decaying[-7:]) < 0)
+assert decaying[-1] < constant[-1] / 4
 ax.set(xscale="log", yscale="log", xlabel="episodes", ylabel="‖Q − Q*‖∞",
        title="Q-learning on FrozenLake: mean of 5 trials, 95% CI")
 ax.legend(frameon=False)
