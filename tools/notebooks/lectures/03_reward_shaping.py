@@ -50,7 +50,8 @@
 # |---|---|
 # | **You will be able to** | explain why a progress bonus breaks a task and a potential does not; derive the telescoping sum; say why an agent shaped with a state-action potential must act on $Q + \Phi$; say when shaping equals initialisation |
 # | **Prerequisites** | [01](01_mdps_and_q_learning.ipynb) (value iteration, Q-learning, greedy actions); discounted returns; reading a learning curve with a 95% confidence interval |
-# | **Study time** | about 60 minutes of reading and running (40 without the optional deep dives), plus about 45 minutes for [exercises/03_reward_shaping](../exercises/03_reward_shaping.ipynb) |
+#
+# **Study time:** about 40 minutes (+20 optional) of reading and running, the optional deep dives being the 20; then [exercises/03_reward_shaping](../exercises/03_reward_shaping.ipynb).
 
 # %%
 # %matplotlib inline
@@ -316,6 +317,8 @@ potential = np.append(height[:-1], 0.0)  # the goal is terminal: Φ = 0 there
 shaping = potential[1:] - potential[:-1]
 print(f"the rocking policy reaches the flag after {len(shaping)} steps (terminated={terminated})")
 print(f"Σ F_t = {shaping.sum():+.4f} = −Φ(s_0) = {-potential[0]:+.4f}: the telescoping sum")
+climbing = np.mean(shaping[:-1] > 0)  # the steps before the goal that gain height, paid by F > 0
+assert 0 < climbing < 1  # the prose below: height pays only for the steps that climb
 
 fig, (hill, rocking, trace) = plt.subplots(1, 3, figsize=(11, 3.0), gridspec_kw={"width_ratios": [1, 1, 1.3]})
 x = np.linspace(-1.2, 0.6, 200)
@@ -344,7 +347,7 @@ plt.show()
 # holds at the top, because $\Phi(\text{terminal}) = 0$; without that refund, as section 2 showed, the way an
 # episode ends would change the task. (A potential that knows the physics, the car's mechanical energy
 # $\propto h(x) + \tfrac{1}{2}\dot x^2$ up to units, would pay for every push of a rocking policy; height alone pays
-# for half of them.)
+# only for the steps that climb, {{ climbing:.0% }} of this episode's.)
 #
 # ## 5 · Potentials over states *and actions*
 #
@@ -524,6 +527,7 @@ first_ten = {label: curves[:, :10].sum(axis=1).mean() for label, curves in by_le
 # the next paragraph's statements
 assert first_ten["Φ = −d/13"] > 2 * first_ten["no shaping"], "more than twice as long as without shaping"
 assert stuck["Φ = −d/13"] >= 1 and stuck["Φ = 1 − d/13"] == 0, "a few stuck with −d/13, none with 1 − d/13"
+assert by_level["Φ = 1 − d/13"][:, 3:10].max() < 4 * d[np.argmax(room.mdp.start)], "every trial learns in a few episodes"
 
 # %% [markdown]
 # Both potentials rank the states identically and both are safe, yet with $\Phi = 1 - d/13$ every trial learns

@@ -40,7 +40,8 @@
 # |---|---|
 # | **You will be able to** | record a demonstration; write the similarity $g$ with $\Sigma = \sigma I$ and say why σ is a **variance**; build $\Phi^D(s, a)$ and predict which action it prefers; say how $\Phi^D$ enters learning; explain why a k-d tree computes $\Phi^D$ exactly |
 # | **Prerequisites** | [02](02_tile_coding_and_q_lambda.ipynb) (Cart Pole's state and its normalisation), [03](03_reward_shaping.ipynb) (state-action potentials); the multivariate Gaussian density |
-# | **Study time** | about 50 minutes of reading and running (plus as long as you like with the explorer), plus about 60 minutes for [exercises/04_demo_potential](../exercises/04_demo_potential.ipynb) |
+#
+# **Study time:** about 50 minutes of reading and running, and as long as you like with the explorer; then [exercises/04_demo_potential](../exercises/04_demo_potential.ipynb).
 
 # %%
 # %matplotlib inline
@@ -110,6 +111,8 @@ theta, theta_dot = STATE_NAMES.index("theta"), STATE_NAMES.index("theta_dot")
 action_colours = np.array(["tab:orange", "tab:blue"])
 
 fig, (over_time, phase) = plt.subplots(1, 2, figsize=(10, 3.4))
+max_angle = np.degrees(np.abs(demo.states[:, theta])).max()
+assert max_angle < 3 and np.abs(normalised[:, theta] - 0.5).max() < 0.15  # the prose below: near upright, a small patch
 over_time.plot(np.degrees(demo.states[:, theta]), color="0.6", lw=1, zorder=1)
 over_time.scatter(np.arange(len(demo)), np.degrees(demo.states[:, theta]), c=action_colours[demo.actions], s=9,
                   zorder=2)
@@ -123,8 +126,8 @@ fig.tight_layout()
 plt.show()
 
 # %% [markdown]
-# The teacher keeps the pole within a degree or two of upright, pushing right when the pole leans and falls to the
-# right (larger θ and θ̇) and left otherwise, with the odd random move mixed in. In normalised units it visits a
+# The teacher keeps the pole within about two degrees of upright (at most {{ max_angle:.1f }}°), pushing right when
+# the pole leans and falls to the right (larger θ and θ̇) and left otherwise, with the odd random move mixed in. In normalised units it visits a
 # small patch around the centre: the tiling bounds allow θ up to ±0.21 rad (12°), and the teacher never comes close.
 #
 # ## 2 · How similar is a state to a demonstrated one?
@@ -377,7 +380,7 @@ for n_samples in (128, 1024, 4096, 16384):
 # %% [markdown]
 # The formula's cost grows with the demonstration; the tree's barely does. At the paper's scale (100 trials of 1000
 # episodes of up to 500 steps, two actions per step, demonstrations up to 4096 steps) that is the difference
-# between hours and about a minute of potential evaluations.
+# between hours and minutes of potential evaluations.
 
 # %% [markdown]
 # ## 7 · Explore σ and the demonstration length
@@ -387,7 +390,7 @@ for n_samples in (128, 1024, 4096, 16384):
 # cached). Try the paper's σ = 0.2 against the slider's values around its standard-deviation reading 0.04 (the
 # slider offers 0.02 and 0.05, printed below), and demonstrations from 1 to 4096 steps (the x axis of the paper's
 # Figure 2). Tick **look-ahead advice (act on Q + Φᴰ)** to add the same shaping with the agent acting on
-# $Q + \Phi^D$: notebook 05 shows that this choice decides whether the paper's recipe plateaus below RL. The widget needs a live
+# $Q + \Phi^D$: notebook 05 shows that this choice decides whether the paper's recipe falls behind RL. The widget needs a live
 # kernel: run the cell; the still picture above it shows its first state for a reader of the stored notebook.
 
 # %%
