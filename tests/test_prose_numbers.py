@@ -57,7 +57,6 @@ REVIEWED: dict[str, dict[str, str]] = {
         "−1": "Cart Pole's definition: the reward −1 of a failure, which the traces carry back",
     },
     "03_reward_shaping": {
-        "40": "the study-time estimate (40 minutes without the optional deep dives)",
         "13": "the room's shortest path from S to G, a property of the domain (notebook 01 computes it)",
         "100": "a setting: the theorem is checked on 100 random potentials",
         "−20": "a setting: the misleading potential's value on the goal",

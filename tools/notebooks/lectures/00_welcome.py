@@ -53,7 +53,8 @@
 #   not cover the state space, and may be suboptimal.
 #
 # **RLfD** is the setting "where both the ground truth (reward) and demonstrations are available" (section 3). The
-# paper's proposal: use the demonstrations "not to directly derive behaviour, but as a bias for the RL process".
+# paper's proposal: use the demonstrations "not to directly derive behaviour, but as a bias for the RL process"
+# (section 1).
 # The bias is a potential function built from the demonstrations, fed to the learner through potential-based
 # **reward shaping**, which provably does not change the optimal policy (notebook 03 reads the fine print). So the
 # agent keeps RL's guarantees, however poor the demonstrations, and uses them to explore where the teacher went.
@@ -71,10 +72,11 @@ plt.rcParams.update({"figure.dpi": 90})
 # ## The paper in one picture
 #
 # A teacher's demonstrated state-action pairs $(s^d, a^d)$ become the **demonstration potential**
-# $\Phi^D(s, a)$ (section 3): high where the teacher took action $a$ in states similar to $s$, zero where it never
-# did. $\Phi^D$ enters an ordinary Q(λ) learner twice: as the initial action values, $Q_0 = \Phi^D$, and as a shaping
-# reward $F^D$ added to the environment's own reward $R$. The learner still learns from $R$, so the demonstrations
-# can only change *how fast* it learns, not *what* it learns.
+# $\Phi^D(s, a)$ (section 3): high where the teacher took action $a$ in states similar to $s$, low far from them,
+# and zero for an action it never took. $\Phi^D$ enters an ordinary Q(λ) learner twice: as the initial action
+# values, $Q_0 = \Phi^D$, and as a shaping reward $F^D$ added to the environment's own reward $R$. The learner still
+# learns from $R$, so in theory the demonstrations change *how fast* it learns, not *what* it converges to; the fine
+# print (notebook 03), and what happens to the paper's recipe in practice (notebook 05), come later.
 
 # %%
 def box(ax, x, y, width, height, title, body, colour):
@@ -149,12 +151,12 @@ for method in (rl(), rlfd_shaping(sigma=0.2), rlfd_hat(), lfd()):
 # | 02 | [Tile coding and Watkins's Q(λ)](02_tile_coding_and_q_lambda.ipynb) | 5.1 | function approximation for Cart Pole, eligibility traces, the RL baseline |
 # | 03 | [Reward shaping](03_reward_shaping.ipynb) | 2.2 | potential-based shaping and why it is safe, what breaks it, look-ahead advice, shaping = initialisation |
 # | 04 | [Demonstrations and the Gaussian potential](04_demonstrations_and_the_gaussian_potential.ipynb) | 2.3, 3, 6 | recording demonstrations, $\Phi^D$ and its "mountain ranges", σ as a variance, the k-d tree |
-# | 05 | [RLfD by shaping on Cart Pole](05_rlfd_shaping_on_cartpole.ipynb) | 3, 5.1 | how a claim is tested; Figure 1's RL vs shaping; initialise, shape or both; why the paper's recipe plateaus; look-ahead advice |
+# | 05 | [RLfD by shaping on Cart Pole](05_rlfd_shaping_on_cartpole.ipynb) | 3, 5.1 | how a claim is tested; Figure 1's RL vs shaping; initialise, shape or both; why the paper's recipe falls behind RL; look-ahead advice |
 # | 06 | [C4.5 decision trees](06_c45_decision_trees.ipynb) | 5 | entropy, gain ratio, thresholds, pruning; the tree as an LfD policy |
 # | 07 | [HAT](07_hat.ipynb) | 4, 5.1 | HAT's value bonus; Figure 1 complete |
 # | 08 | [How much demonstration is enough?](08_how_much_demonstration.ipynb) | 5.1 | Figure 2: 1 to 4096 demonstrated steps; local vs global use of demonstrations |
 # | 09 | [Mario](09_mario.ipynb) | 5.2 | MiniMario, the state abstraction, four demonstrators, Figures 3 and 4 |
-# | 10 | [Beyond the paper](10_beyond_the_paper.ipynb) | 6, 7 | your own demonstrations, inconsistent teachers, the scale of Φ, ensembles, reading list |
+# | 10 | [Beyond the paper](10_beyond_the_paper.ipynb) | 6, 7 | your own demonstrations, inconsistent teachers, the scale of Φ, ensembles, which unstated choices decide the Cart Pole results, dynamic potentials, reading list |
 # | 10 | capstone exercise [10_capstone_rlfd](../exercises/10_capstone_rlfd.ipynb) | 3, 5.1 | build RLfD yourself: your own Q(λ) with a prior (initialise, shape, look-ahead), your $\Phi^D$ over a gridworld, an ablation with an optimistic and a pessimistic start |
 #
 # Each lecture's first cell states its learning objectives, prerequisites and study time; the table of study times
@@ -248,15 +250,15 @@ check.gaussian_similarity(gaussian_similarity)
 #
 # * **Set-up.** `make lab` creates the environment and opens JupyterLab on `notebooks/`; `make test` runs every test,
 #   including every notebook through nbval.
-# * **Seeds.** Every random number comes from a seed, so every number in the notebooks comes out the same on every
-#   run. Trial $i$ of an experiment uses `numpy.random.SeedSequence(seed).spawn(n)[i]`, so results do not depend on
+# * **Seeds.** Every random number comes from a seed, so every result in the notebooks (timings aside) comes out
+#   the same on every run. Trial $i$ of an experiment uses `numpy.random.SeedSequence(seed).spawn(n)[i]`, so results do not depend on
 #   how many parallel jobs run them.
 # * **Speed.** The learners are plain Python loops compiled by numba. The first run of a notebook compiles them (a
 #   few seconds to half a minute); later runs reuse the compiled code. To step through a learner with a debugger,
 #   set `NUMBA_DISABLE_JIT=1` before starting the kernel: the same code then runs as ordinary Python and gives
 #   bit-identical numbers, only slower.
-# * **Scale.** The notebooks run small experiments (10 or 20 trials, a few hundred episodes) so that they finish in
-#   seconds; each says how to run at the paper's scale (100 trials, 1000 episodes). Results of trials are cached
+# * **Scale.** The notebooks run small experiments (10 or 20 trials in most, a handful in some; a hundred to a few
+#   hundred episodes) so that they finish in seconds; each says how to run at the paper's scale (100 trials, 1000 episodes). Results of trials are cached
 #   under `~/.cache/rlfd-teach` (or `$RLFD_TEACH_CACHE`), keyed by their whole configuration and the library's
 #   source, so repeating an experiment is instant.
 #
