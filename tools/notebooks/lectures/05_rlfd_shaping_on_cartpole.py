@@ -46,7 +46,8 @@
 # |---|---|
 # | **You will be able to** | say how $\Phi^D$ enters Q(λ) (Q-value reuse and the shaped TD error); read a claim report (criterion, Welch test, p, margin); explain why the paper's recipe falls behind RL and why look-ahead advice removes the shortfall |
 # | **Prerequisites** | [02](02_tile_coding_and_q_lambda.ipynb) (Q(λ) with tile coding), [03](03_reward_shaping.ipynb) sections 5 and 6 (state-action potentials, look-ahead advice), [04](04_demonstrations_and_the_gaussian_potential.ipynb) ($\Phi^D$); a two-sample t-test at the level of an introductory statistics course |
-# | **Study time** | about 60 minutes of reading and running, plus about 60 minutes for [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb) |
+#
+# **Study time:** about 60 minutes of reading and running; then [exercises/05_rlfd_shaping](../exercises/05_rlfd_shaping.ipynb).
 
 # %%
 import matplotlib.pyplot as plt
@@ -83,7 +84,7 @@ TABLE_HEADER = (f"{'':34s} {'average over learning':>22s}   {'greedy final':>20s
 # ## 0 · How a claim is tested
 #
 # From this notebook on, the course tests the paper's claims ("RLfD (shaping) learns *much faster* than RL") and
-# reports each one the same way: the claim, its **criterion**, what was measured, and whether it held. Four
+# reports each one the same way: the claim, its **criterion**, what was measured, and whether it held. Five
 # things to know, once for all the claim reports of notebooks 05 to 09:
 #
 # * **The criteria are fixed in advance.** Each claim's test was written down (in `rlfd_teach/reproduce/claims.py`
@@ -515,6 +516,7 @@ average = {label: results.curves.mean() for label, results in live_ablation.item
 # the findings listed next
 assert same
 assert average["shape, a' taken"] == min(average.values()), "shaping alone, acting on Q, is the worst"
+assert abs(average["init + shape + look-ahead"] - average["init"]) < 10, "as fast as initialising alone"
 assert average["init + shape + look-ahead"] > average["init + shape, a' taken (paper)"] + 20
 assert (live_ablation["init + shape + look-ahead"].final_explore.mean()
         > live_ablation["init + shape, a' taken (paper)"].final_explore.mean() + 30), "keeps balancing under ε"
@@ -577,6 +579,10 @@ look_ahead_rows = ("init", "shape + look-ahead", "init + shape + look-ahead")
 # the next paragraph: the three look-ahead rows reach about the same level, above RL's
 assert max(over_learning[label] for label in look_ahead_rows) - min(over_learning[label] for label in look_ahead_rows) < 2
 assert min(over_learning[label] for label in look_ahead_rows) > over_learning["RL"]
+# ... and which a' enters F matters little (a few steps), acting on Q + Φᴰ a lot (about a hundred)
+assert max(abs(over_learning[f"{rows}, a' taken{paper}"] - over_learning[f"{rows}, a' greedy"])
+           for rows, paper in (("shape", ""), ("init + shape", " (paper)"))) < 15
+assert over_learning["init + shape + look-ahead"] - over_learning["init + shape, a' taken (paper)"] > 50
 
 fig, ax = plt.subplots(figsize=(8, 4.2))
 styles = {"RL": dict(color=colour("RL")), "init + shape, a' taken (paper)": dict(color=colour("RLfD (shaping)")),
