@@ -46,9 +46,6 @@ def test_every_claim_of_every_figure_is_judged_with_its_effect_and_interval(clai
                        "Figure 3": [1, 2, 3, 4], "Figure 4": [5, 6, 7, 8, 9, 10]}
     for (figure, _), figure_claims in claims.items():
         for number, claim in figure_claims.items():
-            if (figure, number) in (("Figure 3", 3), ("Figure 3", 4)):  # not in the digest: not judged, and says so
-                assert claim.held is None and "NOT JUDGED" in claim.criterion
-                continue
             assert claim.held in (True, False) and claim.section
             for t in claim.tests.values():
                 assert t["p"] <= t["p_holm"] <= 1 and t["ci95"][0] <= t["difference"] <= t["ci95"][1]
@@ -94,6 +91,10 @@ def test_the_docs_prose_states_the_shipped_verdicts(claims, docs):
     last7 = list(figure2[7].tests.values())[-1]
     init_test, shape_test = ablation[5].tests.values()
     fig3_rl, fig3_hat = figure3[1].tests["shaping > 1.1 × RL (average)"], figure3[2].tests["shaping > HAT (average)"]
+    early3, late3 = figure3[3].tests.values()
+    assert not figure3[3].held and figure3[4].held  # the prose: HAT's early gain is the opposite; LfD is poor
+    (lfd4,) = figure3[4].tests.values()
+    early_episodes = load("mario-fig3")["meta"]["early_episodes"]
     t4 = figure4[6].tests
     points = {t: load("mario-fig4")[f"demonstrator/{t}/points"].astype(float).mean()
               for t in ("suboptimal RL", "hand-coded", "simulated human", "near-optimal RL")}
@@ -115,7 +116,9 @@ def test_the_docs_prose_states_the_shipped_verdicts(claims, docs):
         f"(90% of the best average, {figure2[3].evidence['threshold (steps per episode)']:.1f}), which HAT reaches at "
         f"{figure2[3].evidence['smallest length, HAT']} steps (bootstrap probability that the verdict holds: "
         f"{figure2[3].probability:.2f})",
-        f"(≥ 475 steps only at 2048 and 4096; bootstrap probability {figure2[4].probability:.2f})",
+        f"(≥ 475 steps only at {figure2[4].evidence['lengths where LfD is near-optimal'][0]} of the judged lengths; "
+        f"bootstrap probability {figure2[4].probability:.2f}, since "
+        f"{figure2[4].evidence['LfD final by length'][-1]:.1f} is close",
         f"{figure2[5].effect['estimate']:.0f}× fewer than LfD needs (2048; bootstrap probability "
         f"{figure2[5].probability:.2f})",
         f"shaping averages {speed5['mean_a']:.1f} steps per episode over learning against RL's {speed5['mean_b']:.1f} "
@@ -132,6 +135,11 @@ def test_the_docs_prose_states_the_shipped_verdicts(claims, docs):
         f"({fig3_rl['mean_a']:.0f} vs {fig3_rl['mean_b']:.0f} points per episode, {signed(fig3_rl['difference'])} "
         f"{interval(fig3_rl)}; +{fig3_rl['difference'] / fig3_rl['mean_b']:.0%}",
         f"and than HAT ({signed(fig3_hat['difference'])} {interval(fig3_hat)}, claim 2 holds)",
+        f"over the first {early_episodes} episodes HAT averages {early3['mean_a']:.0f} points against RL's "
+        f"{early3['mean_b']:.0f} ({signed(early3['difference'])} {interval(early3)}), and over the rest it is not "
+        f"equivalent to RL either ({signed(late3['difference'])} {interval(late3)}); LfD is poor (claim 4 holds: "
+        f"{lfd4['mean_b']:.0f} points, {signed(lfd4['difference'])} {interval(lfd4)} below RL's last "
+        f"{early_episodes} episodes, Holm p = {lfd4['p_holm']:.2g})",
         f"agent ({points['suboptimal RL']:.0f} points) ties the hand-coded one ({points['hand-coded']:.0f})",
         f"the *simulated* human ({points['simulated human']:.0f})",
         f"the near-optimal agent is best ({points['near-optimal RL']:.0f})",

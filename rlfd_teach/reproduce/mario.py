@@ -129,7 +129,8 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     bands = {label: per_demonstration(label, r, scale.demos_used) for label, r in results.items()}
     plot_learning_curves({k: bands[k] for k in ("RL", "RLfD (shaping)", "RLfD (HAT)")}, ax,
                          levels={"LfD": bands["LfD"]}, ylabel="points",
-                         title=f"MiniMario, single-run suboptimal RL demonstrations ({scale.n_trials} trials, 95% CI)")
+                         title=f"MiniMario, single-run suboptimal RL demonstrations ({scale.n_trials} trials; 95% CI "
+                               f"over {scale.demos_used} demonstrations)")
     speed = {label: r.curves.mean(axis=1) for label, r in results.items()}
     early = max(1, round(EARLY_FRACTION * scale.n_episodes))
     per_trial = _per_trial(results, early)
@@ -153,12 +154,13 @@ def figure3(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
 # ================================================================================
 # Figure 4
 # ================================================================================
-def _bars(ax, types: list[str], results: dict, learners, metric: str, rl_values, title: str, points=None) -> None:
+def _bars(ax, types: list[str], results: dict, learners, metric: str, rl_values, title: str, n_demos: int,
+          points=None) -> None:
     """Grouped bars (mean, 95% CI) per demonstrator type; RL as a band; demonstrators' points as diamonds."""
     width = 0.8 / len(learners)
     for k, label in enumerate(learners):
         stats = [ci_summary(Sample.by_demonstration(results[label][t].curves.mean(axis=1) if metric == "average"
-                                                    else results[label][t].final)) for t in types]
+                                                    else results[label][t].final, n_demos)) for t in types]
         mean = np.array([s["mean"] for s in stats])
         error = np.abs(np.array([s["ci95"] for s in stats]).T - mean)
         ax.bar(np.arange(len(types)) + (k - (len(learners) - 1) / 2) * width, mean, width, yerr=np.nan_to_num(error),
@@ -196,10 +198,12 @@ def figure4(out: Path, scale: Scale = Scale(), progress: bool = True, human_demo
 
     figure, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11.5, 4.2))
     _bars(ax_a, types, results, LEARNERS[:2], "average", rl_results.curves.mean(axis=1),
-          "(a) average performance over learning")
+          "(a) average performance over learning", scale.demos_used)
     _bars(ax_b, types, results, LEARNERS, "final", rl_results.final,
-          f"(b) final performance (after {scale.n_episodes} episodes)", points=[row["points"] for row in rows])
-    figure.suptitle(f"MiniMario: the effect of the demonstrator ({scale.n_trials} trials per bar, 95% CI)")
+          f"(b) final performance (after {scale.n_episodes} episodes)", scale.demos_used,
+          points=[row["points"] for row in rows])
+    figure.suptitle(f"MiniMario: the effect of the demonstrator ({scale.n_trials} trials per bar; 95% CI over "
+                    f"{scale.demos_used} demonstrations)")
 
     average = {label: {t: r.curves.mean(axis=1) for t, r in per_type.items()} for label, per_type in results.items()}
     final = {label: {t: r.final for t, r in per_type.items()} for label, per_type in results.items()}

@@ -196,11 +196,13 @@ def claims_block(claims: dict | None = None, readings: dict | None = None) -> st
 def demonstrations_for_power(t: dict, effect: float, power: float = POWER) -> int | None:
     """Distinct demonstrations (per arm, 10 trials each) for ``power`` if the contrast's true value is ``effect``.
 
-    Scales the test's standard error from its k clusters to n as √(k/n) (RL's trials grow with the
-    demonstrations, 10 per demonstration) and its degrees of freedom in proportion; None when the effect
-    is not in the claimed direction (no number of demonstrations helps).
+    Scales the test's standard error from its k demonstrations to n as √(k/n) and its degrees of freedom
+    in proportion; None when the effect is not in the claimed direction (no number of demonstrations
+    helps).  k is the smaller side's clusters (a one-sample test: its only side's): against RL, whose 10
+    independent trials per demonstration grow with them, the demonstrations set the scale (with k the
+    larger side's 100 trials, a contrast with RL would need ten times too many demonstrations).
     """
-    k = max(t["clusters"])
+    k = min(clusters for clusters in t["clusters"] if clusters)  # a one-sample test has no second side
     df = t["df"] if np.ndim(t["df"]) == 0 else min(t["df"])
     se = abs((t["difference"] - t["ci95"][0]) / stats.t.ppf(1 - ALPHA / 2, df)) if t["ci95"][0] != t["difference"] \
         else 0.0
