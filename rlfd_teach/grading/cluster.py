@@ -12,9 +12,12 @@ the local path does (:meth:`GradingJob.grade
 evaluation against the reference in the worker's process) and sends back the
 :class:`~rlfd_teach.grading.submission_grade.Grade`.
 
-This process stays the only writer of the gradebook and the feedback: each
-grade is recorded here as it arrives, atomically, so a rerun resumes as it does
-locally.  A worker that dies costs a retry: Dask runs its submissions again on
+This process stays the only writer of the gradebook and the feedback: the
+grades that arrive within :data:`RECORD_EVERY_S` are recorded here together
+(their feedback, then one atomic rewrite of the gradebook for all their rows:
+a class of thousands costs a rewrite a second, not one per row), so a rerun
+resumes as it does locally, having lost at most that second's grades to a
+kill.  A worker that dies costs a retry: Dask runs its submissions again on
 another worker (a worker killed mid-submission loses nothing, since the
 worker writes nothing), and a submission whose workers keep dying (Dask's
 ``allowed-failures``, default 3) is recorded as ``grader-error`` and retried by
@@ -60,6 +63,8 @@ SLOTS_PER_PROCESS = 256
 IDLE_LIMIT_S = 600.0
 #: How often the client looks at the cluster while it waits for results.
 POLL_S = 1.0
+#: The grades that arrive within this many seconds are recorded together: one rewrite of the gradebook.
+RECORD_EVERY_S = 1.0
 
 _slot_lock = threading.Lock()
 _busy_slots: set[int] = set()
@@ -177,7 +182,7 @@ def shipped(entry):
 
 def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, finished: Callable,
                      idle_limit: float = IDLE_LIMIT_S) -> str:
-    """Grade ``entries`` on the cluster, calling ``finished(grade)`` here for each, as it arrives.
+    """Grade ``entries`` on the cluster, calling ``finished(grades)`` here for those that arrive together.
 
     Parameters
     ----------
@@ -190,7 +195,8 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
     entries : list of Entry
         The submissions to grade.
     finished : callable
-        Records one :class:`~rlfd_teach.grading.submission_grade.Grade` (this process is the only writer).
+        Records a list of :class:`~rlfd_teach.grading.submission_grade.Grade` (those that arrived together, in
+        one rewrite of the gradebook: this process is the only writer).
     idle_limit : float
         Seconds without any worker after which the run stops.
 
@@ -208,31 +214,37 @@ def grade_on_cluster(scheduler: str, n_workers: int, job: GradingJob, entries, f
 
     with dask_client(scheduler, n_workers) as client:
         isolation = check_workers(client, job)
-        waiting, running = deque(entries), {}
-        idle_since, threads, counted = None, 0, -POLL_S
-        while waiting or running:
-            if time.monotonic() - counted >= POLL_S:  # the cluster's size, once a POLL_S: a round trip
-                threads, counted = sum(client.nthreads().values()), time.monotonic()
-            while waiting and len(running) < max(IN_FLIGHT_PER_THREAD, IN_FLIGHT_PER_THREAD * threads):
-                entry = shipped(waiting.popleft())
-                future = client.submit(grade_on_worker, entry, job, pure=False,
-                                       key=f"rlfd-grade-{entry.student}-{uuid.uuid4().hex[:12]}")
-                running[future] = entry
-            try:
-                done = wait(list(running), timeout=POLL_S, return_when="FIRST_COMPLETED").done
-            except (TimeoutError, asyncio.TimeoutError):
-                done = set()
-            for grade in _grades(client, done, running, job):
-                finished(grade)
-            if done or threads:
-                idle_since = None
-            elif idle_since is None:
-                idle_since = time.monotonic()
-            elif time.monotonic() - idle_since > idle_limit:
-                raise ClusterUnavailable(
-                    f"no Dask worker has been connected to {scheduler} for {idle_limit:g} s; "
-                    f"{len(waiting) + len(running)} submission(s) were not graded (the gradebook keeps the "
-                    "others: run the command again once workers are up)")
+        waiting, running, pending = deque(entries), {}, []
+        idle_since, threads, counted, recorded = None, 0, -POLL_S, time.monotonic()
+        try:
+            while waiting or running:
+                if time.monotonic() - counted >= POLL_S:  # the cluster's size, once a POLL_S: a round trip
+                    threads, counted = sum(client.nthreads().values()), time.monotonic()
+                while waiting and len(running) < max(IN_FLIGHT_PER_THREAD, IN_FLIGHT_PER_THREAD * threads):
+                    entry = shipped(waiting.popleft())
+                    future = client.submit(grade_on_worker, entry, job, pure=False,
+                                           key=f"rlfd-grade-{entry.student}-{uuid.uuid4().hex[:12]}")
+                    running[future] = entry
+                try:
+                    done = wait(list(running), timeout=POLL_S, return_when="FIRST_COMPLETED").done
+                except (TimeoutError, asyncio.TimeoutError):
+                    done = set()
+                pending += _grades(client, done, running, job)
+                if pending and time.monotonic() - recorded >= RECORD_EVERY_S:
+                    finished(pending)
+                    pending, recorded = [], time.monotonic()
+                if done or threads:
+                    idle_since = None
+                elif idle_since is None:
+                    idle_since = time.monotonic()
+                elif time.monotonic() - idle_since > idle_limit:
+                    raise ClusterUnavailable(
+                        f"no Dask worker has been connected to {scheduler} for {idle_limit:g} s; "
+                        f"{len(waiting) + len(running)} submission(s) were not graded (the gradebook keeps the "
+                        "others: run the command again once workers are up)")
+        finally:  # the last grades, and those that arrived before a stop (no worker left, Ctrl-C)
+            if pending:
+                finished(pending)
     return isolation
 
 

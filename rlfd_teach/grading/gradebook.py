@@ -1,9 +1,11 @@
-"""The gradebook: one CSV row per student, rewritten atomically after every submission.
+"""The gradebook: one CSV row per student, rewritten atomically after every submission (or batch of them).
 
 Columns: ``student, status, <one per task>, total, detail, file``.  Because the
-whole file is replaced (:mod:`rlfd_teach.atomic`) each time a grade is added, a
-grader killed at any moment leaves a complete, valid gradebook of the students
-graded so far; rerunning grades the rest.  ``file`` says which submission a row
+whole file is replaced (:mod:`rlfd_teach.atomic`) each time grades are added
+(:meth:`Gradebook.record`, or :meth:`Gradebook.record_all` for the grades that
+arrived together: one rewrite for all of them), a grader killed at any moment
+leaves a complete, valid gradebook of the students recorded so far; rerunning
+grades the rest.  ``file`` says which submission a row
 came from, so that ids stay unique across runs
 (:mod:`rlfd_teach.grading.identity`).
 
@@ -90,7 +92,12 @@ class Gradebook:
 
     def record(self, row: dict) -> None:
         """Add or replace the student's row and rewrite the file."""
-        self.rows[row["student"]] = {column: printable(row.get(column, "")) for column in self.columns}
+        self.record_all([row])
+
+    def record_all(self, rows) -> None:
+        """Add or replace each student's row of ``rows``, then rewrite the file once (atomically)."""
+        for row in rows:
+            self.rows[row["student"]] = {column: printable(row.get(column, "")) for column in self.columns}
         self.write()
 
     def remove(self, student: str) -> None:

@@ -149,21 +149,28 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
                       isolation=describe_isolation(not unsafe_no_sandbox, limits),
                       points={name: [] for name in assignment.task_names})
 
-    def record(result: Grade) -> None:
+    def with_feedback(result: Grade) -> Grade:
         if feedback is not None:
             try:
                 feedback_files.write(feedback, result)
             except Exception as error:  # noqa: BLE001 -- the grade stands; the row says what is missing
-                result = replace(result, status=GRADER_ERROR, incidents=result.incidents + (
+                return replace(result, status=GRADER_ERROR, incidents=result.incidents + (
                     f"the feedback could not be written ({type(error).__name__}: {error}); it is retried next run",))
+        return result
+
+    def record(results: list[Grade]) -> list[Grade]:
+        """Write each result's feedback, then all their rows in one rewrite of the gradebook; return them."""
+        results = [with_feedback(result) for result in results]
         try:
-            gradebook.record(result.row())
-        except Exception as error:  # noqa: BLE001 -- keep grading the others; the summary lists this one
-            summary.unrecorded.append((result.student, f"{type(error).__name__}: {error}"))
-            return
-        summary.statuses[result.status] += 1
-        for graded, points in zip(result.tasks, result.points):
-            summary.points[graded.task.name].append(points)
+            gradebook.record_all([result.row() for result in results])
+        except Exception as error:  # noqa: BLE001 -- keep grading the others; the summary lists these
+            summary.unrecorded += [(result.student, f"{type(error).__name__}: {error}") for result in results]
+            return results
+        for result in results:
+            summary.statuses[result.status] += 1
+            for graded, points in zip(result.tasks, result.points):
+                summary.points[graded.task.name].append(points)
+        return results
 
     async def grade_all(finished) -> None:
         slots: asyncio.Queue = asyncio.Queue()
@@ -177,7 +184,7 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
                 result = await job.grade(entry, slot, pool)
             finally:
                 slots.put_nowait(slot)
-            finished(result)
+            finished([result])
 
         async with pool:  # on the way out, also on an error or Ctrl-C, every spare kernel is stopped
             await asyncio.gather(*(one(entry) for entry in todo))
@@ -185,9 +192,9 @@ def grade(submissions, assignment, out="gradebook.csv", feedback="feedback", job
 
     with gradebook.lock(), ClassBar(f"grading {assignment.name}", len(todo), assignment.max_points, summary.skipped,
                                     progress) as bar:
-        def finished(result: Grade) -> None:
-            record(result)
-            bar.count(result)
+        def finished(results: list[Grade]) -> None:
+            for result in record(results):
+                bar.count(result)
 
         if todo and scheduler is not None:
             from .cluster import grade_on_cluster
