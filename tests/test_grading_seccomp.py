@@ -185,3 +185,16 @@ def test_where_no_filter_can_be_had_the_grader_says_so(monkeypatch):
         assert "NO SECCOMP (" in describe_isolation(True) and "NO SECCOMP (" in describe_isolation(False)
     finally:
         seccomp.unavailable_reason.cache_clear()
+
+
+def test_a_kernel_promised_the_filter_and_not_under_it_refuses_to_start(tmp_path):
+    from rlfd_teach.grading.sandbox import write_config
+
+    (tmp_path / "kernel.json").write_text("{}")
+    config = write_config(tmp_path / "sandbox.json", memory_mb=1024, cpu_seconds=60, file_mb=8, processes=64,
+                          home=str(tmp_path / "home"), tmp=str(tmp_path / "tmp"), uid=None, readable=[],
+                          writable=[], sockets=[str(tmp_path)], confine=True, seccomp_filter=True)
+    result = subprocess.run([sys.executable, "-m", "rlfd_teach.grading.sandbox", str(config), "-f",
+                             str(tmp_path / "kernel.json")], capture_output=True, text=True, timeout=60,
+                            cwd=Path(seccomp.__file__).parents[2])  # started without bubblewrap, so no filter
+    assert result.returncode == 3 and "bubblewrap did not load the seccomp filter" in result.stderr, result.stderr

@@ -392,9 +392,9 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
     channel = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-c-")).resolve()
     channel.chmod(0o755)
     log = open(folder / "kernel.log", "wb")
-    client = manager = agent = group = kernel = None
-    calls = seccomp.program_fd() if sandboxed and seccomp.unavailable_reason() is None else None
+    client = manager = agent = group = kernel = calls = None
     try:
+        calls = seccomp.program_fd() if sandboxed and seccomp.unavailable_reason() is None else None  # for bwrap
         argv, where = _kernel_command(folder, channel, limits, sandboxed, slot, calls)
         if cgroup.controllers().available:
             group = cgroup.KernelCgroup(cgroup.controllers(), limits.memory_mb << 20, limits.processes)
