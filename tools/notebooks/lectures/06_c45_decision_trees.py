@@ -36,10 +36,10 @@
 # [glossary](../docs/glossary.md) lists the course's terms; the paper is
 # [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** Core path about 40 minutes of reading with the two predict-then-run questions, and about
-# 60 minutes for the exercise. The two **optional deep dives**, the MDL correction of thresholds (in section 4) and
-# pessimistic pruning (section 6), add about 20 minutes; the exercise does not need them, and you may skip them on
-# a first pass. Run time: under a minute (the first run also trains the Cart Pole teacher, once).
+# **Study time:** about 40 minutes (+20 optional) of reading with the two predict-then-run questions. The two
+# **optional deep dives**, the MDL correction of thresholds (in section 4) and pessimistic pruning (section 6), are
+# the 20; the exercise does not need them, and you may skip them on a first pass. Run time: under a minute (the
+# first run also trains the Cart Pole teacher, once).
 #
 # This notebook builds C4.5 piece by piece with Quinlan's own example, the golf data, and then puts it to work:
 #
@@ -460,7 +460,8 @@ for length in LENGTHS:
     print(f"{int(length):5d} steps: {mean:6.1f} [{low:6.1f}, {high:6.1f}]")
 # the prose: a few dozen steps from a handful of samples, growing with the length, most of the episode at 4096
 assert final[1][0] < 50 and final[4][0] < 50 and final[4096][0] > 0.8 * SPEC.max_steps
-assert final[4096][0] > final[256][0] > final[16][0]
+assert np.all(np.diff([final[int(length)][0] for length in LENGTHS]) > 0), "grows with every step up in length"
+assert [int(n) for n in LENGTHS if final[int(n)][0] > 0.8 * SPEC.max_steps] == [4096], "only the longest near the cap"
 
 means, lows, highs = (np.array([final[int(n)][k] for n in LENGTHS]) for k in range(3))
 fig, ax = plt.subplots(figsize=(6.5, 3.6))
@@ -474,9 +475,10 @@ plt.show()
 
 # %% [markdown]
 # With a handful of samples the tree is a single leaf or a single test, and the pole falls within a few dozen
-# steps. Its quality grows steadily with the length of the demonstration, and only the longest demonstrations give
-# a policy that balances the pole for most of the episode: as in the paper, "LfD on its own manages to build
-# near-optimal policies only with the longest of demonstrations" (section 5.1). Shaping (notebooks 04 and 05) needs
+# steps. Its quality grows with every step up in length, and only the longest demonstration comes near the cap
+# ({{ final[4096][0]:.0f }} of {{ SPEC.max_steps }} steps with 4096 samples, {{ final[1024][0]:.0f }} with 1024): as in
+# the paper, "LfD on its own manages to build near-optimal policies only with the longest of demonstrations"
+# (section 5.1). Shaping (notebooks 04 and 05) needs
 # demonstrations orders of magnitude shorter, because the learner still learns from the true reward; HAT sits in
 # between, because it starts from this tree and then learns.
 #
