@@ -66,8 +66,9 @@ RULES: list[tuple[str, re.Pattern]] = [
     ("inside LaTeX math", re.compile(r"\$\$.*?\$\$|\$[^$\n]+\$", re.S)),
     # a parameter set by the paper or the course, written as a definition: σ = 0.5, γ = 0.9, λ = 0.25
     ("a parameter's definition (Greek letter = value)", re.compile(r"[σγλεαθκτηβμ]\S{0,3}\s*=\s*[−-]?\d+(?:\.\d+)?")),
-    # the study-time line of each lecture's header: the authors' estimate of reading time, not a measurement
-    ("the study-time estimate of the header", re.compile(r"^\*\*Study time\.\*\*.*?(?=\n\s*\n|\Z)", re.M | re.S)),
+    # the study-time paragraph of each notebook's header (its one format, "**Study time:** about N minutes", which
+    # lecture 00's table reads): the authors' estimate of reading and working time, not a measurement
+    ("the study-time estimate of the header", re.compile(r"^\*\*Study time:\*\*.*?(?=\n\s*\n|\Z)", re.M | re.S)),
     # a duration in minutes or hours is the authors' estimate of study or run time (a measured duration is what
     # a cell prints, never typed): "about 45 minutes", "40 (+20 optional) min", "30–45 minutes", "15 hours"
     ("a study- or run-time estimate",

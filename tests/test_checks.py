@@ -448,9 +448,9 @@ def test_a_partial_pass_shows_its_checks_and_points_and_never_the_mark_of_a_stub
     table = check.progress(exercises=exercises)
     detail = _row(table).detail
     assert "◐ shaping_reward 1/2 checks, 1 of 2 points" in detail
-    assert "○ demo_potential (3 points)" in detail and "demo_potential 0/" not in detail
+    assert "○ demo_potential (6 points)" in detail and "demo_potential 0/" not in detail
     assert "✗ gaussian_similarity 0/3 checks, 0 of 2 points" in detail
-    assert "1 more passes some of its checks" in table.title and "of 85 points" in table.title
+    assert "1 more passes some of its checks" in table.title and "of 89 points" in table.title
     marks = {line.split()[0] for line in detail.split("  ") if line}
     assert marks == {"◐", "○", "✗"}
     assert check.demo_potential.run(stub).summary().startswith("○ demo_potential")

@@ -34,9 +34,9 @@ NOTEBOOK = nbformat.writes(new_notebook(cells=[new_code_cell("x = 1")])).encode(
 def test_points_come_from_the_solutions_nbgrader_metadata():
     assignment = load_assignment(SOLUTION)
     assert [(g.grade_id, g.task.name, g.points) for g in assignment.tasks] == [
-        ("check_gaussian_similarity", "gaussian_similarity", 2.0), ("check_demo_potential", "demo_potential", 3.0),
+        ("check_gaussian_similarity", "gaussian_similarity", 2.0), ("check_demo_potential", "demo_potential", 6.0),
         ("check_shaping_reward", "shaping_reward", 2.0)]
-    assert assignment.max_points == 7 and assignment.name == ASSIGNMENT
+    assert assignment.max_points == 10 and assignment.name == ASSIGNMENT
     assert load_assignment(ASSIGNMENT, ROOT / "solutions").tasks == assignment.tasks
 
 
@@ -286,7 +286,7 @@ def test_feedback_carries_points_and_the_checks_own_diagnosis(tmp_path):
     assert grade.points == (0.67, 0.0, 2.0) and grade.total == 2.67
     markdown_path, html_path = feedback.write(tmp_path, grade)
     text, page = markdown_path.read_text(), html_path.read_text()
-    assert "**Score: 2.67 / 7**" in text and "gaussian\\_similarity: 0.67 / 2 points" in text
+    assert "**Score: 2.67 / 10**" in text and "gaussian\\_similarity: 0.67 / 2 points" in text
     assert reports[0].checks[1].diagnosis.explanation in text  # the very words the student's check shows
     assert "the kernel died" in text and "shaping\\_reward: 2 / 2 points" in text
     assert page.startswith("<!DOCTYPE html>") and "σ the variance, not the standard deviation" in page

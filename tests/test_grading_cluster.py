@@ -258,7 +258,7 @@ def test_a_class_graded_on_a_real_cluster_with_a_killed_worker_equals_the_local_
         "correct": "graded", "partial": "graded", "raises": "error", SLOW: "graded"}
     for feedback in (tmp_path / "local-fb").iterdir():
         assert (tmp_path / "cluster-fb" / feedback.name).read_bytes() == feedback.read_bytes(), feedback.name
-    assert {row["student"]: row["total"] for row in read_rows(tmp_path / "cluster.csv")}[SLOW] == "7"
+    assert {row["student"]: row["total"] for row in read_rows(tmp_path / "cluster.csv")}[SLOW] == "10"
     remove_leftovers()  # the killed worker's sandbox folders (the next grader would remove them too)
 
 

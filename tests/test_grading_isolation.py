@@ -175,7 +175,7 @@ def test_a_killed_grader_loses_nothing_and_a_rerun_completes_the_gradebook(tmp_p
     after = read_gradebook(out)
     assert summary.skipped == 3 and summary.n_graded == 1  # only the unfinished submission runs again
     assert sorted(after) == ["correct", "partial", "raises", "slow"]
-    assert after["slow"]["status"] == "timeout" and after["slow"]["total"] == "7"  # the sleep is cut short
+    assert after["slow"]["status"] == "timeout" and after["slow"]["total"] == "10"  # the sleep is cut short
     assert all(after[student] == row for student, row in before.items())
     assert sorted(p.name for p in feedback.glob("*.md")) == ["correct.md", "partial.md", "raises.md", "slow.md"]
 

@@ -31,6 +31,25 @@ def test_the_guides_table_of_graded_tasks_is_the_solutions_metadata():
     assert graded_tasks_in_the_guide() == graded_tasks_in_the_solutions()
 
 
+#: the exercises of the paper's core: the demonstration potential Φᴰ, shaping with it, and the capstone that builds
+#: RLfD from both
+CORE = ("04_demo_potential", "05_rlfd_shaping", "10_capstone_rlfd")
+
+
+def test_the_points_follow_the_papers_weight():
+    """Every exercise of the paper's core (04 Φᴰ, 05 shaping with Φᴰ, the capstone 10) is worth strictly more
+    points than every exercise outside it (issue 23, point 6): the most points are where the paper's method is."""
+    totals: dict[str, float] = {}
+    for exercise, _, points in graded_tasks_in_the_solutions():
+        totals[exercise] = totals.get(exercise, 0.0) + points
+    assert set(CORE) <= set(totals), f"a core exercise has no graded task: {sorted(set(CORE) - set(totals))}"
+    lightest_core = min(CORE, key=totals.get)
+    outweighing = {name: points for name, points in totals.items()
+                   if name not in CORE and points >= totals[lightest_core]}
+    assert not outweighing, (f"{lightest_core} (core) has {totals[lightest_core]:g} points, and exercises outside "
+                             f"the core have as many or more: {outweighing}; move points to the core")
+
+
 def test_the_guide_plans_every_lecture_and_exercise():
     plan = GUIDE.read_text(encoding="utf-8").split("## A plan by week", 1)[1].split("\n## ", 1)[0]
     for folder in ("notebooks", "exercises"):

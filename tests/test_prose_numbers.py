@@ -33,9 +33,6 @@ REVIEWED: dict[str, dict[str, str]] = {
         "20": "a setting: the notebooks' live runs use 10 or 20 trials",
     },
     "01_mdps_and_q_learning": {
-        "30": "a setting: the exercise's learner runs 30 episodes",
-        "9": "the corridor's shortest path (10 cells, 9 moves), a property of the domain",
-        "03": "a stage's number (stage 03)",
         "3": "a definition: the frozen lake's moves go each way with probability 1/3",
         "100": "a setting: the single run learns for 100 episodes",
         "1000": "a setting: the episode cap, max_steps = 1000",
@@ -80,7 +77,6 @@ REVIEWED: dict[str, dict[str, str]] = {
     },
     "06_c45_decision_trees": {
         "3": "a task's number in the exercise's list (3. gain_ratio)",
-        "0.674": "a definition: z = Φ⁻¹(1 − CF) for J48's default CF = 25%",
         # Quinlan's worked example (C4.5: Programs for Machine Learning, 1993): the golf data and its numbers, which
         # the cells below each sentence compute and assert equal to the book's
         **{value: "Quinlan's golf data (14 days, 9 Play and 5 Don't Play; the sunny days' humidity 70, 70 | 85, 90, "
@@ -102,10 +98,6 @@ REVIEWED: dict[str, dict[str, str]] = {
         "1024": "a setting: section 7's demonstrations of 1024 steps",
         "4096": "Figure 2's longest demonstration (the paper's setting)",
     },
-    "05_rlfd_shaping": {
-        "16": "the paper's 16 tilings: the feature vector has 16 ones",
-        "−1": "Cart Pole's definition: the reward of a failing step is −1",
-    },
     "05_rlfd_shaping_on_cartpole": {
         "450": "a parameter of section 0's made-up example (the baseline's mean), which the next cell draws",
         "1": "a parameter of section 0's made-up example (a method 1% better)",
@@ -120,11 +112,7 @@ REVIEWED: dict[str, dict[str, str]] = {
         "100": "section 0's made-up 100 \"trials\"; the window of episodes 51-100 that section 4's cell compares",
     },
     "07_hat": {
-        "256": "a setting: the exercise's 256-step demonstration",
         "100": "the paper's 100 trials per curve (section 5)",
-        "0.95": "the confidence level, 0.95",
-        "1.96": "a definition: the normal distribution's 97.5% quantile",
-        "5": "a setting: the example with 5 trials",
         "0.5": "a definition: the normalised value of θ̇ = 0",
         "2000": "a setting: the 2000 fresh teacher states of section 1's cell",
         "0.01": "a setting: the values of B that section 3's cell runs (0.01 and 2)",
@@ -132,7 +120,6 @@ REVIEWED: dict[str, dict[str, str]] = {
         "4096": "Figure 2's longest demonstration (the paper's setting), named in the link to notebook 08",
     },
     "08_how_much_demonstration": {
-        "3000": "a setting: 10 trials x 300 episodes",
         "4096": "Figure 2's longest demonstration (the paper's setting, quoted in section 5.1)",
         "2000": "a setting: the 2000 fresh teacher states of section 1",
         "4": "a setting: the 4-step demonstration the question asks about",
@@ -149,8 +136,6 @@ REVIEWED: dict[str, dict[str, str]] = {
     "09_mario": {
         "12": "the paper's 12 actions, the table's columns (7072 x 12)",
         "16": "a definition: four booleans make 16 combinations",
-        "11": "a definition: the actions are the integers 0 to 11",
-        "200": "a setting: the exercise's learner runs 200 episodes",
         "441": "a definition: the position index 441 for 'no enemy'",
         "962": "the paper's points of its suboptimal RL demonstrator (section 5.2), in the column 'paper's points'",
         "1250.4": "the paper's points of its hand-coded demonstrator (section 5.2)",

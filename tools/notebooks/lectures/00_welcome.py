@@ -36,7 +36,8 @@
 # |---|---|
 # | **You will be able to** | say what RL, LfD and RLfD are; draw the paper's method (Φᴰ initialises and shapes a Q(λ) learner); name the four methods the paper compares; run an exercise's check and read what it says |
 # | **Prerequisites** | Python and NumPy; the idea of a Markov decision process and of a reward helps but is not needed (notebook 01 starts from there) |
-# | **Study time** | about 20 minutes |
+#
+# **Study time:** about 20 minutes.
 
 # %% [markdown]
 # ## What RLfD is
@@ -169,6 +170,10 @@ import json
 import re
 from pathlib import Path
 
+#: the one format of every notebook's study time: a line of its header that starts
+#: **Study time:** about N minutes, optionally followed by (+M optional)
+STUDY_TIME = re.compile(r"^\*\*Study time:\*\* about (\d+) minutes(?: \(\+(\d+) optional\))?", re.M)
+
 
 def header_text(notebook):
     "The first markdown cell after the generated-from banner of a notebook file: its header."
@@ -178,22 +183,38 @@ def header_text(notebook):
 
 
 def study_time(notebook):
-    "The study-time statement of a notebook's header, as one line (without its run time)."
-    header = header_text(notebook)
-    found = (re.search(r"^\| \*\*Study time\*\* \| (.*?) \|$", header, re.M)
-             or re.search(r"\*\*Study time:\*\* (.*?\.)(?=\s|\Z)", header, re.S)
-             or re.search(r"\*\*Study time\.\*\* (.*?)(?=\s*Run time|\n\s*\n|\Z)", header, re.S))
-    if found is None:
-        raise ValueError(f"{notebook}: its header states no study time; add a **Study time** line to its header")
-    return " ".join(found.group(1).split())
+    "The minutes of a notebook's header, (core, optional), read from its one **Study time:** line."
+    found = STUDY_TIME.findall(header_text(notebook))
+    if len(found) != 1:
+        raise ValueError(f"{notebook}: its header must state its study time once, on a line starting "
+                         f"'**Study time:** about N minutes' (optionally '(+M optional)'); it has {len(found)}")
+    core, optional = found[0]
+    return int(core), int(optional or 0)
 
 
-stages = sorted(Path(".").glob("[0-9][0-9]_*.ipynb"))
-rows = [f"| {path.stem[:2]} | [{path.stem}]({path.name}) | {study_time(path)} |" for path in stages]
-rows += [f"| {path.stem[:2]} | exercise [{path.stem}](../exercises/{path.name}) | {study_time(path)} |"
-         for path in sorted(Path("../exercises").glob("1[0-9]_*.ipynb"))]
-study_table = "\n".join(["| stage | notebook | study time, as its header states it |", "|---|---|---|", *rows])
-print(f"{len(rows)} study-time statements read from the notebooks' headers")
+def minutes(core, optional):
+    "45, or 40 (+20 optional)."
+    return f"{core}" + (f" (+{optional} optional)" if optional else "")
+
+
+lectures = {path.stem[:2]: path for path in sorted(Path(".").glob("[0-9][0-9]_*.ipynb"))}
+exercises = {path.stem[:2]: path for path in sorted(Path("../exercises").glob("[0-9][0-9]_*.ipynb"))}
+rows, course = [], [0, 0]
+for stage in sorted(lectures.keys() | exercises.keys()):
+    times = {kind: study_time(found[stage]) for kind, found in (("lecture", lectures), ("exercise", exercises))
+             if stage in found}
+    total = [sum(time[part] for time in times.values()) for part in (0, 1)]
+    course = [course[0] + total[0], course[1] + total[1]]
+    cells = [f"[{found[stage].stem}]({'' if kind == 'lecture' else '../exercises/'}{found[stage].name}) | "
+             f"{minutes(*times[kind])}" if kind in times else "– | –"
+             for kind, found in (("lecture", lectures), ("exercise", exercises))]
+    rows.append(f"| {stage} | {' | '.join(cells)} | {minutes(*total)} |")
+study_table = "\n".join([
+    "| stage | lecture | minutes | exercise | minutes | stage, minutes |", "|---|---|---|---|---|---|", *rows,
+    f"| all | | | | | {minutes(*course)}: about {course[0] / 60:.0f} hours, "
+    f"{course[1] / 60:.1f} more with every optional part |"])
+print(f"{len(lectures)} lectures and {len(exercises)} exercises state their study time in one format: "
+      f"{course[0]} minutes in all (+{course[1]} optional)")
 
 # %% [markdown]
 # {{ study_table }}

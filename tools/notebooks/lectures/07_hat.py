@@ -39,8 +39,7 @@
 # Q-value reuse, look-ahead advice and HAT's $B$ and $C$; the paper is
 # [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** About 35 minutes of reading with the two predict-then-run questions, and about 40 minutes for
-# the exercise. Run time: under a minute.
+# **Study time:** about 35 minutes of reading with the two predict-then-run questions. Run time: under a minute.
 #
 # This notebook:
 #

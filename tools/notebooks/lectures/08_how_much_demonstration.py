@@ -41,8 +41,8 @@
 # explanation of how a claim is tested. The [glossary](../docs/glossary.md) explains $\Phi^D$, look-ahead advice
 # and HAT's $B$ and $C$; the paper is [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** About 40 minutes of reading with the two predict-then-run questions, 10 minutes with the
-# dashboard, and about 45 minutes for the exercise. Run time: under a minute.
+# **Study time:** about 50 minutes: 40 of reading with the two predict-then-run questions, 10 with the dashboard.
+# Run time: under a minute.
 #
 # This notebook:
 #

@@ -44,11 +44,11 @@
 # [glossary](../docs/glossary.md) explains $\Phi^D$, Q-value reuse, HAT's $B$ and $C$; the paper is
 # [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** Core path (sections 1–6): about 45 minutes of reading and the two predict-then-run questions; the
-# exercise [exercises/09_mario](../exercises/09_mario.ipynb) (the abstraction and the initial Q-table) about
-# 45 minutes more. The four **optional deep dives** at the end (A: why the abstraction is not Markov, B: the
-# landscape of $Q_0$, C: Figure 3 live and a learned episode, D: be the human demonstrator) add 30–45 minutes; skip
-# them on a first pass. Run time: under a minute (the first run also trains the two RL demonstrators, once).
+# **Study time:** about 45 minutes (+45 optional): the core path (sections 1–6) with the two predict-then-run
+# questions, then the exercise [exercises/09_mario](../exercises/09_mario.ipynb) (the abstraction and the initial
+# Q-table). The four **optional deep dives** at the end (A: why the abstraction is not Markov, B: the landscape of
+# $Q_0$, C: Figure 3 live and a learned episode, D: be the human demonstrator) take 30 to 45 minutes; skip them on
+# a first pass. Run time: under a minute (the first run also trains the two RL demonstrators, once).
 #
 # **Core path**
 #

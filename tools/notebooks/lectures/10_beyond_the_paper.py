@@ -45,8 +45,9 @@
 # [09](09_mario.ipynb) (MiniMario). The [glossary](../docs/glossary.md) explains the course's terms; the paper is
 # [Brys et al., IJCAI 2015](https://www.ijcai.org/Proceedings/15/Papers/472.pdf).
 #
-# **Study time.** About 75 minutes of reading with the three predict-then-run questions, plus 15 minutes if you
-# record demonstrations of your own; there is no exercise, but every section ends in an experiment to extend.
+# **Study time:** about 75 minutes (+15 optional) of reading with the three predict-then-run questions; the optional
+# 15 are for recording demonstrations of your own. There is no exercise, but every section ends in an experiment to
+# extend.
 #
 # 1. your own demonstrations, in Cart Pole and in MiniMario, and how consistent they are;
 # 2. inconsistent and suboptimal demonstrators: local ($\Phi^D$) against global (C4.5) use of a demonstration;

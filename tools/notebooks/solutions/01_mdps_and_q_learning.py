@@ -28,8 +28,10 @@
 # 2. `q_learning_update`: one step of Q-learning, $Q(s, a) \leftarrow Q(s, a) + \alpha\delta$;
 # 3. `value_iteration`: $Q^*$ of an MDP whose dynamics you know.
 #
-# **Prerequisites:** lecture [01](../notebooks/01_mdps_and_q_learning.ipynb) sections 2 and 3 (the Bellman optimality equation, the TD error, ε-greedy with random tie-breaking). **Study time:** about 45 minutes. Terms are explained in the course's
+# **Prerequisites:** lecture [01](../notebooks/01_mdps_and_q_learning.ipynb) sections 2 and 3 (the Bellman optimality equation, the TD error, ε-greedy with random tie-breaking). Terms are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 45 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
@@ -117,18 +119,19 @@ check.q_learning_update(q_learning_update, seed=101)
 
 # %% [markdown]
 # Your two functions make a complete learner. Here it learns the `corridor` of notebook 01 (ten cells, reward 1 only
-# for reaching `G`, γ = 0.9) for 30 episodes, with α = 0.5 and ε = 0.1; the environment is the MDP's transition
-# table, sampled with a seeded generator:
+# for reaching `G`, γ = 0.9) with α = 0.5 and ε = 0.1, for the episodes the cell's first line sets; the environment
+# is the MDP's transition table, sampled with a seeded generator:
 
 # %%
 corridor = make_gridworld("corridor")
 mdp = corridor.mdp
+n_episodes, max_steps = 30, 1000
 rng = np.random.default_rng(0)
 q = np.zeros((corridor.n_states, corridor.n_actions))
 steps = []
-for episode in range(30):
+for episode in range(n_episodes):
     state = corridor.state_at(0, 0)
-    for t in range(1, 1001):
+    for t in range(1, max_steps + 1):
         action = rng.choice(corridor.n_actions, p=epsilon_greedy_policy(q[state], 0.1))
         next_state = rng.choice(corridor.n_states, p=mdp.transition[state, action])
         reward, done = mdp.reward[state, action, next_state], mdp.terminal[next_state]
@@ -138,14 +141,15 @@ for episode in range(30):
             break
     steps.append(t)
 print("steps to reach G in episodes 1-10: ", steps[:10])
-print("steps to reach G in episodes 21-30:", steps[20:])
-print("\ngreedy actions after 30 episodes:")
+print(f"steps to reach G in episodes {n_episodes - 9}-{n_episodes}:", steps[-10:])
+print(f"\ngreedy actions after {n_episodes} episodes:")
 print(render_policy(corridor, greedy_actions(q)))
 
 
 # %% [markdown]
-# The first episode is a long random walk (every action ties at 0); the single reward at its end then flows back one
-# cell per episode, until the agent walks straight to `G` in 9 steps plus the odd exploratory one.
+# In {{ n_episodes }} episodes: the first is a long random walk (every action ties at 0); the single reward at its end
+# then flows back one cell per episode, until the agent walks straight to `G` in {{ min(steps) }} steps plus the odd
+# exploratory one.
 #
 # ## 3 · Value iteration: the ground truth
 #
@@ -205,7 +209,7 @@ print(render_policy(room, greedy_actions(q_star, atol=1e-9)))
 # * Q-learning moves $Q(s, a)$ by $\alpha\delta$ towards $r + \gamma \max_{a'} Q(s', a')$, and towards $r$ alone when
 #   $s'$ is terminal.
 # * Value iteration computes $Q^*$ when $T$ and $R$ are known; the course uses it as ground truth, for instance to
-#   show that shaping leaves the optimal policy alone (stage 03).
+#   show that shaping leaves the optimal policy alone (exercise [03](03_reward_shaping.ipynb)).
 #
 # The library's versions: `rlfd_teach.learners.policy.epsilon_greedy` (the sampler),
 # `rlfd_teach.learners.tabular.q_learning_update` and `rlfd_teach.domains.gridworld.value_iteration`.

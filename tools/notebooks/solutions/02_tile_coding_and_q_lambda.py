@@ -27,8 +27,10 @@
 # 2. `tile_indices`: the features a state switches on, one tile per tiling;
 # 3. `q_lambda_episode`: what Watkins's Q(λ) learns from one recorded episode, eligibility traces and all.
 #
-# **Prerequisites:** lecture [02](../notebooks/02_tile_coding_and_q_lambda.ipynb) sections 2 and 3 (tile coding, replacing traces, Watkins's cut). **Study time:** about 45 minutes. Terms are explained in the course's
+# **Prerequisites:** lecture [02](../notebooks/02_tile_coding_and_q_lambda.ipynb) sections 2 and 3 (tile coding, replacing traces, Watkins's cut). Terms are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 45 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own

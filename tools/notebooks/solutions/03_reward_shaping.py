@@ -34,8 +34,10 @@
 #
 # One convention runs through all three: **the potential of a terminal state is 0**.
 #
-# **Prerequisites:** lecture [03](../notebooks/03_reward_shaping.ipynb) sections 2 and 5 (potential-based shaping, state-action potentials). **Study time:** about 45 minutes. Terms are explained in the course's
+# **Prerequisites:** lecture [03](../notebooks/03_reward_shaping.ipynb) sections 2 and 5 (potential-based shaping, state-action potentials). Terms are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 45 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own

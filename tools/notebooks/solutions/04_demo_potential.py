@@ -30,8 +30,10 @@
 # 2. `demo_potential` — the potential $\Phi^D(s, a)$ of a state-action pair, given a demonstration;
 # 3. `shaping_reward` — the shaping reward $F = \gamma\Phi(s', a') - \Phi(s, a)$.
 #
-# **Prerequisites:** lecture [04](../notebooks/04_demonstrations_and_the_gaussian_potential.ipynb) sections 2 and 3 ($g$ with $\Sigma = \sigma I$, $\Phi^D$). **Study time:** about 60 minutes. Terms are explained in the course's
+# **Prerequisites:** lecture [04](../notebooks/04_demonstrations_and_the_gaussian_potential.ipynb) sections 2 and 3 ($g$ with $\Sigma = \sigma I$, $\Phi^D$). Terms are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 60 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded random inputs and edge cases and compares it with the
@@ -121,7 +123,7 @@ def demo_potential(s, a, demo_states, demo_actions, sigma):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_demo_potential", "locked": true, "points": 3, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_demo_potential", "locked": true, "points": 6, "schema_version": 3, "solution": false, "task": false}
 check.demo_potential(demo_potential)
 ### BEGIN HIDDEN TESTS
 check.demo_potential(demo_potential, seed=19)

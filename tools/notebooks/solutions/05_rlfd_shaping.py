@@ -29,8 +29,10 @@
 # 2. `shaped_td_target`: the target of a shaped Q-learning update, with $\Phi(\text{terminal}) = 0$;
 # 3. `look_ahead_action`: the action of an agent that follows Wiewiora's look-ahead advice.
 #
-# **Prerequisites:** lecture [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb) sections 2 and 5 (Q-value reuse, the shaped TD error, look-ahead advice). **Study time:** about 60 minutes. Terms are explained in the course's
+# **Prerequisites:** lecture [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb) sections 2 and 5 (Q-value reuse, the shaped TD error, look-ahead advice). Terms are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 60 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
@@ -50,7 +52,7 @@ from rlfd_teach.domains.gridworld import ACTIONS, greedy_actions, make_gridworld
 # ## 1 · Initialising a tile-coded learner: Q-value reuse
 #
 # With tile coding (notebook 02) a state $s$ switches on one tile in each of the 16 tilings; its binary feature
-# vector $\phi(s)$ has 16 ones, and the linear action value is the sum of the active tiles' weights,
+# vector $\phi(s)$ has 16 active features, and the linear action value is the sum of the active tiles' weights,
 # $\theta^\top\phi(s, a) = \sum_{i \in F(s)} \theta[a, i]$. There is no table in which to write
 # $Q_0(s, a) = \Phi^D(s, a)$. The paper points to "the Q-value reuse technique [Taylor et al., 2007]", which the
 # library realises as a fixed offset on top of the learned values:
@@ -127,14 +129,14 @@ def shaped_td_target(q, phi, s, a, r, s_next, a_next, terminal, gamma):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_shaped_td_target", "locked": true, "points": 3, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_shaped_td_target", "locked": true, "points": 6, "schema_version": 3, "solution": false, "task": false}
 check.shaped_td_target(shaped_td_target)
 ### BEGIN HIDDEN TESTS
 check.shaped_td_target(shaped_td_target, seed=505)
 ### END HIDDEN TESTS
 
 # %% [markdown]
-# The last step of a Cart Pole episode that fails, in numbers: the reward is −1 and $s'$ is terminal. A pair with a
+# The last step of a Cart Pole episode that fails, in numbers: the reward −1 of a failure, and $s'$ terminal. A pair with a
 # large potential pays it back on that step, whatever potential the fallen state would have had:
 
 # %%

@@ -50,10 +50,11 @@
 # | `pruning_errors` | about 8 minutes | medium |
 #
 # **Prerequisites:** lecture [06](../notebooks/06_c45_decision_trees.ipynb) sections 2 to 5 (entropy, gain ratio,
-# thresholds, divide and conquer), and its optional section 6 (pessimistic pruning) for tasks 6 and 7. **Study
-# time:** about 60 minutes. Terms ([C4.5](../docs/glossary.md), [entropy, gain ratio,
+# thresholds, divide and conquer), and its optional section 6 (pessimistic pruning) for tasks 6 and 7. Terms ([C4.5](../docs/glossary.md), [entropy, gain ratio,
 # pruning](../docs/glossary.md), [LfD](../docs/glossary.md)) are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 60 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
@@ -132,7 +133,7 @@ def information_gain(values, labels):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_information_gain", "locked": true, "points": 2, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_information_gain", "locked": true, "points": 1, "schema_version": 3, "solution": false, "task": false}
 check.information_gain(information_gain)
 
 
@@ -161,7 +162,7 @@ def gain_ratio(values, labels):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_gain_ratio", "locked": true, "points": 2, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_gain_ratio", "locked": true, "points": 1, "schema_version": 3, "solution": false, "task": false}
 check.gain_ratio(gain_ratio)
 
 # %%
@@ -204,7 +205,7 @@ def best_threshold(values, labels):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_best_threshold", "locked": true, "points": 3, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_best_threshold", "locked": true, "points": 2, "schema_version": 3, "solution": false, "task": false}
 check.best_threshold(best_threshold)
 ### BEGIN HIDDEN TESTS
 check.best_threshold(best_threshold, seed=606)
@@ -252,7 +253,7 @@ def grow_tree(X, y, rows):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_grow_tree", "locked": true, "points": 3, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_grow_tree", "locked": true, "points": 2, "schema_version": 3, "solution": false, "task": false}
 check.grow_tree(grow_tree)
 ### BEGIN HIDDEN TESTS
 check.grow_tree(grow_tree, seed=605)
@@ -310,7 +311,7 @@ print(f"\n{len(tree)} nodes; training accuracy {accuracy:.3f}")
 # * $E = 0$: the exact limit, $U_{CF}(0, N) = 1 - CF^{1/N}$ (Quinlan's $U_{25\%}(0, 6) = 0.206$);
 # * $E + \tfrac12 \ge N$: $U_{CF} = 1$;
 # * otherwise the normal approximation with continuity correction, with $f = (E + 0.5)/N$ and
-#   $z = \Phi^{-1}(1 - CF)$ (`NormalDist().inv_cdf(1 - CF)`, 0.674 for CF = 25%):
+#   $z = \Phi^{-1}(1 - CF)$ (`NormalDist().inv_cdf(1 - CF)`, {{ NormalDist().inv_cdf(1 - 0.25):.3f }} for CF = 25%):
 #
 # $$U_{CF}(E, N) = \frac{f + \frac{z^2}{2N} + z\sqrt{\frac{f}{N} - \frac{f^2}{N} + \frac{z^2}{4N^2}}}{1 + \frac{z^2}{N}}.$$
 #
@@ -332,7 +333,7 @@ def pessimistic_error(n_cases, n_errors, confidence_factor):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_pessimistic_error", "locked": true, "points": 2, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_pessimistic_error", "locked": true, "points": 1, "schema_version": 3, "solution": false, "task": false}
 check.pessimistic_error(pessimistic_error)
 
 
@@ -364,7 +365,7 @@ def pruning_errors(leaf_class_counts, confidence_factor):
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_pruning_errors", "locked": true, "points": 2, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_pruning_errors", "locked": true, "points": 1, "schema_version": 3, "solution": false, "task": false}
 check.pruning_errors(pruning_errors)
 
 # %%

@@ -42,9 +42,11 @@
 # **Prerequisites:** lecture [07](../notebooks/07_hat.ipynb) sections 2 and 4 (the prior $b(s, a)$ and what $B$ and
 # $C$ mean; Figure 1 complete), exercise [06](06_c45_decision_trees.ipynb) (the C4.5 tree), lecture
 # [01](../notebooks/01_mdps_and_q_learning.ipynb) section 4 (learning curves with 95% confidence intervals).
-# **Study time:** about 40 minutes. Terms ([HAT](../docs/glossary.md), [B and C](../docs/glossary.md),
+# Terms ([HAT](../docs/glossary.md), [B and C](../docs/glossary.md),
 # [local and global use of demonstrations](../docs/glossary.md)) are explained in the course's
 # [glossary](../docs/glossary.md).
+#
+# **Study time:** about 40 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it.
@@ -95,14 +97,15 @@ check.hat_prior(hat_prior, seed=707)
 
 # %% [markdown]
 # The tree summarises a demonstration *globally*; the demonstration potential $\Phi^D$ of section 3 uses each
-# sample *locally* (its preferred action is the nearest sample's). A 256-step demonstration by a hand-coded
-# controller with 5% random moves, and 2000 states of the same controller's new episodes: how often does each
-# reading choose the controller's action? And where do they disagree?
+# sample *locally* (its preferred action is the nearest sample's). A demonstration by a hand-coded controller with
+# 5% random moves, and the states of the same controller's new episodes (the cell records both and says how many):
+# how often does each reading choose the controller's action? And where do they disagree?
 
 # %%
 demo = record(CARTPOLE, hand_coded_cartpole, n_steps=256, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=0)
 new = record(CARTPOLE, hand_coded_cartpole, n_steps=2000, random_move_prob=0.0, seed=1)
 demo_states, new_states = CARTPOLE.normalise(demo.states), CARTPOLE.normalise(new.states)
+print(f"a {len(demo.states)}-step demonstration and {len(new.states)} new states")
 
 global_choice = hat_prior(demo_states, demo.actions, new_states, 1.0, 0.0, 2).argmax(axis=1)
 local_choice = DemoPotential(demo_states, demo.actions, PAPER_SIGMA["cartpole"], 2).values(new_states).argmax(axis=1)
@@ -122,11 +125,12 @@ print(f"the two readings disagree in {np.mean(global_choice != local_choice):.0%
 # $$\bar x \pm t_{(1 + c)/2,\; n - 1}\, \frac{s}{\sqrt n},$$
 #
 # where $t_{q, n-1}$ is the $q$-quantile of the $t$ distribution with $n - 1$ degrees of freedom
-# (`scipy.stats.t.ppf(q, n - 1)`) and $c$ the confidence level, 0.95 here. The $t$ quantile, not the normal's 1.96,
-# because $s$ is itself estimated from the same few trials: with 5 trials $t_{0.975, 4} = 2.78$.
+# (`scipy.stats.t.ppf(q, n - 1)`) and $c$ the confidence level, $c = 0.95$ here. The $t$ quantile, not the normal's
+# $z_{0.975} = 1.96$, because $s$ is itself estimated from the same few trials: with $n = 5$ trials
+# $t_{0.975, 4} = 2.78$.
 #
 # **Task 2** *(about 15 minutes, easy).* Write `t_confidence_interval(samples, confidence)`: `samples` is a 1-D array of per-trial results (at
-# least two), `confidence` a level such as 0.95. Return the tuple `(mean, low, high)`.
+# least two), `confidence` a level such as `confidence=0.95`. Return the tuple `(mean, low, high)`.
 
 # %% nbgrader={"grade": false, "grade_id": "t_confidence_interval", "locked": false, "schema_version": 3, "solution": true, "task": false}
 def t_confidence_interval(samples, confidence):
@@ -148,7 +152,7 @@ check.t_confidence_interval(t_confidence_interval)
 # Figure 1's numbers at the paper's scale, from the results shipped with the package (`rlfd-teach reproduce
 # cartpole-fig1`): each trial's average over its 1000 learning episodes, one number per trial, and your interval
 # over the 100 trials. How much narrower would the interval be with only the first 10 trials, and how much too
-# narrow would the normal's 1.96 make it there?
+# narrow would the normal's $z_{0.975}$ make it there?
 
 # %%
 figure1 = shipped.load("cartpole-fig1")
@@ -171,7 +175,7 @@ assert np.allclose(t_confidence_interval(figure1["RL/average"], 0.95), t_interva
 # * The tree reads a demonstration globally, $\Phi^D$ locally; they disagree where the demonstration is sparse or
 #   inconsistent.
 # * A 95% interval over $n$ trials is $\bar x \pm t_{0.975, n-1}\, s / \sqrt n$ with the sample standard deviation;
-#   with few trials the normal's 1.96 makes it too narrow.
+#   with few trials the normal's $z_{0.975}$ makes it too narrow.
 #
 # The library's versions: `rlfd_teach.priors.build_prior(rlfd_hat(B, C), demonstration, normalise)` and
 # `rlfd_teach.experiments.t_interval`.

@@ -43,9 +43,11 @@
 #
 # **Prerequisites:** lecture [08](../notebooks/08_how_much_demonstration.ipynb) sections 2 and 3 (Figure 2 live and at
 # the paper's scale, its claims), exercise [07](07_hat.ipynb) task 2 (the t interval), lecture
-# [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb) (how a claim is tested). **Study time:** about 45 minutes.
+# [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb) (how a claim is tested).
 # Terms ([claim, criterion](../docs/glossary.md), [sample efficiency, demonstration length](../docs/glossary.md))
 # are explained in the course's [glossary](../docs/glossary.md).
+#
+# **Study time:** about 45 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. Then use your functions on the paper-scale results shipped with the package.
@@ -94,7 +96,7 @@ check.average_performance(average_performance)
 
 # %% [markdown]
 # Why the trial is the unit, in numbers: ten simulated learners, each learning at its own pace, for 300 episodes.
-# Treating the 3000 episodes as 3000 independent samples would claim a far narrower interval than the ten
+# Treating every episode of every learner as an independent sample would claim a far narrower interval than the ten
 # learners can support; and an interval that narrow would call two methods different when a new set of ten trials
 # could easily reverse them.
 
@@ -105,7 +107,7 @@ mean, low, high = average_performance(curves, 0.95)
 print(f"over the 10 trials:              {mean:.1f} [{low:.1f}, {high:.1f}]")
 flat_low, flat_high = stats.t.interval(0.95, curves.size - 1, loc=curves.mean(),
                                        scale=curves.std(ddof=1) / np.sqrt(curves.size))
-print(f"episodes taken as 3000 samples:  {curves.mean():.1f} [{flat_low:.1f}, {flat_high:.1f}]   (too narrow)")
+print(f"episodes taken as {curves.size} samples:  {curves.mean():.1f} [{flat_low:.1f}, {flat_high:.1f}]   (too narrow)")
 
 
 # %% [markdown]

@@ -42,9 +42,10 @@
 # | `mario_initial_q` | about 20 minutes | medium |
 #
 # **Prerequisites:** lecture [09](../notebooks/09_mario.ipynb) sections 2 and 3 (the state abstraction, from a
-# demonstration to $Q_0 = \Phi^D$), exercise [04](04_demo_potential.ipynb) (your $g$ and $\Phi^D$). **Study time:**
-# about 45 minutes. Terms ([state abstraction](../docs/glossary.md), [Φᴰ](../docs/glossary.md),
+# demonstration to $Q_0 = \Phi^D$), exercise [04](04_demo_potential.ipynb) (your $g$ and $\Phi^D$). Terms ([state abstraction](../docs/glossary.md), [Φᴰ](../docs/glossary.md),
 # [initialise and shape](../docs/glossary.md)) are explained in the course's [glossary](../docs/glossary.md).
+#
+# **Study time:** about 45 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it.
@@ -145,7 +146,7 @@ check.mario_state_vector(mario_state_vector)
 #
 # **Task 3** *(about 20 minutes, medium).* Write `mario_initial_q(demo_features, demo_actions, query_features, sigma)`: `demo_features` is an
 # array `(n, 6)` of demonstrated abstract states (raw features, not normalised), `demo_actions` their actions
-# (integers 0 to 11), `query_features` an array `(m, 6)` of states to evaluate. Return the array of shape `(m, 12)`
+# (each an action's index), `query_features` an array `(m, 6)` of states to evaluate. Return the array of shape `(m, 12)`
 # whose row $i$ is $Q_0$ of query $i$. Use your `mario_state_vector`.
 
 # %% nbgrader={"grade": false, "grade_id": "mario_initial_q", "locked": false, "schema_version": 3, "solution": true, "task": false}
@@ -173,10 +174,16 @@ check.mario_initial_q(mario_initial_q, seed=919)
 # %% [markdown]
 # ## 4 · Your table in the paper's learner
 #
+# The run's settings: the trials and learning episodes of the learning run below.
+
+# %%
+n_trials, n_episodes = 10, 200
+
+# %% [markdown]
 # With your three functions, the whole initial table for ten single-run demonstrations of the suboptimal RL agent
-# (Figure 3's setting), next to the library's, and then the paper's learner started from your table: 10 trials of
-# 200 episodes against plain RL. Row $i$ of the table is the state with index $i$, so `all_features` from section 1
-# are the queries in table order.
+# (Figure 3's setting), next to the library's, and then the paper's learner started from your table:
+# {{ n_trials }} trials of {{ n_episodes }} episodes against plain RL. Row $i$ of the table is the state with index
+# $i$, so `all_features` from section 1 are the queries in table order.
 
 # %% [markdown]
 # The learning run starts from *your* tables. A last-digit difference in a table can change which of two nearly
@@ -196,7 +203,7 @@ print(f"your table has shape {tables[0].shape}; it equals the library's to withi
 assert difference < 1e-12, "your table differs from the library's; check the three functions"
 
 
-def learn(method, tables, n_trials=10, n_episodes=200, seed=9):
+def learn(method, tables, seed=9):
     # trial i learns with tables[i % len(tables)] as its prior b(s, a): run_trials takes the tables themselves
     results = run_trials(MARIO, method, n_trials, n_episodes, seed=seed, prior=tables, eval_episodes=0, progress=False)
     return t_interval(results.curves.mean(axis=1))
@@ -206,7 +213,8 @@ lines, averages = [], {}
 for label, method, prior in (("RL", rl(), [np.zeros_like(tables[0])]), ("Q₀ = your Φᴰ", shaping, tables)):
     mean, low, high = learn(method, prior)
     averages[label] = mean
-    lines.append(f"{label:14s} points per episode over 200 episodes: {mean:6.0f} [{low:6.0f}, {high:6.0f}] (95% CI)")
+    lines.append(f"{label:14s} points per episode over {n_episodes} episodes: {mean:6.0f} [{low:6.0f}, {high:6.0f}] "
+                 "(95% CI)")
 print("\n".join(lines))
 assert averages["Q₀ = your Φᴰ"] > averages["RL"], "your Φᴰ should speed up learning; check the three functions"
 

@@ -41,8 +41,10 @@
 # **Prerequisites:** exercise [02](02_tile_coding_and_q_lambda.ipynb) (your `q_lambda_episode`), exercise
 # [04](04_demo_potential.ipynb) (your `demo_potential`), lecture [03](../notebooks/03_reward_shaping.ipynb)
 # section 5 (Wiewiora's state-action potentials), lecture [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb)
-# sections 2 and 5 (Q-value reuse, look-ahead advice, the optimistic baseline). **Study time:** about 80 minutes.
+# sections 2 and 5 (Q-value reuse, look-ahead advice, the optimistic baseline).
 # Terms are explained in the course's [glossary](../docs/glossary.md).
+#
+# **Study time:** about 80 minutes.
 #
 # Fill in each cell marked `# YOUR CODE HERE` (delete the `raise NotImplementedError()` line), then run the check
 # cell below it. A check calls your function on seeded inputs and edge cases and compares it with the library's own
@@ -122,7 +124,7 @@ def prior_q_lambda_episode(q, prior, states, actions, rewards, alpha, gamma, lam
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_prior_q_lambda_episode", "locked": true, "points": 10, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_prior_q_lambda_episode", "locked": true, "points": 12, "schema_version": 3, "solution": false, "task": false}
 check.prior_q_lambda_episode(prior_q_lambda_episode)
 ### BEGIN HIDDEN TESTS
 check.prior_q_lambda_episode(prior_q_lambda_episode, seed=1001)
@@ -185,7 +187,7 @@ def demo_potential_table(cells, demo_cells, demo_actions, sigma, n_actions, term
     ### END SOLUTION
 
 
-# %% nbgrader={"grade": true, "grade_id": "check_demo_potential_table", "locked": true, "points": 6, "schema_version": 3, "solution": false, "task": false}
+# %% nbgrader={"grade": true, "grade_id": "check_demo_potential_table", "locked": true, "points": 8, "schema_version": 3, "solution": false, "task": false}
 check.demo_potential_table(demo_potential_table)
 ### BEGIN HIDDEN TESTS
 check.demo_potential_table(demo_potential_table, seed=1002)
@@ -202,7 +204,10 @@ phi = demo_potential_table(world.cells / scale, world.cells[demo_states] / scale
                            world.n_actions, mdp.terminal)
 advised = np.argmax(phi, axis=1)
 on_path = np.mean(advised[demo_states] == demo_actions)
-assert np.allclose(phi[demo_states, demo_actions], 1.0) and on_path == 1.0
+assert np.allclose(phi[demo_states, demo_actions], 1.0) and on_path == 1.0, (
+    f"expected Φᴰ = 1 on every demonstrated pair and the demonstrated action largest in every demonstrated state; "
+    f"your table gives {phi[demo_states, demo_actions].min():.3f} at least and the demonstrated action largest in "
+    f"{on_path:.0%} of them. Check that demo_potential_table passes its check and takes the states scaled as here")
 print(f"σ = {sigma}: Φᴰ is 1 on the {shortest} demonstrated pairs, and its largest action is the demonstrated one "
       f"in {on_path:.0%} of the demonstrated states")
 
@@ -307,12 +312,36 @@ for start in ("= 0", "pessimistic"):
           f"{look_ahead_gain[start][2]:5.1f}] over acting on Q;  Φᴰ saves {prior_gain[start][0]:5.1f} steps "
           f"[{prior_gain[start][1]:5.1f}, {prior_gain[start][2]:5.1f}] over RL")
 stuck = np.mean(runs["shape, act on Q, Q₀ pessimistic"][:, -1] == max_steps)
+
+
+def expect(holds, expected, got):
+    """Stop, saying what the text below claims, what your run gave and what to check, when a claim fails."""
+    if not holds:
+        raise AssertionError(
+            f"Expected {expected}, but your run gave {got}. Check that your prior_q_lambda_step passes "
+            "check.prior_q_lambda_episode (run its check cell again), that with look_ahead=True it cuts the traces "
+            "and takes a* on Q + b, that with shape=True its b(terminal) is 0, and that section 3's table Φᴰ is yours "
+            "for this room (σ and the scaled cells as given).")
+
+
+def interval(gain):
+    """A saving and its interval, as the text below writes them."""
+    return f"{gain[0]:.1f} steps [{gain[1]:.1f}, {gain[2]:.1f}]"
+
+
 # the claims of the text below
-assert all(gain[1] > 0 for gain in look_ahead_gain.values())  # acting on Q + Φ is better, from either start
-assert prior_gain["pessimistic"][1] > 0  # from the pessimistic start Φᴰ helps, with an interval above 0
-assert prior_gain["= 0"][2] < 0  # from the optimistic start Φᴰ costs steps: the interval lies below 0
-assert stuck == 1.0  # acting on Q alone from the pessimistic start never learns the task
-assert mean_steps["RL, Q₀ pessimistic"].mean() < mean_steps["RL, Q₀ = 0 (optimistic)"].mean()  # optimism is slow here
+expect(all(gain[1] > 0 for gain in look_ahead_gain.values()),
+       "acting on Q + Φ to save steps over acting on Q from either start (each interval above 0)",
+       " and ".join(f"{interval(gain)} from Q₀ {start}" for start, gain in look_ahead_gain.items()))
+expect(prior_gain["pessimistic"][1] > 0, "Φᴰ to save steps over RL from the pessimistic start (interval above 0)",
+       interval(prior_gain["pessimistic"]))
+expect(prior_gain["= 0"][2] < 0, "Φᴰ to cost steps against RL from Q₀ = 0 (interval below 0)",
+       interval(prior_gain["= 0"]))
+expect(stuck == 1.0, "every trial shaped while acting on Q alone, from the pessimistic start, to hit the cap of "
+       f"{max_steps} steps in its last episode", f"{stuck:.0%} of them")
+expect(mean_steps["RL, Q₀ pessimistic"].mean() < mean_steps["RL, Q₀ = 0 (optimistic)"].mean(),
+       "RL from the pessimistic start to take fewer steps per episode than RL from Q₀ = 0",
+       f"{mean_steps['RL, Q₀ pessimistic'].mean():.1f} against {mean_steps['RL, Q₀ = 0 (optimistic)'].mean():.1f}")
 print(f"shaped, acting on Q, from the pessimistic start: {stuck:.0%} of the trials still hit the cap in the last episode")
 
 # %% [markdown]
