@@ -250,7 +250,8 @@ for label, results in hat_results.items():
 speed = {label: results.curves.mean() for label, results in hat_results.items()}
 assert speed["HAT, B = 1, C = 0 (paper)"] < 0.75 * speed["RL"]
 assert max(abs(speed[label] - speed["HAT, B = 1, C = 0 (paper)"]) for label in ("HAT, B = 0.01", "HAT, B = 2")) < 40
-assert abs(speed["HAT, B = C = 1 (no advice)"] - speed["RL"]) < 40 and speed["Φᴰ, initialise only"] > speed["RL"]
+assert abs(speed["HAT, B = C = 1 (no advice)"] - speed["RL"]) < 40
+assert speed["Φᴰ, initialise only"] > 1.1 * speed["RL"], "much faster: by more than the course's 10% for 'much'"
 
 # %% [markdown]
 # * **HAT at the paper's setting learns far more slowly than plain RL.** The agent starts by following the tree,
@@ -341,6 +342,11 @@ learners_final = [shipped_mean[label]["final"] for label in shipped_mean if labe
 assert shipped_mean["RLfD (HAT)"]["final"] == min(learners_final)
 assert shipped_mean["RLfD (HAT)"]["average"] < shipped_mean["RL"]["average"]
 assert shipped_mean["RLfD (HAT)"]["final_explore"] > shipped_mean["RLfD (shaping)"]["final_explore"]
+# HAT keeps improving (its mean curve rises from one hundred episodes to the next) and its curve is above the
+# paper's RLfD (shaping) over the last few hundred episodes
+hat_windows = figure1["RLfD (HAT)/mean_curve"].reshape(-1, 100).mean(axis=1)
+assert np.all(np.diff(hat_windows) > 0)
+assert figure1["RLfD (HAT)/mean_curve"][-300:].mean() > figure1["RLfD (shaping)/mean_curve"][-300:].mean()
 
 # %% [markdown]
 # The paper's second claim does **not** hold at its scale by the criterion fixed before the run, though its
