@@ -563,8 +563,8 @@ assert agrees["init + shape + look-ahead"] > agrees["init + shape, a' taken (pap
 # of the teacher's states ({{ agrees["init + shape, a' taken (paper)"]:.0% }}), no better than a coin: the advice it
 # was given has been subtracted from its values. The
 # look-ahead agent (acting on $Q + \Phi^D \approx Q^*$) agrees with the teacher much more often. Both balance when
-# nothing disturbs them, because in Cart Pole many policies do; only one of them keeps the pole in the middle where
-# a random push does no harm.
+# nothing disturbs them, because in Cart Pole many policies do; only the look-ahead agent keeps balancing when the
+# random pushes of exploration come (the right-hand column of the live table above).
 #
 # **At the paper's scale**, all eight variants (100 trials each, from `rlfd-teach reproduce cartpole-ablation`):
 
