@@ -279,7 +279,7 @@ for shaping, reading in readings.items():
     display(Markdown(claims_markdown(f"Figure 2's claims: {reading}", claims, heading_level=3)))
     verdicts[shaping] = {claim.number: claim for claim in claims}
 
-# %%
+# %% jupyter={"outputs_hidden": true}
 # Every number the next paragraphs quote, from the shipped results
 cap = SPEC.max_steps
 final_at = {label: dict(zip(lengths, (float(r.final.mean()) for r in results)))
