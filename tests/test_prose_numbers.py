@@ -57,7 +57,7 @@ REVIEWED: dict[str, dict[str, str]] = {
         "13": "the room's shortest path from S to G, a property of the domain (notebook 01 computes it)",
         "100": "a setting: the theorem is checked on 100 random potentials",
         "−20": "a setting: the misleading potential's value on the goal",
-        "20": "a setting: the comparison uses 20 trials; the exercise's random episode of 20 steps",
+        "20": "a setting: the comparison uses 20 trials",
         "150": "a setting: the comparison learns for 150 episodes",
         "−1": "a definition: the potential −d/13 runs from −1 at S to 0 at the goal",
     },

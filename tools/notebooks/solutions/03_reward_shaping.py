@@ -136,13 +136,14 @@ def episode_shaping_rewards(potential, states, actions, gamma):
 check.episode_shaping_rewards(episode_shaping_rewards)
 
 # %% [markdown]
-# The telescoping sum, on a random episode of 20 steps: the discounted shaping rewards add up to
-# $-\Phi(s_0, a_0)$, whatever the episode did in between.
+# The telescoping sum, on a random episode (`n_steps` random steps, then the terminal state): the discounted shaping
+# rewards add up to $-\Phi(s_0, a_0)$, whatever the episode did in between.
 
 # %%
 rng = np.random.default_rng(5)
+n_steps = 20
 potential = rng.random((6, 3))
-states, actions = np.append(rng.integers(0, 5, 20), 5), rng.integers(0, 3, 21)
+states, actions = np.append(rng.integers(0, 5, n_steps), 5), rng.integers(0, 3, n_steps + 1)
 for gamma in (1.0, 0.9):
     shaping = episode_shaping_rewards(potential, states, actions, gamma)
     total = np.sum(gamma ** np.arange(len(shaping)) * shaping)
