@@ -3,17 +3,21 @@
 ``bench_grading()`` writes a class of submissions made from the released
 exercise (most correct, some with the textbook mistakes, some broken: a cell
 that raises, an unfinished notebook, an infinite loop, a corrupt file), grades
-them with the default limits in the sandbox, here and on a Dask LocalCluster,
-then times a class of thousands of notebooks without code (no kernel starts:
-what a large class costs besides its kernels) both ways.  Every timing comes
-with the load average before and after it (the machine may be shared: say so
-when quoting the number).  ``rlfd-teach bench --suite grading`` runs it.
+them with the default limits in the sandbox here, with kernels started when
+needed and then with warm ones (:mod:`rlfd_teach.grading.pool`), and a larger
+such class on a Dask LocalCluster, then times a class of thousands of notebooks
+without code (no kernel starts: what a large class costs besides its kernels)
+both ways.  Each run reports wall time and CPU-seconds per submission (this
+process's, and the kernels' where a cgroup counts them), and the load average
+before and after it (the machine may be shared: say so when quoting the
+number).  ``rlfd-teach bench --suite grading`` runs it.
 """
 
 from __future__ import annotations
 
 import copy
 import os
+import resource
 import shutil
 import tempfile
 import time
@@ -71,8 +75,8 @@ def synthetic_submission(solution: nbformat.NotebookNode, answers: dict | None =
     return notebook
 
 
-def write_class(folder: Path, solution_path: Path, n_submissions: int, seed: int = 0) -> Counter:
-    """Write ``n_submissions`` synthetic submissions into ``folder``; return how many of each kind."""
+def write_class(folder: Path, solution_path: Path, n_submissions: int, seed: int = 0) -> list[str]:
+    """Write ``n_submissions`` synthetic submissions into ``folder``; return the kind of each, in file-name order."""
     solution = nbformat.read(solution_path, as_version=4)
     kinds = np.repeat(list(MIX), [round(share * n_submissions) for share in MIX.values()])[:n_submissions]
     kinds = np.concatenate([kinds, ["correct"] * (n_submissions - len(kinds))])
@@ -84,7 +88,7 @@ def write_class(folder: Path, solution_path: Path, n_submissions: int, seed: int
             continue
         answers = None if kind == "unfinished" else MISTAKES.get(kind, {})
         nbformat.write(synthetic_submission(solution, answers, BROKEN_CELLS.get(kind)), path)
-    return Counter(kinds.tolist())
+    return kinds.tolist()
 
 
 def write_noop_class(folder: Path, n_submissions: int) -> None:
@@ -94,28 +98,54 @@ def write_noop_class(folder: Path, n_submissions: int) -> None:
         (folder / f"student{number:05d}.ipynb").write_text(notebook)
 
 
-def _timed(folder: Path, solution: Path, name: str, **options) -> tuple[float, object, float, float]:
-    """Grade ``folder/class`` into ``folder/<name>.csv``: (wall s, summary, load average before, after)."""
+def _timed(folder: Path, solution: Path, name: str, n_submissions: int, jobs: int, **options) -> tuple[dict, object]:
+    """Grade ``folder/class`` into ``folder/<name>.csv``: the measurements named ``grading_<name>_...`` and the summary.
+
+    Wall seconds; CPU seconds of this process and of the children it reaped (the
+    copying check's readers) and, where a cgroup per kernel lets them be counted,
+    of the kernels (their own processes, read before they die); each per
+    submission (``..._per_submission``; wall also times ``jobs``, the time one
+    slot spends on a submission); the kernels started; the 1-minute load average
+    before and after (the machine may be shared).
+    """
     from .grader import grade
 
     load_before, start = os.getloadavg()[0], time.perf_counter()
+    cpu_before = _own_cpu_s()
     summary = grade([folder / "class"], solution, out=folder / f"{name}.csv", feedback=folder / f"feedback-{name}",
-                    progress=False, workdir=folder / "work", **options)
-    return time.perf_counter() - start, summary, load_before, os.getloadavg()[0]
+                    progress=False, workdir=folder / "work", jobs=jobs, **options)
+    wall, grader_cpu = time.perf_counter() - start, _own_cpu_s() - cpu_before
+    measured = {"wall_s": wall, "s_per_submission_per_job": wall * jobs / n_submissions,
+                "grader_cpu_s_per_submission": grader_cpu / n_submissions, "kernels": summary.kernels,
+                "load_average_1min_before": load_before, "load_average_1min_after": os.getloadavg()[0]}
+    if summary.kernel_cpu_s is not None and summary.kernels:
+        measured.update({"kernel_cpu_s_per_submission": summary.kernel_cpu_s / n_submissions,
+                         "cpu_s_per_submission": (summary.kernel_cpu_s + grader_cpu) / n_submissions})
+    return {f"grading_{name}_{key}": value for key, value in measured.items()}, summary
+
+
+def _own_cpu_s() -> float:
+    """CPU seconds of this process and of its reaped children so far."""
+    return sum(usage.ru_utime + usage.ru_stime for usage in (resource.getrusage(resource.RUSAGE_SELF),
+                                                             resource.getrusage(resource.RUSAGE_CHILDREN)))
 
 
 def bench_grading(n_submissions: int = 200, jobs: int = 2, solutions: Path = Path("solutions"),
                   assignment: str = "04_demo_potential", seed: int = 0, cluster: bool = True,
-                  class_size: int = 2000) -> dict:
-    """Grade a synthetic class here and on a LocalCluster; time a large kernel-less class both ways.
+                  cluster_submissions: int = 2000, class_size: int = 2000) -> dict:
+    """Grade a synthetic class here (cold and warm kernels) and on a LocalCluster; time a kernel-less class both ways.
 
     1. ``n_submissions`` synthetic stage-04 submissions (:func:`write_class`), each in its
        sandbox, ``jobs`` kernels at a time, with the default limits (so each infinite loop
-       costs a 30 s cell timeout);
-    2. with ``cluster``, the same class on a Dask LocalCluster of ``jobs`` one-thread
+       costs a 30 s cell timeout), twice: ``cold``, each kernel started when its submission
+       needs it (``grade(warm=False)``, the grader before the kernel pool), then ``warm``,
+       each slot's next kernel started while the current one runs (:mod:`.pool`): wall and
+       CPU per submission, before and after;
+    2. with ``cluster``, a synthetic class of ``cluster_submissions`` (of which the local
+       class is the first ``n_submissions``) on a Dask LocalCluster of ``jobs`` one-thread
        workers (``grade(scheduler="local")``; its wall time includes starting the cluster,
-       measured apart as ``grading_localcluster_start_s``), and whether its gradebook is
-       byte for byte the local one;
+       measured apart as ``grading_localcluster_start_s``), and whether its rows of the local
+       class's students are byte for byte the local ones;
     3. with ``cluster``, a class of ``class_size`` notebooks *without code*
        (:func:`write_noop_class`): each is graded ``empty`` without starting a kernel, so
        this measures what a class of thousands costs besides its kernels -- reading,
@@ -128,43 +158,50 @@ def bench_grading(n_submissions: int = 200, jobs: int = 2, solutions: Path = Pat
     Returns
     -------
     dict
-        Measurements by name (seconds, counts, load averages, statuses).
+        Measurements by name (seconds, CPU-seconds, counts, load averages, statuses).
     """
     from ..experiments.backends import trial_backend
 
     solution = Path(solutions) / f"{assignment}.ipynb"
-    measured = {}
+    measured = {"grading_submissions": n_submissions, "grading_jobs": jobs}
     with tempfile.TemporaryDirectory(prefix="rlfd-bench-grading-") as folder:
         folder = Path(folder)
+        (folder / "all").mkdir()
+        kinds = write_class(folder / "all", solution, max(n_submissions, cluster_submissions if cluster else 0), seed)
         (folder / "class").mkdir()
-        kinds = write_class(folder / "class", solution, n_submissions, seed)
-        wall, summary, before, after = _timed(folder, solution, "local", jobs=jobs)
-        measured.update({
-            "grading_wall_s": wall, "grading_submissions": n_submissions, "grading_jobs": jobs,
-            "grading_s_per_submission_per_job": wall * jobs / n_submissions,
-            "grading_load_average_1min_before": before, "grading_load_average_1min_after": after,
-            "grading_isolation": summary.isolation,
-            **{f"grading_kind_{kind}": n for kind, n in sorted(kinds.items())},
-            **{f"grading_status_{status}": n for status, n in sorted(summary.statuses.items())}})
+        for path in sorted((folder / "all").iterdir())[:n_submissions]:
+            path.rename(folder / "class" / path.name)
+        local_kinds = Counter(kinds[:n_submissions])
+        measured.update({f"grading_kind_{kind}": n for kind, n in sorted(local_kinds.items())})
+        for name, warm in (("cold", False), ("warm", True)):
+            timings, summary = _timed(folder, solution, name, n_submissions, jobs, warm=warm)
+            measured.update(timings)
+        measured.update({"grading_isolation": summary.isolation,
+                         **{f"grading_status_{status}": n for status, n in sorted(summary.statuses.items())},
+                         "grading_warm_same_gradebook":
+                             (folder / "warm.csv").read_bytes() == (folder / "cold.csv").read_bytes()})
         if not cluster:
             return measured
         start = time.perf_counter()
         with trial_backend("local", n_jobs=jobs):
             measured["grading_localcluster_start_s"] = time.perf_counter() - start
-        wall, summary, before, after = _timed(folder, solution, "cluster", jobs=jobs, scheduler="local")
-        measured.update({
-            "grading_cluster_wall_s": wall, "grading_cluster_s_per_submission_per_job": wall * jobs / n_submissions,
-            "grading_cluster_load_average_1min_before": before, "grading_cluster_load_average_1min_after": after,
-            "grading_cluster_same_gradebook":
-                (folder / "cluster.csv").read_bytes() == (folder / "local.csv").read_bytes()})
+        for path in (folder / "all").iterdir():
+            path.rename(folder / "class" / path.name)
+        timings, summary = _timed(folder, solution, "cluster", cluster_submissions, jobs, scheduler="local")
+        measured.update({**timings, "grading_cluster_submissions": cluster_submissions,
+                         "grading_cluster_same_gradebook": _rows(folder / "cluster.csv", folder / "warm.csv")})
         shutil.rmtree(folder / "class")
         (folder / "class").mkdir()
         write_noop_class(folder / "class", class_size)
         measured["grading_noop_class_submissions"] = class_size
         for name, options in (("noop_local", {}), ("noop_cluster", {"scheduler": "local"})):
-            wall, summary, before, after = _timed(folder, solution, name, jobs=jobs, **options)
-            measured.update({f"grading_{name}_wall_s": wall, f"grading_{name}_ms_per_submission":
-                             1000 * wall / class_size, f"grading_{name}_load_average_1min_before": before,
-                             f"grading_{name}_load_average_1min_after": after,
-                             f"grading_{name}_rows": summary.n_graded})
+            timings, summary = _timed(folder, solution, name, class_size, jobs, **options)
+            measured.update({**timings, f"grading_{name}_ms_per_submission": 1000 * timings[f"grading_{name}_wall_s"]
+                             / class_size, f"grading_{name}_rows": summary.n_graded})
     return measured
+
+
+def _rows(big: Path, small: Path) -> bool:
+    """Whether every row of the gradebook ``small`` is, byte for byte, a row of ``big`` (with the same header)."""
+    big_lines, small_lines = big.read_text().splitlines(), small.read_text().splitlines()
+    return big_lines[:1] == small_lines[:1] and set(small_lines) <= set(big_lines)
