@@ -76,8 +76,7 @@ from rlfd_teach.demonstrators.mario import DEMONSTRATOR_TYPES, paper_demonstrato
 from rlfd_teach.domains.mario import (ACTION_MEANINGS, MARIO, SPEC, abstract_features_of_index, abstraction, engine,
                                       level_to_text, normalise, render)
 from rlfd_teach import make_agent, make_trial
-from rlfd_teach.reproduce import PAPER_POINTS, shipped
-from rlfd_teach.reproduce.claims import EQUIVALENCE_MARGIN, MUCH
+from rlfd_teach.reproduce import PAPER_POINTS, claims, shipped
 from rlfd_teach.reproduce.statistics import Sample, contrast, equivalent, holm, trial_level
 
 # %matplotlib inline
@@ -376,7 +375,7 @@ fig3 = {key: arm(figure3, key, "suboptimal RL") for key in figure3 if key.endswi
 comparisons3 = {
     "shaping > RL (average over learning)": (fig3["RLfD (shaping)/average"], fig3["RL/average"], {}),
     "shaping > 1.1 × RL (average, 'much')": (fig3["RLfD (shaping)/average"], fig3["RL/average"],
-                                             {"ratio": 1 + MUCH}),
+                                             {"ratio": 1 + claims.MUCH}),
     "shaping > HAT (average over learning)": (fig3["RLfD (shaping)/average"], fig3["RLfD (HAT)/average"], {}),
     "RL > HAT (average over learning)": (fig3["RL/average"], fig3["RLfD (HAT)/average"], {}),
     "RL > shaping (greedy final)": (fig3["RL/final"], fig3["RLfD (shaping)/final"], {}),
@@ -518,9 +517,9 @@ print(f"\n{'one-sided test, per demonstration':44s} {'difference [95% CI]':>25s}
 tests4 = tested(comparisons)
 same_final = {f"{t}, shaping ≡ {other}": equivalent(fig4[f"RLfD (shaping)/{t}/final"],
                                                     fig4["RL/final" if other == "RL" else f"{other}/{t}/final"],
-                                                    EQUIVALENCE_MARGIN)["p"]
+                                                    claims.EQUIVALENCE_MARGIN)["p"]
               for t in DEMONSTRATOR_TYPES for other in ("RL", "RLfD (HAT)")}
-print(f"\nfinal policies equivalent within ±{EQUIVALENCE_MARGIN:.0%} (TOST per demonstration): "
+print(f"\nfinal policies equivalent within ±{claims.EQUIVALENCE_MARGIN:.0%} (TOST per demonstration): "
       f"smallest p = {min(same_final.values()):.2f}")
 
 
@@ -550,7 +549,7 @@ assert max(lfd_final, key=lfd_final.get) == "near-optimal RL" and min(lfd_final,
 #   the demonstration means, Holm-adjusted over the cell's {{ len(tests4) }} tests); above HAT's significantly
 #   only with the {{ ' and the '.join(faster_than_hat) }} demonstrations. No learner's final policy is
 #   significantly better than shaping's, but that is not the same as *equally good* (notebook 05, section 0):
-#   an equivalence test within ±{{ EQUIVALENCE_MARGIN:.0% }} (TOST, per demonstration) cannot show it for any
+#   an equivalence test within ±{{ claims.EQUIVALENCE_MARGIN:.0% }} (TOST, per demonstration) cannot show it for any
 #   type, even uncorrected (smallest p = {{ min(same_final.values()):.2f }}); ten demonstrations are too few.
 #   Notice that shaping gains about as much from the simulated human, the weakest demonstrator, as from the
 #   others: a demonstration used as a bias need not be good, only informative about where to look first.
