@@ -4,8 +4,8 @@ A markdown cell of a notebook's Jupytext source may hold placeholders (``{{ tota
 ``tools/notebooks/sync.py`` evaluates each in the kernel when the execution reaches its cell, stores the
 rendered text in the notebook and keeps the template in the cell's ``prose`` metadata.  These tests run
 tiny notebooks of their own: new data rewrites the sentence, a bad placeholder fails naming the cell and
-the expression, ``--check`` catches a rendered text edited by hand, and a released exercise shows the
-rendered text without the template.
+the expression, ``--check`` catches a rendered text edited by hand, and ``rlfd-teach release --execute`` renders
+a solution as sync does, its exercise showing the rendered text without the template.
 """
 
 import sys
@@ -133,17 +133,10 @@ def test_check_reports_rendered_text_edited_by_hand_and_a_source_edited_alone(tm
                                    "cell 3): edit the source and run `python tools/notebooks/sync.py tiny`"]
 
 
-def test_a_released_exercise_shows_the_rendered_text_and_not_the_template(tmp_path):
-    pair = _course(tmp_path, ("code", "x = 6 * 7"), ("markdown", "x is {{ x }}."))
-    sync.sync(pair, timeout=TIMEOUT)
-    exercise = release_notebook(nbformat.read(tmp_path / pair.notebook, as_version=4))
-    assert exercise.cells[2].source == "x is 42."
-    assert "prose" not in exercise.cells[2].metadata
-
-
 def test_release_execute_renders_a_solutions_placeholder_as_sync_does(tmp_path, capsys):
     """``rlfd-teach release --execute`` re-runs a solution through sync's own execution: the released exercise
-    says what the new run computed, and the solution is byte for byte what sync writes from the same data."""
+    says what the new run computed (the rendered text, not the template, which could give an answer away), and
+    the solution is byte for byte what sync writes from the same data."""
     pair = _course(tmp_path, ("code", CODE), ("markdown", PROSE), folder="solutions")
     data = tmp_path / "solutions" / "scores.txt"
     data.write_text("409 300 200")
@@ -154,6 +147,8 @@ def test_release_execute_renders_a_solutions_placeholder_as_sync_does(tmp_path, 
     rendered = "The first episode scores 363 points, the mean is 287.7."
     exercise = nbformat.read(tmp_path / "exercises" / "tiny.ipynb", as_version=4)
     assert exercise.cells[2].source == rendered, "the exercise shows the new run's numbers, not the stored ones"
+    assert "prose" not in exercise.cells[2].metadata
+    assert release_notebook(nbformat.read(tmp_path / pair.notebook, as_version=4)).cells[2].source == rendered
     released = (tmp_path / pair.notebook).read_bytes()
     sync.sync(pair, timeout=TIMEOUT)
     assert (tmp_path / pair.notebook).read_bytes() == released, "release --execute writes what sync writes"
