@@ -331,7 +331,8 @@ for name, tree in (("unpruned", C45Classifier(prune=False)), ("CF = 50%", C45Cla
 unpruned, default = pruning["unpruned"], pruning["CF = 25% (default)"]
 no_raising = pruning["CF = 25%, no subtree raising"]
 # the prose: about a third of the leaves go, the fit drops by under 1%, agreement with the teacher does not drop
-assert 0.25 <= 1 - default[0] / unpruned[0] <= 0.45 and unpruned[1] - default[1] < 0.01 and default[2] >= unpruned[2]
+assert 0.25 <= 1 - default[0] / unpruned[0] <= 0.45 and unpruned[1] - default[1] < 0.01
+assert all(agrees >= unpruned[2] for _, _, agrees in pruning.values()), "every pruned tree agrees at least as well"
 assert no_raising[0] - default[0] == 1
 
 # %% [markdown]
