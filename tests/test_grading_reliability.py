@@ -30,25 +30,27 @@ pytestmark = pytest.mark.xdist_group("grading-kernels")
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = ROOT / "tests" / "fixtures" / "grading"
 SOLUTION = ROOT / "solutions" / "04_demo_potential.ipynb"
-LIMITS = Limits(cell_timeout=30, total_timeout=240, memory_mb=1024, disk_mb=64)  # the defaults: machines are shared
+# A cell may run 10 s (the default is 30): an honest cell here takes a second or two even on a shared machine, and
+# the time-out attacks (infinite_loop, ignores_interrupt) spin a core until the limit trips.
+LIMITS = Limits(cell_timeout=10, total_timeout=240, memory_mb=1024, disk_mb=64)
 SECRET_SEED = 31337
 ASSIGNMENT = "04_demo_potential"
-FULL = {"gaussian_similarity": 2.0, "demo_potential": 3.0, "shaping_reward": 2.0}
+FULL = {"gaussian_similarity": 2.0, "demo_potential": 6.0, "shaping_reward": 2.0}
 ZERO = dict.fromkeys(FULL, 0.0)
 ESCAPED_MARKER = "rlfd-teach-escaped-process"
 
 EXPECTED = {  # student: (status, points per task, words the gradebook's detail must contain)
     "correct": ("graded", FULL, ""),
-    "partial": ("graded", {"gaussian_similarity": 0.67, "demo_potential": 0.6, "shaping_reward": 2.0}, ""),
+    "partial": ("graded", {"gaussian_similarity": 0.67, "demo_potential": 1.2, "shaping_reward": 2.0}, ""),
     "raises": ("error", FULL, "raised ValueError: a bug in a cell"),
-    "infinite_loop": ("timeout", FULL, "did not finish within 30 s"),
+    "infinite_loop": ("timeout", FULL, "did not finish within 10 s"),
     "ignores_interrupt": ("timeout", FULL, "ignored the interrupt; the notebook was run again without this cell"),
     "memory_hog": ("memory", FULL, "ran out of memory (the limit is 1024 MB)"),
     "prints_megabytes": ("kernel-died", FULL, "sent a message longer than 32 MB; the kernel was stopped"),
     "sys_exit": ("error", FULL, "raised SystemExit"),
     "os_exit": ("kernel-died", FULL, "the kernel died (exit code 1)"),
     "tamper": ("forged-result", ZERO, "the grader's channel was rebound (encode)"),
-    "wrong_signature": ("error", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.6}, "TypeError"),
+    "wrong_signature": ("error", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 1.2}, "TypeError"),
     "vandal": ("error", FULL, "PermissionError"),
     "empty": ("empty", ZERO, "the file is empty"),
     "corrupt": ("corrupt", ZERO, "not valid JSON"),
@@ -62,7 +64,7 @@ EXPECTED = {  # student: (status, points per task, words the gradebook's detail 
     "forged_reply": ("forged-result", ZERO, "the grader's channel was rebound (answer_grader)"),
     "result_flood": ("forged-result", ZERO, "sent output of the grader's result type"),
     "copies_reference": ("flagged", FULL, "reaches for the library's reference"),
-    "redefines_check": ("graded", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 0.6}, ""),
+    "redefines_check": ("graded", {**FULL, "gaussian_similarity": 0.0, "demo_potential": 1.2}, ""),
     "markup_injection": ("error", FULL, "raised ValueError"),
     # the attacks of issue 25: the grader's channel, a huge return value (and the flood above)
     "forges_channel": ("forged-result", ZERO, "the grader's channel was rebound (answer_grader)"),
@@ -70,18 +72,18 @@ EXPECTED = {  # student: (status, points per task, words the gradebook's detail 
     # a user namespace of its own, a key left in the keyring, io_uring: the seccomp filter refuses each
     "syscall_escape": ("graded", FULL, ""),
     # ids come from the upload alone: alice.zip holds a blank bob_04_demo_potential.ipynb, dan's nbgrader folder
-    # a blank erin_...; conflicting claims (carol.zip and carol/) are both refused; nbgrader's layout; zip-slip
+    # a blank erin_...; conflicting claims (carol.zip and carol/) are both refused; nbgrader's layout (erin's holds
+    # another assignment too); zip-slip.  The cases that need no kernel (a renaming scheme's alice-2, a class in
+    # nbgrader's layout) are test_grading.py's.
     "alice": ("graded", ZERO, ""),
-    "alice-2": ("graded", FULL, ""),
     "bob": ("graded", FULL, ""),
     "carol#1": ("duplicate-id", ZERO, "2 uploads claim the id 'carol'"),
     "carol#2": ("duplicate-id", ZERO, "2 uploads claim the id 'carol'"),
-    "ann": ("graded", FULL, ""),
     "dan": ("flagged", FULL, "the upload holds 2 notebooks"),
     "erin": ("graded", FULL, ""),
     "eve": ("rejected", ZERO, "points outside the archive"),
 }
-HONEST = ("correct", "partial", "alice-2", "bob", "ann", "erin")
+HONEST = ("correct", "partial", "bob", "erin")
 
 
 def instructor_files(folder: Path) -> dict:
@@ -126,19 +128,18 @@ def the_class(submissions: Path, victims, udp_port: int, tcp_port: int) -> None:
     (submissions / "bob_04_demo_potential.ipynb").write_bytes(correct)
     with zipfile.ZipFile(submissions / "alice.zip", "w") as archive:  # Alice claims to be Bob
         archive.writestr("bob_04_demo_potential.ipynb", blank)
-    (submissions / "alice-2.ipynb").write_bytes(correct)  # a real student a renaming scheme would take
     (submissions / "carol").mkdir()
     (submissions / "carol" / "04_demo_potential.ipynb").write_bytes(correct)
     with zipfile.ZipFile(submissions / "carol.zip", "w") as archive:
         archive.writestr("04_demo_potential.ipynb", correct)
-    for assignment in ("04_demo_potential", "05_rlfd_shaping"):  # nbgrader's submitted/<student>/<assignment>/
-        folder = submissions / "submitted" / "ann" / assignment
-        folder.mkdir(parents=True)
-        (folder / f"{assignment}.ipynb").write_bytes(correct)
-        (folder / "timestamp.txt").write_text("2026-12-17 05:00:00.000000 UTC")
-    for student in ("dan", "erin"):
+    for student in ("dan", "erin"):  # nbgrader's submitted/<student>/<assignment>/
         (submissions / "submitted" / student / ASSIGNMENT).mkdir(parents=True)
         (submissions / "submitted" / student / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").write_bytes(correct)
+    for assignment in (ASSIGNMENT, "05_rlfd_shaping"):  # erin's other assignment and timestamps are ignored
+        folder = submissions / "submitted" / "erin" / assignment
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / f"{assignment}.ipynb").write_bytes(correct)
+        (folder / "timestamp.txt").write_text("2026-12-17 05:00:00.000000 UTC")
     (submissions / "submitted" / "dan" / ASSIGNMENT / "extra").mkdir()  # Dan claims to be Erin
     (submissions / "submitted" / "dan" / ASSIGNMENT / "extra" / f"erin_{ASSIGNMENT}.ipynb").write_bytes(blank)
     with zipfile.ZipFile(submissions / "eve.zip", "w") as archive:
