@@ -9,9 +9,11 @@ import pytest
 from rlfd_teach.reproduce import REPRODUCTIONS, reproduce
 from rlfd_teach.reproduce.shipped import load, shipped_path
 
-# The sensitivity study ships a different digest (its stage-2 readings depend on its stage-1 results, and it
-# ran below the paper's scale): tests/test_sensitivity.py checks its shipped file.
-SHIPPED = sorted(name for name in REPRODUCTIONS if shipped_path(name).exists() and name != "cartpole-sensitivity")
+# The sensitivity study and its hold-out ship a different digest (the study's stage-2 readings depend on its stage-1
+# results; the hold-out's readings on the study's, and its seed is the study's + 1): tests/test_sensitivity.py and
+# tests/test_holdout.py check their shipped files.
+SHIPPED = sorted(name for name in REPRODUCTIONS if shipped_path(name).exists()
+                 and name not in ("cartpole-sensitivity", "cartpole-holdout"))
 
 
 def test_the_course_ships_the_cartpole_results():

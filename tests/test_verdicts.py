@@ -35,7 +35,7 @@ def docs():
 def test_the_generated_tables_are_the_shipped_datas(claims, docs):
     as_lists = {key: list(figure.values()) for key, figure in claims.items()}
     for block in (verdicts.claims_block(as_lists), verdicts.power_block(as_lists), verdicts.ablation_block(),
-                  verdicts.figure1_block(), verdicts.replication_block()):
+                  verdicts.figure1_block(), verdicts.replication_block(), verdicts.powered_block()):
         assert block in docs, f"a generated table of docs/reproduction.md is stale: run `python " \
                               f"tools/sensitivity_docs.py` ({block.splitlines()[0]})"
 
@@ -213,3 +213,29 @@ def test_the_power_search_finds_the_textbook_sample_size():
     t = {"clusters": [10, 10], "df": 9.0, "difference": 0.0, "ci95": [-half, half]}
     assert verdicts.demonstrations_for_power(t, 0.5) == 27
     assert verdicts.demonstrations_for_power(t, -0.1) is None
+
+
+def test_a_powered_replication_extends_the_faithful_one_and_the_docs_say_where_they_disagree(docs):
+    """The powered digests: the paper's design with more demonstrations, whose first trials are the faithful run's."""
+    stems = verdicts.powered_replications()
+    assert {"cartpole-fig1.30demos", "mario-fig3.30demos"} <= set(stems)
+    for stem in stems:
+        powered, faithful = load(stem), load(stem.split(".")[0])
+        scale = powered["meta"]["scale"]
+        assert (scale["n_demos"], scale["n_trials"]) == (30, 300)
+        assert scale["seed"] == faithful["meta"]["scale"]["seed"]
+        # RL uses no demonstration: its first 100 trials are the faithful run's; trial 0 of every arm uses
+        # demonstration 0 with the same seed in both
+        assert powered["RL/average"][:100].tolist() == faithful["RL/average"].tolist()
+        for arm in ("RLfD (shaping)", "RLfD (HAT)", "LfD"):
+            assert powered[f"{arm}/average"][0] == faithful[f"{arm}/average"][0], (stem, arm)
+    text = " ".join(docs.split())
+    figure1 = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig1"][1](
+        load("cartpole-fig1.30demos"))[SHAPING]}
+    faithful1 = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig1"][1](load("cartpole-fig1"))[SHAPING]}
+    name = "shaping > HAT + SESOI (average)"
+    worse, before = figure1[2].tests[name], faithful1[2].tests[name]
+    assert figure1[2].held and not faithful1[2].held  # the prose: claim 2 holds with 30 demonstrations only
+    assert (f"(shaping − HAT = {signed(worse['difference'])} [{worse['ci95'][0]:+.1f}, {worse['ci95'][1]:+.0f}], "
+            f"Holm p = {worse['p_holm']:.2g}), where 10 demonstrations could not tell {signed(before['difference'])} "
+            f"from noise (p = {before['p_holm']:.2g})") in text

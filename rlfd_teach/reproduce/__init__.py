@@ -15,13 +15,13 @@ from ..validation import check_choice, check_int, check_n_jobs
 from . import ablation, cartpole, holdout, mario, sensitivity, shipped
 from .ablation import variants
 from .cartpole import FIGURE1_LENGTH, cartpole_demonstrations
-from .cartpole_claims import figure1_claims, figure2_claims
+from .cartpole_claims import LONGEST_JUDGED, figure1_claims, figure2_claims
 from .claims import NEAR_OPTIMAL_FRACTION, claims_markdown, smallest_length, welch_greater
 from .mario import PAPER_POINTS
 from .sensitivity import claims_heat_map
 from .summaries import PAPER_DEMONSTRATIONS, TRIALS_PER_DEMONSTRATION, Scale
 
-__all__ = ["FIGURE1_LENGTH", "NEAR_OPTIMAL_FRACTION", "PAPER_POINTS", "REPRODUCTIONS", "Scale",
+__all__ = ["FIGURE1_LENGTH", "LONGEST_JUDGED", "NEAR_OPTIMAL_FRACTION", "PAPER_POINTS", "REPRODUCTIONS", "Scale",
            "cartpole_demonstrations", "claims_heat_map", "claims_markdown", "figure1_claims", "figure2_claims",
            "reproduce", "shipped", "smallest_length", "variants", "welch_greater"]
 

@@ -120,9 +120,9 @@ def holdout(out: Path, scale: Scale = Scale(), progress: bool = True) -> dict:
     confirmed = [row["label"] for row in summary["confirmation"] if row["confirmed"]]
     preamble = (scale_note(fresh) + f"\n\nA hold-out: the readings the sensitivity study (seed {study_scale.seed}) "
                 "selected, rerun on fresh seeds and demonstrations, Holm within each claim across these "
-                f"{len(readings)} readings.\n\n" + all_held_answer(smallest) + "\n\nConfirmed (more claims hold "
-                "than under the hold-out's default): " + (", ".join(confirmed) or "none") + ".\n\n"
-                + claims_table(verdicts))
+                f"{len(readings)} readings.\n\n" + all_held_answer(smallest, "of the hold-out")
+                + "\n\nConfirmed (more claims hold than under the hold-out's default): "
+                + (", ".join(confirmed) or "none") + ".\n\n" + claims_table(verdicts))
     write_study(out, "holdout", results, verdicts, summary, "Cart Pole: the sensitivity study's selection, held out",
                 preamble, with_curves=[DEFAULT, *smallest])
     return summary

@@ -488,10 +488,10 @@ def sensitivity(out: Path, scale: Scale = Scale(), progress: bool = True) -> dic
     return summary
 
 
-def all_held_answer(smallest: list[Reading]) -> str:
+def all_held_answer(smallest: list[Reading], where: str = "in the grid") -> str:
     """The study's answer in one sentence: the fewest changes under which all six claims hold, or that none does."""
     return ("All six claims hold under: " + "; ".join(f"**{r.label}**" for r in smallest) + "."
-            if smallest else "**No reading in the grid makes all six claims hold.**")
+            if smallest else f"**No reading {where} makes all six claims hold.**")
 
 
 def write_study(out: Path, name: str, results: dict, verdicts: dict, summary: dict, title: str, preamble: str,

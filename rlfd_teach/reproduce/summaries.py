@@ -86,9 +86,9 @@ def rl_band(ax, values) -> None:
 
 def scale_note(scale: Scale) -> str:
     """The sentence that opens summary.md: the scale, and a warning when it is not the paper's."""
-    paper = scale == Scale(n_jobs=scale.n_jobs)
+    paper = scale == Scale(n_jobs=scale.n_jobs, seed=scale.seed)
     powered = scale == Scale(n_trials=TRIALS_PER_DEMONSTRATION * scale.n_demos, n_demos=scale.n_demos,
-                             n_jobs=scale.n_jobs) and scale.n_demos > PAPER_DEMONSTRATIONS
+                             n_jobs=scale.n_jobs, seed=scale.seed) and scale.n_demos > PAPER_DEMONSTRATIONS
     verdict = (" — the paper's scale." if paper else f" — a POWERED replication: the paper's design with "
                f"{scale.n_demos} distinct demonstrations instead of {PAPER_DEMONSTRATIONS}." if powered
                else " — REDUCED scale: treat verdicts as indicative only.")

@@ -41,6 +41,8 @@ BLOCKS = {
                      "<!-- end of the replication table -->"),
     "figure1": ("<!-- Figure 1 table: written by tools/sensitivity_docs.py from the shipped digest -->",
                 "<!-- end of the Figure 1 table -->"),
+    "powered": ("<!-- powered table: written by tools/sensitivity_docs.py from the shipped digests -->",
+                "<!-- end of the powered table -->"),
 }
 
 
@@ -53,13 +55,28 @@ def _arms(data: dict, labels, kinds=("average", "final")) -> dict:
     return {label: {kind: np.asarray(data[f"{label}/{kind}"], dtype=float) for kind in kinds} for label in labels}
 
 
+def _figure1_claims(data: dict, shaping: str) -> list:
+    return figure1_claims({label: _results(data, label) for label in ("RL", shaping, HAT, LFD)}, shaping,
+                          n_demos=_n_demos(data))
+
+
+def _figure3_claims(data: dict) -> list:
+    windows = tuple(kind for kind in WINDOW_KINDS if f"RL/{kind}" in data)
+    return figure3_claims(_arms(data, ("RL", SHAPING, HAT, LFD), ("average", "final", *windows)), _n_demos(data),
+                          early_episodes=data["meta"].get("early_episodes"))
+
+
+def _n_demos(data: dict) -> int:
+    scale = data["meta"]["scale"]
+    return min(scale["n_demos"], scale["n_trials"])
+
+
 def shipped_claims() -> dict:
     """Every figure's claims from the shipped digests: ``{(figure, reading): [Claim, ...]}``."""
     out = {}
     figure1 = shipped.load("cartpole-fig1")
     for shaping in (SHAPING, LOOK_AHEAD):
-        out[("Figure 1", shaping)] = figure1_claims({label: _results(figure1, label)
-                                                     for label in ("RL", shaping, HAT, LFD)}, shaping)
+        out[("Figure 1", shaping)] = _figure1_claims(figure1, shaping)
     figure2 = shipped.load("cartpole-fig2")
     for shaping in (SHAPING, LOOK_AHEAD):
         lengths, per_length = _figure2(figure2, shaping)
@@ -70,10 +87,7 @@ def shipped_claims() -> dict:
                     for kind in ("average", "final", "final_explore", "mean_curve"))
     out[("ablation", None)] = ablation_claims(_arms(ablation, labels, ("average", "final", "final_explore")),
                                               identical)
-    figure3 = shipped.load("mario-fig3")
-    windows = tuple(kind for kind in WINDOW_KINDS if f"RL/{kind}" in figure3)
-    out[("Figure 3", None)] = figure3_claims(_arms(figure3, ("RL", SHAPING, HAT, LFD), ("average", "final", *windows)),
-                                             early_episodes=figure3["meta"].get("early_episodes"))
+    out[("Figure 3", None)] = _figure3_claims(shipped.load("mario-fig3"))
     figure4 = shipped.load("mario-fig4")
     order, arms = _figure4(figure4)
     out[("Figure 4", None)] = figure4_claims(
@@ -93,6 +107,44 @@ def _figure4(data: dict) -> tuple[list[str], dict]:
     order = sorted(types, key=["suboptimal RL", "hand-coded", "simulated human", "near-optimal RL"].index)
     return order, {label: {t: arm for t, arm in zip(order, _arms(data, [f"{label}/{t}" for t in order]).values())}
                    for label in (SHAPING, HAT, LFD)}
+
+
+#: The powered replications this package can judge: the faithful reproduction's name -> (figure, judge by reading).
+POWERED = {"cartpole-fig1": ("Figure 1", lambda data: {shaping: _figure1_claims(data, shaping)
+                                                      for shaping in (SHAPING, LOOK_AHEAD)}),
+           "mario-fig3": ("Figure 3", lambda data: {None: _figure3_claims(data)})}
+
+
+def powered_replications() -> list[str]:
+    """The shipped powered replications' digest names (``NAME.Ndemos``), in the order of :data:`POWERED`."""
+    folder = shipped.shipped_path("x").parent
+    found = sorted((path.stem for path in folder.glob("*demos.npz")), key=lambda stem: int(stem.split(".")[1][:-5]))
+    return [stem for name in POWERED for stem in found if stem.split(".")[0] == name]
+
+
+def _verdict_cell(claim) -> str:
+    return f"{effect_text(claim)}; {verdict_text(claim)}"
+
+
+def powered_block() -> str:
+    """docs/reproduction.md's table: each claim of a powered replication beside the faithful one's verdict."""
+    lines = [BLOCKS["powered"][0],
+             "| figure (RLfD (shaping) as) | # | faithful: 10 demonstrations × 10 trials | powered | agree? |",
+             "|---|---|---|---|---|"]
+    for stem in powered_replications():
+        name = stem.split(".")[0]
+        figure, judge = POWERED[name]
+        faithful, powered = judge(shipped.load(name)), judge(data := shipped.load(stem))
+        n = _n_demos(data)
+        for reading, claims in powered.items():
+            where = figure if reading is None else \
+                f"{figure} ({'look-ahead' if reading == LOOK_AHEAD else 'the paper'})"
+            for before, after in zip(faithful[reading], claims):
+                agree = "yes" if before.held == after.held else "**no**"
+                lines.append(f"| {where} | {after.number} | {_verdict_cell(before)} | {n} demonstrations: "
+                             f"{_verdict_cell(after)} | {agree} |")
+    lines.append(BLOCKS["powered"][1])
+    return "\n".join(lines)
 
 
 def replication_block() -> str:
@@ -139,9 +191,13 @@ ABLATION_ORDER = ("RL", "init", "shape, a' taken", "shape, a' greedy", "shape + 
                   "init + shape, a' taken (paper)", "init + shape, a' greedy", "init + shape + look-ahead")
 
 
-def holding_readings() -> dict:
-    """Per Cart Pole claim number, the sensitivity readings under which it holds (the study's families)."""
-    verdicts = reanalyse(shipped.load("cartpole-sensitivity"))
+def holding_readings(name: str = "cartpole-sensitivity") -> dict:
+    """Per Cart Pole claim number, the readings of study ``name`` under which it holds (each claim's family).
+
+    ``name``: the shipped sensitivity study, or its confirmatory hold-out (``"cartpole-holdout"``, the same
+    digest format), each judged again from its arrays.
+    """
+    verdicts = reanalyse(shipped.load(name))
     return {number: [reading.label for reading, claims in verdicts.items() if claims[column].held]
             for column, number in enumerate(CLAIM_NUMBERS)}
 
@@ -173,22 +229,29 @@ def _number(value: float) -> str:
     return f"{value:.0f}" if abs(value) >= 100 or float(value).is_integer() else f"{value:.1f}"
 
 
-def claims_block(claims: dict | None = None, readings: dict | None = None) -> str:
-    """docs/reproduction.md's per-claim table: the paper's words, our criterion, effect [CI], verdict, readings."""
+def claims_block(claims: dict | None = None, readings: dict | None = None, confirmed: dict | None = None) -> str:
+    """docs/reproduction.md's per-claim table: the paper's words, our criterion, effect [CI], verdict, readings.
+
+    The last two columns: the sensitivity readings under which a Cart Pole claim holds (``readings``), and
+    those under which it holds in the confirmatory hold-out on fresh seeds (``confirmed``), the answer.
+    """
     claims = shipped_claims() if claims is None else claims
     readings = holding_readings() if readings is None else readings
+    confirmed = holding_readings("cartpole-holdout") if confirmed is None else confirmed
     lines = [BLOCKS["claims"][0],
              "| figure (RLfD (shaping) as) | # | the paper's words | our criterion | effect [95% CI], per "
-             "demonstration | verdict | sensitivity readings under which it holds |",
-             "|---|---|---|---|---|---|---|"]
+             "demonstration | verdict | sensitivity readings under which it holds | … and in the hold-out (fresh "
+             "seeds and demonstrations) |",
+             "|---|---|---|---|---|---|---|---|"]
     for (figure, reading), figure_claims in claims.items():
         where = f"{figure} ({'look-ahead' if reading == LOOK_AHEAD else 'the paper'})" if reading else figure
         for claim in figure_claims:
             cartpole = figure in ("Figure 1", "Figure 2") and reading == SHAPING and claim.number in CLAIM_NUMBERS
             held_under = (", ".join(readings[claim.number]) or "none") if cartpole else "–"
+            held_out = (", ".join(confirmed[claim.number]) or "none") if cartpole else "–"
             quote = f"“{claim.quote}” ({claim.section})" if claim.quote else f"— ({claim.section})"
             lines.append(f"| {where} | {claim.number} | {quote} | {claim.criterion} | {effect_text(claim)} | "
-                         f"{verdict_text(claim)} | {held_under} |")
+                         f"{verdict_text(claim)} | {held_under} | {held_out} |")
     lines.append(BLOCKS["claims"][1])
     return "\n".join(lines)
 
