@@ -68,7 +68,8 @@ from rlfd_teach import (PAPER_SIGMA, DemoPotential, Results, lfd, plot_against_l
 from rlfd_teach.c45 import C45Classifier
 from rlfd_teach.domains.cartpole import CARTPOLE, SPEC
 from rlfd_teach import LOOK_AHEAD
-from rlfd_teach.reproduce import Scale, cartpole_demonstrations, claims_markdown, figure2_claims, shipped
+from rlfd_teach.reproduce import (LONGEST_JUDGED, Scale, cartpole_demonstrations, claims_markdown, figure2_claims,
+                                  shipped)
 
 # %matplotlib inline
 # (after the imports: rlfd_teach.reproduce selects matplotlib's file backend for the command line)
@@ -251,17 +252,19 @@ plt.show()
 # (`rlfd_teach/reproduce/cartpole_claims.py`, the same at every scale): once with the paper's RLfD (shaping) and
 # once with the look-ahead variant standing for "RLfD (shaping)".
 #
-# **Predict, then run.** Claim 6 says that with the longest demonstrations (4096 steps) HAT and LfD beat RLfD
-# (shaping). In section 2's live run, the paper's RLfD (shaping) ended at 4096 steps below HAT and LfD, the
-# look-ahead variant level with them. At the paper's scale, 100 trials per point, will claim 6 hold for either?
+# **Predict, then run.** Claim 6 says that with the longest demonstrations HAT and LfD beat RLfD (shaping). The
+# course judges every claim of Figure 2 at lengths up to {{ LONGEST_JUDGED }} steps, the longest the sensitivity study
+# of notebook 10 runs, so that one claim has one criterion wherever it is tested; the figure still draws 4096. In
+# section 2's live run, the paper's RLfD (shaping) ended at 4096 steps below HAT and LfD, the look-ahead variant level
+# with them. At the paper's scale, 100 trials per point and judged at {{ LONGEST_JUDGED }} steps, will claim 6 hold for
+# either?
 #
 # <details><summary>Answer (open after you have run the next cell)</summary>
 #
 # For neither, by its criterion, which asks that *both* HAT and LfD beat shaping by at least 1% of the cap
-# (5 steps), significantly over the demonstrations. Against the paper's RLfD (shaping) both are a few steps
-# ahead, a difference that ten demonstrations cannot tell from noise; against the look-ahead variant they are
-# level. Twenty times as many trials as the live run's shrink its gap to a few steps: at 4096 steps every learner
-# is near the cap.
+# (5 steps), significantly over the demonstrations. At the judged length HAT is level with both readings of shaping,
+# and LfD is behind them. The live run's gap belongs to the longest demonstrations only: twenty times as many trials
+# leave the paper's RLfD (shaping) a few steps behind HAT and LfD at 4096 steps, beyond the judged lengths.
 # </details>
 
 # %% [markdown]
@@ -297,17 +300,17 @@ def test_of(claim, start):
     return test
 
 
-at_4096 = {label: {rival: test_of(verdicts[label][6], f"{rival} > shaping") for rival in ("RLfD (HAT)", "LfD")}
-           for label in readings}
+at_longest = {label: {rival: test_of(verdicts[label][6], f"{rival} > shaping") for rival in ("RLfD (HAT)", "LfD")}
+              for label in readings}
 much_faster = {label: test_of(verdicts[label][5], "shaping > 1.1 × RL") for label in readings}
 hat_over_lfd = {int(re.search(r"(\d+)[- ]step", name).group(1)): test for name, test in paper_reading[7].tests.items()}
 hat_not_better = [length for length, test in hat_over_lfd.items() if not test["significant"]]
 print(f"paper's RLfD (shaping), average over learning from 4 steps on: {min(from_four):.0f} to {max(from_four):.0f}")
 print(f"shortest length with a near-optimal final policy (≥ 95% of the cap): {near_optimal}")
 for label in readings:
-    print(f"at 4096 steps, against {label}: " + "; ".join(
+    print(f"at {LONGEST_JUDGED} steps, against {label}: " + "; ".join(
         f"{rival} ahead by {test['difference']:.1f} steps [{test['ci95'][0]:.1f}, {test['ci95'][1]:.1f}]"
-        for rival, test in at_4096[label].items()))
+        for rival, test in at_longest[label].items()))
 print(f"HAT's final policy beats LfD's significantly at every length below LfD's near-optimal one but {hat_not_better}")
 # the verdicts the paragraphs below are written for (a new verdict needs new words)
 assert {n: claim.held for n, claim in paper_reading.items()} == {3: False, 4: True, 5: False, 6: False, 7: False,
@@ -316,11 +319,15 @@ assert {n: claim.held for n, claim in look_ahead.items()} == {3: True, 4: True, 
 assert paper_reading[3].evidence["smallest length, shaping"] is None
 assert near_optimal["RLfD (shaping)"] == near_optimal[LOOK_AHEAD] == look_ahead[3].evidence["smallest length, shaping"]
 lfd_near_optimal = paper_reading[4].evidence["lengths where LfD is near-optimal"]
-assert lfd_near_optimal == [n for n in lengths if n >= near_optimal["LfD"]]
+assert lfd_near_optimal == [n for n in lengths if near_optimal["LfD"] <= n <= LONGEST_JUDGED]
 assert much_faster["RLfD (shaping)"]["difference"] < 0 < much_faster[LOOK_AHEAD]["difference"]
 assert much_faster[LOOK_AHEAD]["mean_a"] < 1.1 * much_faster[LOOK_AHEAD]["mean_b"]
-assert all(0 < test["difference"] < 10 and not test["significant"] for test in at_4096["RLfD (shaping)"].values())
-assert all(abs(test["difference"]) < 5 and not test["significant"] for test in at_4096[LOOK_AHEAD].values())
+# claim 6 at the judged length: HAT level with both readings, LfD behind; the paper's reading falls behind HAT and LfD
+# only at 4096 steps
+for label in readings:
+    assert abs(at_longest[label]["RLfD (HAT)"]["difference"]) < 5 and at_longest[label]["LfD"]["difference"] < 0
+    assert not any(test["significant"] for test in at_longest[label].values())
+assert 0 < min(final_at["RLfD (HAT)"][4096], final_at["LfD"][4096]) - final_at["RLfD (shaping)"][4096] < 10
 assert hat_not_better == [max(hat_over_lfd)]  # only the longest length tested
 assert final_at["RLfD (shaping)"][2] < final_at[LOOK_AHEAD][2] < 0.95 * cap
 # section 4: with one sample every reading stays far below RL over learning, the paper's never recovers; the local
@@ -354,14 +361,16 @@ assert all(abs(average_at[LOOK_AHEAD][n] - average_at["RLfD (HAT)"][n]) <= 5 for
 #   {{ much_faster['RLfD (shaping)']['mean_a']:.0f }} steps per episode over learning there against RL's
 #   {{ much_faster['RLfD (shaping)']['mean_b']:.0f }}, the look-ahead variant
 #   {{ much_faster[LOOK_AHEAD]['mean_a']:.0f }}, faster than RL but by less than the 10% of "much".
-# * **Claim 6 does not hold** by its criterion, which asks that HAT *and* LfD beat shaping at 4096 steps by at
-#   least 5 steps. Against the paper's RLfD (shaping) HAT's final policy is ahead by
-#   {{ at_4096['RLfD (shaping)']['RLfD (HAT)']['difference']:.1f }} steps (95% interval over the demonstrations
-#   [{{ at_4096['RLfD (shaping)']['RLfD (HAT)']['ci95'][0]:.1f }},
-#   {{ at_4096['RLfD (shaping)']['RLfD (HAT)']['ci95'][1]:.1f }}]) and LfD's by
-#   {{ at_4096['RLfD (shaping)']['LfD']['difference']:.1f }}, neither significantly. Against the look-ahead variant
-#   the differences are {{ at_4096[LOOK_AHEAD]['RLfD (HAT)']['difference']:.1f }} and
-#   {{ at_4096[LOOK_AHEAD]['LfD']['difference']:.1f }} steps: level.
+# * **Claim 6 does not hold** by its criterion, which asks that HAT *and* LfD beat shaping at
+#   {{ LONGEST_JUDGED }} steps by at least 5 steps. Against the paper's RLfD (shaping) HAT's final policy is ahead by
+#   {{ at_longest['RLfD (shaping)']['RLfD (HAT)']['difference']:.1f }} steps (95% interval over the demonstrations
+#   [{{ at_longest['RLfD (shaping)']['RLfD (HAT)']['ci95'][0]:.1f }},
+#   {{ at_longest['RLfD (shaping)']['RLfD (HAT)']['ci95'][1]:.1f }}]) and LfD's by
+#   {{ at_longest['RLfD (shaping)']['LfD']['difference']:.1f }}: level, and behind. Against the look-ahead variant
+#   the differences are {{ at_longest[LOOK_AHEAD]['RLfD (HAT)']['difference']:.1f }} and
+#   {{ at_longest[LOOK_AHEAD]['LfD']['difference']:.1f }} steps. Only at 4096 steps, beyond the judged lengths, does
+#   the paper's RLfD (shaping) end below both ({{ final_at['RLfD (shaping)'][4096]:.1f }} steps against HAT's
+#   {{ final_at['RLfD (HAT)'][4096]:.1f }} and LfD's {{ final_at['LfD'][4096]:.1f }}).
 # * **Claim 7 does not hold**, narrowly: HAT's final policy is better than LfD's alone at every length where LfD is
 #   not yet near-optimal, significantly so except at {{ hat_not_better[0] }} steps, where ten demonstrations cannot
 #   show the difference.

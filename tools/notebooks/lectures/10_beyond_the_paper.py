@@ -29,7 +29,8 @@
 # [...] to combine demonstrations from multiple teachers".
 #
 # This last notebook tries each of those ideas at a small scale, live, with 95% confidence intervals over 10
-# trials (wide intervals: these are experiments to start from, not verdicts).
+# trials (wide intervals: these are experiments to start from, not verdicts); its section 7 reads the shipped
+# paper-scale sensitivity study and its hold-out instead.
 #
 # **Learning objectives.** After this notebook you can
 # - measure how *consistent* a demonstration is, and say why a global summary (C4.5) suffers from inconsistency
@@ -378,8 +379,7 @@ plt.show()
 
 # %% [markdown]
 # Scaling $\Phi^D$ up makes the demonstration *count*. With $k = 10$ or 30 the learner gains more than with the
-# paper's $k = 1$ (the intervals overlap at 10 trials); with $k = 100$ it follows the teacher at first and then
-# collapses far *below* RL. Its initial values are now larger than any value the learner can find, and they come
+# paper's $k = 1$ (the intervals overlap at 10 trials); with $k = 100$ it collapses far *below* RL. Its initial values are now larger than any value the learner can find, and they come
 # down only as fast as α = 0.01 lets them: meanwhile the agent is drawn to whatever it has tried least, much like
 # an optimistically initialised learner, and the suboptimal teacher's mistakes take many episodes to unlearn. The best $k$ depends on the size of the task's values, which is why the paper calls the scale a
 # free parameter. σ matters less here: from 0.1 to 2 the averages lie within each other's intervals, and only the
@@ -643,6 +643,73 @@ assert rl_alive < rl_default and alive["2"]["effect"] < 0
 # default's 0 per step and −1 on failure better than +1 per step. A reproduction that omits how Q was initialised,
 # what an episode's cap was and what the reward was omits the choices its conclusions turn on.
 #
+# ### A hold-out: does the selection survive fresh data?
+#
+# The sweep chose its promising readings by looking at the very trials it then judged them on. A reading can look
+# good there partly by luck, and a rule that picks the best-looking readings picks the luckiest first: the
+# *winner's curse*. A confirmatory trial answers it by fixing, before it runs, what it will confirm, and testing that
+# on data the choice never saw. `rlfd-teach reproduce cartpole-holdout` does this for the sweep: it reruns the
+# default and every reading the fixed rule selected, with a fresh root seed (new trials, a newly trained
+# demonstrator, new demonstrations), and judges each by the same criteria, Holm within each claim across its own
+# readings. The course reports the hold-out's answer. A selected reading is *confirmed* when, on the fresh data, it
+# still makes more claims hold than the hold-out's own default. Readings that change the task rather than a choice
+# the paper leaves open (a shorter or a longer episode cap redefines success and the number of episodes) are flagged
+# ⚑.
+#
+# **Predict, then run.** In the sweep, a pessimistic θ₀ made claim 1's effect enormous. On fresh seeds and
+# demonstrations, will that survive? And will the readings that looked better than the default still look better?
+#
+# <details><summary>Answer (open after running the next cell)</summary>
+#
+# Yes. On fresh seeds and fresh demonstrations, a pessimistic θ₀ still makes shaping's gain over RL enormous, about
+# as large as in the sweep, and the sweep's best reading (a pessimistic θ₀ with look-ahead advice) is still the best.
+# Most of the readings that looked better than the default still are; the caps alone are not, and nothing makes all
+# six claims hold. The numbers are below the table.
+# </details>
+
+# %% [markdown]
+# **Your prediction:** *(double-click this cell and write it down before you run the next cell;
+# its output stays folded until you click it)*
+
+# %% jupyter={"outputs_hidden": true}
+held_out = shipped.load("cartpole-holdout")["meta"]
+confirmation = {row["label"]: row for row in held_out["confirmation"]}
+confirmed = [label for label, row in confirmation.items() if row["confirmed"]]
+readings_out = {reading["label"]: reading for reading in held_out["readings"]}
+best_out = max(readings_out, key=lambda label: readings_out[label]["claims held"])
+pessimistic = confirmation["initial_q = pessimistic"]
+gain_sweep, gain_out = pessimistic["claim 1 (study)"], pessimistic["claim 1 (hold-out)"]
+# the answer above and the paragraph below: the pessimistic start's gain survives (its interval on fresh data overlaps
+# the sweep's and is as far from zero), the best reading is the sweep's, most selections hold up, the caps alone do not
+assert gain_out["ci95"][0] > 10 and gain_out["ci95"][0] <= gain_sweep["effect"] <= gain_out["ci95"][1] + 0.5
+assert best_out == max(readings, key=lambda label: readings[label]["claims held"])
+assert len(confirmed) > (len(confirmation) - 1) / 2
+assert not confirmation["cap = 200"]["confirmed"] and not confirmation["cap = 10000"]["confirmed"]
+assert not held_out["smallest readings where all claims hold"]
+
+print(f"the hold-out: seed {held_out['scale']['seed']} (the sweep's: {held_out['exploratory seed']}), "
+      f"{held_out['scale']['n_trials']} trials × {held_out['scale']['n_episodes']} episodes per point\n")
+print(f"{'reading':54s} {'claims held: sweep → hold-out':>31s}   claim 1's gain: sweep → hold-out   confirmed")
+for label, row in confirmation.items():
+    before = "not run" if row["held (study)"] is None else ",".join(row["held (study)"]) or "none"
+    after = ",".join(row["held (hold-out)"]) or "none"
+    gain_before = "–" if row["claim 1 (study)"] is None else f"{row['claim 1 (study)']['effect']:+.0%}"
+    verdict = {None: "(reference)", True: "yes", False: "no"}[row["confirmed"]]
+    print(f"{('⚑ ' if row['task change'] else '  ') + label:54s} {before:>15s} → {after:<13s}"
+          f"   {gain_before:>9s} → {row['claim 1 (hold-out)']['effect']:+.0%}   {verdict}")
+claims_heat_map(held_out["readings"])
+plt.show()
+
+# %% [markdown]
+# The hold-out's default holds {{ readings_out['default']['claims held'] }} of the six claims; of the
+# {{ len(confirmation) - 1 }} selected readings, {{ len(confirmed) }} hold more on fresh data. Under a pessimistic
+# θ₀, shaping's gain over RL is {{ gain_out['effect']:+.0% }} [{{ gain_out['ci95'][0]:+.0% }},
+# {{ gain_out['ci95'][1]:+.0% }}] per demonstration, against {{ gain_sweep['effect']:+.0% }} in the sweep, and the
+# best reading, `{{ best_out }}`, holds {{ readings_out[best_out]['claims held'] }} of the six again. What the sweep found
+# is not an artefact of choosing on the same data: the start value θ₀ and acting on $Q + \Phi$ decide the paper's
+# Cart Pole claims. What it could not find, a reading under which all six hold, the hold-out does not find either.
+
+# %% [markdown]
 # ## 8 · Dynamic potentials, and where to read on
 #
 # A potential need not stay fixed. Devlin and Kudenko (2012) showed that a potential that changes during learning,
