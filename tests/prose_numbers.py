@@ -5,6 +5,12 @@ keeps each rendered cell's template in its ``prose`` metadata, so the numbers of
 text are the typed ones).  A typed number is allowed only when one of the structural rules below says what
 kind of number it is, each rule with its reason, or when it is on a notebook's short reviewed list (in the
 test).  Everything else is a computed number typed by hand: render it from the code instead.
+
+The reviewed list is specific: a :class:`Literal` allows the numbers of one phrase of one notebook (a
+context, not a value, so "5% random moves" approved in one notebook approves neither "5 demonstrations"
+there nor the same phrase in another notebook), and a :class:`PaperQuote` allows the numbers of one
+quotation of the paper, checked once against the paper and frozen with its numbers, so a typed result put
+in quotes, or into a real quotation, is still counted.
 """
 
 from __future__ import annotations
@@ -12,6 +18,7 @@ from __future__ import annotations
 import importlib.util
 import re
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -28,6 +35,76 @@ def load_sync():
 
 #: a number as the prose writes it: 7072, 20,000, 0.37, −286, 10⁻⁵ (not a digit inside a name like C4.5 or Q2)
 NUMBER = re.compile(r"(?<![\w.\-−])[−-]?\d+(?:,\d{3})*(?:\.\d+)?(?:⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?(?![\w])")
+
+#: a quotation: the text inside straight or curly double quotes (at most 600 characters)
+QUOTE = re.compile(r"\"([^\"]{1,600})\"|“([^”]{1,600})”")
+#: the longest phrase a reviewed literal may match: a context of a few words, not a paragraph
+LONGEST_CONTEXT = 90
+
+
+@dataclass(frozen=True)
+class Literal:
+    """A reviewed literal: the numbers inside each of its contexts, in one notebook, are typed on purpose.
+
+    Parameters
+    ----------
+    reason : str
+        Why the numbers are typed: the paper's setting, a definition, a parameter of the next cell, ...
+    contexts : tuple of str
+        Regular expressions for the words around the number(s) ("probability 1/3"), each a phrase of the
+        notebook: a space matches any run of white space (the prose wraps), and a match may be at most
+        ``LONGEST_CONTEXT`` characters long (the test checks both, and that each context still allows a number).
+    """
+
+    reason: str
+    contexts: tuple[str, ...]
+
+    def patterns(self) -> list[re.Pattern]:
+        """The contexts compiled (``^`` and ``$`` at a line), their spaces matching any white space."""
+        return [re.compile(context.replace(" ", r"\s+"), re.M) for context in self.contexts]
+
+
+@dataclass(frozen=True)
+class PaperQuote:
+    """A quotation of the paper, checked against the paper's text: its numbers are the paper's, not ours.
+
+    Parameters
+    ----------
+    opening : str
+        The quotation's first words (white space is compared collapsed), which say which quotation it is.
+    numbers : tuple of str
+        Every number of the quotation, in order, as :data:`NUMBER` reads it: the quotation passes only with
+        exactly these (a result typed into a real quotation changes them).
+    where : str
+        The paper's section the quotation is from, so a reader can find it.
+    """
+
+    opening: str
+    numbers: tuple[str, ...]
+    where: str
+
+
+def _spaces(match: re.Match) -> str:
+    return re.sub(r"[^\n]", " ", match.group())  # lines stay lines
+
+
+def _collapsed(text: str) -> str:
+    return " ".join(text.split())
+
+
+def quoted_paper(quotation: str, quotes: tuple[PaperQuote, ...] | list[PaperQuote]) -> PaperQuote | None:
+    """The reviewed quotation ``quotation`` (the text inside the quotes) is, or None when it is none of ``quotes``.
+
+    A quotation is the paper's when it opens with a reviewed quotation's first words and holds exactly that
+    quotation's numbers.
+    """
+    text = _collapsed(quotation)
+    numbers = tuple(NUMBER.findall(quotation))
+    for quote in quotes:
+        if text.startswith(_collapsed(quote.opening)) and numbers == tuple(quote.numbers):
+            return quote
+    return None
+
 
 #: Each rule: (reason, pattern). Whatever a pattern matches is blanked out before the numbers are counted.
 RULES: list[tuple[str, re.Pattern]] = [
@@ -59,8 +136,6 @@ RULES: list[tuple[str, re.Pattern]] = [
     # a citation's year: "Brys et al., IJCAI 2015", "[Karakovskiy and Togelius, 2012]", "Machado et al. 2009"
     ("a year in a citation",
      re.compile(r"(?:et\s+al\.|[A-Z][A-Za-z&\-]+(?:'s)?),?\s+\(?(?:19|20)\d\d[a-z]?\b")),
-    # the paper's own words, quoted: its numbers are the paper's, not ours ("Mario can take 12 distinct ...")
-    ("the paper quoted", re.compile(r"\"[^\"]{0,400}\"|“[^”]{0,400}”")),
     # LaTeX: definitions, parameters and the arithmetic of a formula, which the reader can redo by hand
     # (a result of a run is never typed inside math: render it outside, e.g. "$p$ = {{ p:.3f }}")
     ("inside LaTeX math", re.compile(r"\$\$.*?\$\$|\$[^$\n]+\$", re.S)),
@@ -101,16 +176,25 @@ RULES: list[tuple[str, re.Pattern]] = [
 ]
 
 
-def blank(text: str) -> str:
-    """``text`` with everything a rule allows replaced by spaces (so what remains are the typed claims)."""
+def blank(text: str, literals=(), quotes=()) -> str:
+    """``text`` with everything allowed replaced by spaces (so what remains are the typed claims).
+
+    First the reviewed quotations of the paper (``quotes``, :class:`PaperQuote`) and the reviewed literals
+    (``literals``, :class:`Literal`) of the notebook, then every rule of :data:`RULES`.
+    """
+    text = QUOTE.sub(lambda match: _spaces(match) if quoted_paper(match.group(1) or match.group(2), quotes)
+                     else match.group(), text)
+    for literal in literals:
+        for pattern in literal.patterns():
+            text = pattern.sub(_spaces, text)
     for _, pattern in RULES:
-        text = pattern.sub(lambda match: re.sub(r"[^\n]", " ", match.group()), text)  # lines stay lines
+        text = pattern.sub(_spaces, text)
     return text
 
 
-def typed_numbers(text: str) -> list[tuple[str, str]]:
-    """Each number that no rule allows, with the line it stands in."""
-    blanked = blank(text)
+def typed_numbers(text: str, literals=(), quotes=()) -> list[tuple[str, str]]:
+    """Each number that no rule, reviewed literal or reviewed quotation of the paper allows, with its line."""
+    blanked = blank(text, literals, quotes)
     lines = text.splitlines()
     found = []
     for number, line in enumerate(blanked.splitlines()):
