@@ -188,6 +188,17 @@ def test_the_readme_states_the_shipped_verdicts(claims):
         f"(an equivalence test within ±{EQUIVALENCE_MARGIN:.0%})",
         f"below our smallest effect of interest, {SESOI_CAP_FRACTION:.0%} of the cap",
     ]
+    held_out = {r["label"]: r for r in load("cartpole-holdout")["meta"]["confirmation"]}
+    out_gain = held_out["initial_q = pessimistic"]["claim 1 (hold-out)"]
+    powered = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig1"][1](
+        load("cartpole-fig1.30demos"))[SHAPING]}[2].tests["shaping > HAT + SESOI (average)"]
+    stated += [
+        f"the {len(held_out) - 1} readings the study's fixed rule selected",
+        f"confirms {sum(bool(r['confirmed']) for r in held_out.values())} of them",
+        f"+{out_gain['effect']:.0%} [+{out_gain['ci95'][0]:.0%}, +{out_gain['ci95'][1]:.0%}]",
+        f"({signed(powered['difference'])} [{powered['ci95'][0]:+.1f}, {powered['ci95'][1]:+.0f}], Holm p = "
+        f"{powered['p_holm']:.2g})",
+    ]
     assert [phrase for phrase in stated if phrase not in readme] == []
     most = max(r["claims held"] for r in sweep.values())
     assert most == 4 and not any(r["claims"]["6"]["held"] for r in sweep.values())  # "Four hold", "none all six"
@@ -218,7 +229,8 @@ def test_the_power_search_finds_the_textbook_sample_size():
 def test_a_powered_replication_extends_the_faithful_one_and_the_docs_say_where_they_disagree(docs):
     """The powered digests: the paper's design with more demonstrations, whose first trials are the faithful run's."""
     stems = verdicts.powered_replications()
-    assert {"cartpole-fig1.30demos", "mario-fig3.30demos"} <= set(stems)
+    assert {"cartpole-fig1.30demos", "cartpole-ablation.30demos", "mario-fig3.30demos", "mario-fig4.30demos"} <= \
+        set(stems)
     for stem in stems:
         powered, faithful = load(stem), load(stem.split(".")[0])
         scale = powered["meta"]["scale"]
@@ -227,8 +239,10 @@ def test_a_powered_replication_extends_the_faithful_one_and_the_docs_say_where_t
         # RL uses no demonstration: its first 100 trials are the faithful run's; trial 0 of every arm uses
         # demonstration 0 with the same seed in both
         assert powered["RL/average"][:100].tolist() == faithful["RL/average"].tolist()
-        for arm in ("RLfD (shaping)", "RLfD (HAT)", "LfD"):
-            assert powered[f"{arm}/average"][0] == faithful[f"{arm}/average"][0], (stem, arm)
+        arms = [key for key in faithful if key.endswith("/average") and key != "RL/average"]
+        assert arms and set(arms) <= set(powered)
+        for key in arms:
+            assert powered[key][0] == faithful[key][0], (stem, key)
     text = " ".join(docs.split())
     figure1 = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig1"][1](
         load("cartpole-fig1.30demos"))[SHAPING]}
@@ -239,3 +253,10 @@ def test_a_powered_replication_extends_the_faithful_one_and_the_docs_say_where_t
     assert (f"(shaping − HAT = {signed(worse['difference'])} [{worse['ci95'][0]:+.1f}, {worse['ci95'][1]:+.0f}], "
             f"Holm p = {worse['p_holm']:.2g}), where 10 demonstrations could not tell {signed(before['difference'])} "
             f"from noise (p = {before['p_holm']:.2g})") in text
+    figure4 = {claim.number: claim for claim in verdicts.POWERED["mario-fig4"][1](load("mario-fig4.30demos"))[None]}
+    faithful4 = {claim.number: claim for claim in verdicts.POWERED["mario-fig4"][1](load("mario-fig4"))[None]}
+    weakest = min(figure4[8].tests.values(), key=lambda t: t["difference"])
+    assert figure4[8].held and not faithful4[8].held  # the prose: claim 8 holds with 30 demonstrations only
+    assert (f"+{weakest['difference']:.0f} [+{weakest['ci95'][0]:.0f}, +{weakest['ci95'][1]:.0f}] points, Holm p = "
+            f"{weakest['p_holm']:.2g}") in text
+    assert weakest is figure4[8].tests["shaping > LfD, final, near-optimal RL"]  # "the weakest, near-optimal RL"

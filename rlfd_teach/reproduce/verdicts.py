@@ -81,19 +81,24 @@ def shipped_claims() -> dict:
     for shaping in (SHAPING, LOOK_AHEAD):
         lengths, per_length = _figure2(figure2, shaping)
         out[("Figure 2", shaping)] = figure2_claims(lengths, per_length, shaping, rl=_results(figure2, "RL"))
-    ablation = shipped.load("cartpole-ablation")
-    labels = sorted({key.rsplit("/", 1)[0] for key in ablation if key != "meta"})
-    identical = all(np.array_equal(ablation[f"init/{kind}"], ablation[f"shape + look-ahead/{kind}"])
-                    for kind in ("average", "final", "final_explore", "mean_curve"))
-    out[("ablation", None)] = ablation_claims(_arms(ablation, labels, ("average", "final", "final_explore")),
-                                              identical)
+    out[("ablation", None)] = _ablation_claims(shipped.load("cartpole-ablation"))
     out[("Figure 3", None)] = _figure3_claims(shipped.load("mario-fig3"))
-    figure4 = shipped.load("mario-fig4")
-    order, arms = _figure4(figure4)
-    out[("Figure 4", None)] = figure4_claims(
-        order, arms, _arms(figure4, ["RL"])["RL"],
-        {t: np.asarray(figure4[f"demonstrator/{t}/points"], dtype=float) for t in order})
+    out[("Figure 4", None)] = _figure4_claims(shipped.load("mario-fig4"))
     return out
+
+
+def _ablation_claims(data: dict) -> list:
+    labels = sorted({key.rsplit("/", 1)[0] for key in data if key != "meta"})
+    identical = all(np.array_equal(data[f"init/{kind}"], data[f"shape + look-ahead/{kind}"])
+                    for kind in ("average", "final", "final_explore", "mean_curve"))
+    return ablation_claims(_arms(data, labels, ("average", "final", "final_explore")), identical, _n_demos(data))
+
+
+def _figure4_claims(data: dict) -> list:
+    order, arms = _figure4(data)
+    return figure4_claims(order, arms, _arms(data, ["RL"])["RL"],
+                          {t: np.asarray(data[f"demonstrator/{t}/points"], dtype=float) for t in order},
+                          _n_demos(data))
 
 
 def _figure2(data: dict, shaping: str) -> tuple[list[int], dict]:
@@ -112,7 +117,9 @@ def _figure4(data: dict) -> tuple[list[str], dict]:
 #: The powered replications this package can judge: the faithful reproduction's name -> (figure, judge by reading).
 POWERED = {"cartpole-fig1": ("Figure 1", lambda data: {shaping: _figure1_claims(data, shaping)
                                                       for shaping in (SHAPING, LOOK_AHEAD)}),
-           "mario-fig3": ("Figure 3", lambda data: {None: _figure3_claims(data)})}
+           "cartpole-ablation": ("ablation", lambda data: {None: _ablation_claims(data)}),
+           "mario-fig3": ("Figure 3", lambda data: {None: _figure3_claims(data)}),
+           "mario-fig4": ("Figure 4", lambda data: {None: _figure4_claims(data)})}
 
 
 def powered_replications() -> list[str]:
