@@ -247,6 +247,30 @@ assert null_per_trial > 0.15 and 0.02 <= null_per_demo <= 0.10
 # Holm-adjusted p is {{ hat_test['p_holm']:.2f }}. What the paper's "HAT does worse" would need is more
 # *demonstrations*, not more trials of the same ones.
 #
+# The course ran that too: `rlfd-teach reproduce cartpole-fig1 --demonstrations 30` is Figure 1 with 30 distinct
+# demonstrations, each in ten trials (a *powered* replication: docs/reproduction.md says how many demonstrations
+# each claim needs for 80% power).
+
+# %%
+powered = shipped.load("cartpole-fig1.30demos")
+powered_results = {label: as_results(powered, label) for label in ("RL", "RLfD (shaping)", "RLfD (HAT)", "LfD")}
+n_powered = powered["meta"]["scale"]["n_demos"]
+powered_2 = next(claim for claim in figure1_claims(powered_results, "RLfD (shaping)", n_demos=n_powered)
+                 if claim.number == 2)
+powered_test = next(test for name, test in powered_2.tests.items() if "HAT" in name)
+print(f"{n_powered} demonstrations: shaping − HAT = {powered_test['difference']:+.1f} steps "
+      f"[{powered_test['ci95'][0]:+.1f}, {powered_test['ci95'][1]:+.1f}], Holm p = {powered_test['p_holm']:.2g}; "
+      f"claim 2 {'holds' if powered_2.held else 'does not hold'}")
+# the sentence below: with more demonstrations the interval narrows and the claim holds
+assert powered_2.held and powered_test["p_holm"] < 0.05 < hat_test["p_holm"]
+assert np.ptp(powered_test["ci95"]) < np.ptp(hat_test["ci95"])
+
+# %% [markdown]
+# With {{ n_powered }} demonstrations the same contrast is {{ powered_test['difference']:+.1f }} steps
+# [{{ powered_test['ci95'][0]:+.1f }}, {{ powered_test['ci95'][1]:+.1f }}], its interval narrower, and claim 2 holds
+# (Holm p = {{ powered_test['p_holm']:.2g }}): the paper's "HAT does worse" is there, and ten demonstrations were too
+# few to show it.
+#
 # The simulation makes the same point without any reinforcement learning: two equally good methods, each
 # demonstration with its own effect. Per trial, "significant at 5%" comes up in {{ null_per_trial:.0% }} of the
 # simulated studies; per demonstration, in {{ null_per_demo:.1% }}, as a 5% test should.
