@@ -128,11 +128,9 @@ REVIEWED: dict[str, list[prose_numbers.Literal]] = {
         literal("Cart Pole's cap (500 steps at most)", r"\(500 at most\)"),
         literal("a setting of the next cell: 5 demonstrations of 1024 steps, each tree run for 5 episodes",
                 r"fitted on 5 demonstrations of 1024 steps", r"executed for 5 episodes"),
-        literal("a setting of the next cell: for each length 5 demonstrations, each in 2 trials, each policy "
-                "measured over 10 episodes (the paper's 10 and 10, section 5); Figure 2's longest, 4096 steps",
-                r"from 1 to 4096 steps\. We do the same", r"for each length, 5",
-                r"each used in 2 trials \(the paper: 10 and 10\)",
-                r"over 10 episodes per trial, with 95% confidence intervals over the 10 trials"),
+        literal("Figure 2's range of lengths (the paper's setting) and its 10 demonstrations x 10 trials (section 5), "
+                "next to the course's settings (rendered)",
+                r"from 1 to 4096 steps\. We do the same", r"\(the paper: 10 and 10\)"),
         literal("the lengths of the two samples the sentence compares (the settings of section 7's cell)",
                 r"with 4096 samples, +with 1024\)"),
     ],

@@ -441,20 +441,26 @@ assert c45_low <= sk_high and sk_low <= c45_high and sk_leaves > 10 * c45_leaves
 # The paper's LfD method is exactly this: fit C4.5 on the demonstration and execute its policy, no learning. In the
 # library it is the method `lfd()` (a tree-based prior that is executed, see notebook 00's table), run like every
 # other method with `run_trials`, which builds the tree from the normalised demonstrated states. The paper's
-# Figure 2(b) varies the demonstration from 1 to 4096 steps. We do the same at a smaller scale: for each length, 5
-# demonstrations of the teacher with 5% random moves, each used in 2 trials (the paper: 10 and 10), and the tree's
-# policy measured over 10 episodes per trial, with 95% confidence intervals over the 10 trials:
+# Figure 2(b) varies the demonstration from 1 to 4096 steps. We do the same at a smaller scale, with these settings:
 
 # %%
 LENGTHS = 4 ** np.arange(7)  # 1, 4, 16, ..., 4096 steps
-N_DEMOS, N_TRIALS = 5, 10
+N_DEMOS, N_TRIALS, N_EPISODES = 5, 10, 10  # per length: demonstrations, trials (cycling over them), episodes each
+assert N_TRIALS % N_DEMOS == 0  # every demonstration is used in the same number of trials
+
+# %% [markdown]
+# For each length, {{ N_DEMOS }} demonstrations of the teacher with 5% random moves, each used in
+# {{ N_TRIALS // N_DEMOS }} trials (the paper: 10 and 10), and the tree's policy measured over {{ N_EPISODES }}
+# episodes per trial, with 95% confidence intervals over the {{ N_TRIALS }} trials:
+
+# %%
 final = {}
 print("demonstration length: steps balanced by the tree's policy [95% CI]")
 for length in LENGTHS:
     demos = [record(CARTPOLE, teacher, n_steps=int(length), random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=100 + i)
              for i in range(N_DEMOS)]
-    results = run_trials("cartpole", lfd(), n_trials=N_TRIALS, n_episodes=10, seed=2015, demonstrations=demos,
-                         progress=False)
+    results = run_trials("cartpole", lfd(), n_trials=N_TRIALS, n_episodes=N_EPISODES, seed=2015,
+                         demonstrations=demos, progress=False)
     final[int(length)] = results.final_performance()
 
     mean, low, high = final[int(length)]
