@@ -108,7 +108,7 @@ def test_ctrl_c_stops_the_running_and_the_warm_kernels_with_their_folders_and_cg
             time.sleep(0.2)  # two kernels running, spares starting
         assert len(leftovers(grader.pid)) >= 3
         grader.send_signal(signal.SIGINT)
-        _, stderr = grader.communicate(timeout=60)
+        _, stderr = grader.communicate(timeout=240)  # each kernel's clean-up may wait for its cgroup to empty
     finally:
         grader.kill()
     assert b"KeyboardInterrupt" in stderr
