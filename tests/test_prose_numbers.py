@@ -60,8 +60,6 @@ REVIEWED: dict[str, list[prose_numbers.Literal]] = {
         literal("Cart Pole's definition: the reward −1 of a failure, which the traces carry back", r"^−1 back"),
     ],
     "notebooks/03_reward_shaping": [
-        literal("the room's shortest path from S to G, a property of the domain (notebook 01 computes it)",
-                r"is 13 moves away"),
         literal("a setting: the theorem is checked on 100 random potentials", r"on 100 random", r"are 100 random"),
         literal("a setting: the misleading potential's value on the goal", r"a potential of −20 on the goal"),
         literal("a setting: the comparison uses 20 trials of 150 episodes", r"\$Q_0 = 0\$, 20 trials\)",

@@ -93,8 +93,8 @@ print(render_values(room, d, decimals=0))
 # %% [markdown]
 # ## 1 · A helpful bonus that breaks the task
 #
-# The goal is 13 moves away. A natural piece of advice: "getting closer is good". So pay a bonus $c = 0.5$ for
-# every move that brings the agent one step closer to `G`, and nothing otherwise:
+# The goal is {{ d[np.argmax(room.mdp.start)]:.0f }} moves away. A natural piece of advice: "getting closer is
+# good". So pay a bonus $c = 0.5$ for every move that brings the agent one step closer to `G`, and nothing otherwise:
 #
 # $$F(s, a, s') = c \cdot [\,d(s') < d(s)\,].$$
 #
