@@ -263,10 +263,13 @@ def call_cases(function, encoded_cases: list) -> dict:
 
 
 def answer_grader(function_name: str, request: str) -> None:
-    """Run in a submission's kernel by the grader: call the student's function, display the outcomes.
+    """Call the student's function on the encoded cases and display the outcomes (the public channel, not the grader's).
 
-    ``request`` is the JSON text of the encoded cases.  The outcomes are displayed
-    as :data:`OUTCOMES_MIME` output, which the grader reads and checks itself.
+    ``request`` is the JSON text of the encoded cases; the outcomes are displayed as
+    :data:`OUTCOMES_MIME` output.  The grader no longer calls this: its agent
+    (:mod:`rlfd_teach.grading.agent`) answers over a socket of its own, signed.  It stays, public, as a
+    tripwire: a submission that rebinds it (to forge the replies of a grader that once read them) is
+    caught by the agent and graded ``forged-result``; an honest one never touches it.
     """
     from IPython import get_ipython
     from IPython.display import display
