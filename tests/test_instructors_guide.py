@@ -50,6 +50,22 @@ def test_the_points_follow_the_papers_weight():
                              f"the core have as many or more: {outweighing}; move points to the core")
 
 
+def test_the_capstone_paragraph_types_the_solutions_points():
+    """The capstone's paragraph states its total and each task's points in words: they are the metadata's, and the
+    total is the most of any exercise, as it says."""
+    section = GUIDE.read_text(encoding="utf-8").split("## The capstone: `10_capstone_rlfd`", 1)[1].split("\n## ", 1)[0]
+    totals: dict[str, float] = {}
+    for exercise, _, points in graded_tasks_in_the_solutions():
+        totals[exercise] = totals.get(exercise, 0.0) + points
+    capstone = {task: points for exercise, task, points in graded_tasks_in_the_solutions()
+                if exercise == "10_capstone_rlfd"}
+    stated = {task: float(points) for task, points in re.findall(r"`(\w+)` \((\d+) points", section)}
+    assert stated == capstone, f"the capstone paragraph says {stated}, the solution's metadata {capstone}"
+    [total] = re.findall(r"the most points of any\s+exercise,\s+(\d+)", section)
+    assert float(total) == totals["10_capstone_rlfd"]
+    assert all(points < totals["10_capstone_rlfd"] for name, points in totals.items() if name != "10_capstone_rlfd")
+
+
 def test_the_guide_plans_every_lecture_and_exercise():
     plan = GUIDE.read_text(encoding="utf-8").split("## A plan by week", 1)[1].split("\n## ", 1)[0]
     for folder in ("notebooks", "exercises"):

@@ -209,6 +209,7 @@ for name, values in (("Q*_Φ", q_shaped), ("Q*_Φ + Φ", q_shaped + advice)):
     chosen = np.argmax(values, axis=1)
     optimal = solution.greedy[np.arange(room.n_states), chosen]
     print(f"acting on {name:9s}: an optimal action in {optimal[live].sum()} of {live.sum()} states")
+assert not np.any(np.argmax(q_shaped, axis=1)[live] == ACTIONS.index("right"))  # acting on Q*_Φ alone never goes right
 
 # %% [markdown]
 # ## Summary

@@ -211,3 +211,5 @@ print(f"Σ γᵗ F_t = {total:.6f}   −Φ(s₀, a₀) = {-potentials[0]:.6f}")
 # The library has all three, fast: `rlfd_teach.priors.DemoPotential` (with a k-d tree per action) and
 # `rlfd_teach.priors.shaping_reward`. The next stages plug them into Q(λ)-learning, to initialise $Q_0 = \Phi^D$ and to
 # shape.
+#
+# Next: [exercises/05_rlfd_shaping](05_rlfd_shaping.ipynb), where $\Phi^D$ enters Q(λ).

@@ -41,11 +41,10 @@
 # %%
 import numpy as np
 
-from rlfd_teach import PAPER_SIGMA, DemoPotential, active_tiles, hand_coded_cartpole, make_tile_coder, record
+from rlfd_teach import (PAPER_LEARNER, PAPER_RANDOM_MOVE_PROB, PAPER_SIGMA, DemoPotential, active_tiles,
+                        hand_coded_cartpole, make_tile_coder, record)
 from rlfd_teach import checks as check
-from rlfd_teach import PAPER_RANDOM_MOVE_PROB
 from rlfd_teach.domains.cartpole import CARTPOLE
-from rlfd_teach import PAPER_LEARNER
 from rlfd_teach.domains.gridworld import ACTIONS, greedy_actions, make_gridworld, value_iteration
 
 # %% [markdown]
@@ -203,4 +202,5 @@ print(f"acting on Q*_F + Φ:      an optimal action in {on_advice} of {live.size
 #
 # The library's versions are `rlfd_teach.priors.prior_step.acting_values_into` (the values every learner acts on),
 # `rlfd_teach.priors.prior_step.shaped_target` and `rlfd_teach.methods.rlfd_shaping(..., look_ahead=True)`.
-# Next: [exercises/07_hat](07_hat.ipynb), the HAT prior and the confidence intervals of Figure 1.
+# Next: [exercises/06_c45_decision_trees](06_c45_decision_trees.ipynb), the C4.5 tree behind the paper's LfD and HAT
+# baselines.

@@ -390,15 +390,28 @@ for counts in ([[6, 0], [9, 0], [0, 1]], [[20, 1], [2, 15]], [[3, 1], [1, 2], [4
 # The library's versions, in the order of Quinlan's book: `rlfd_teach.c45.criteria` (info, gain, split info, gain
 # ratio, $U_{CF}$), `rlfd_teach.c45.splits`, `rlfd_teach.c45.grow` and `rlfd_teach.c45.prune`;
 # `rlfd_teach.c45.C45Classifier` puts them together as a scikit-learn estimator.
-#
+
+# %%
+# for the concept question below: a test on the day, every case in a subset of its own
+date = np.arange(len(y_golf))
+date_gain, date_ratio = information_gain(date, y_golf), gain_ratio(date, y_golf)
+outlook_ratio = gain_ratio(X_golf[:, 0].astype(int), y_golf)
+assert np.isclose(date_gain, entropy(y_golf))  # every subset is pure: the date gains all of info(T)
+assert date_ratio > outlook_ratio  # on 14 days the gain ratio still ranks the date above outlook
+
+# %% [markdown]
 # **Concept question.** A test on the day's date puts every case of the golf data in a subset of its own. Which
 # test would plain information gain choose then, and what does the gain ratio do about it?
 #
 # <details><summary>Answer</summary>
 #
-# Plain gain would choose the date: every subset is pure, so the test gains all of $\mathrm{info}(T)$, the most any
-# test can gain, while it tells nothing about a new day. Its split information is as large as a partition of those
-# cases can have, so dividing by it gives the date a small gain ratio, and a test with few, informative outcomes wins.
+# Plain gain would choose the date: every subset is pure, so the test gains all of $\mathrm{info}(T)$,
+# {{ date_gain:.3f }} bits, the most any test can gain, while it tells nothing about a new day. The gain ratio divides
+# that by the date's split information, $\log_2 {{ len(y_golf) }} = {{ date_gain / date_ratio:.3f }}$ bits, the largest
+# of any partition of these {{ len(y_golf) }} cases, and brings the date down to {{ date_ratio:.3f }}. On so few days
+# that is still more than outlook's {{ outlook_ratio:.3f }}: the gain ratio penalises a test with many outcomes, the
+# more so the more cases there are (its split information grows as $\log_2 |T|$), but it does not rule one out. An
+# identifier such as the date has to be left out of the attributes.
 # </details>
 #
 # **Next:** [exercises/07_hat](07_hat.ipynb), where the tree becomes HAT's prior.

@@ -151,7 +151,7 @@ check.t_confidence_interval(t_confidence_interval)
 # %% [markdown]
 # Figure 1's numbers at the paper's scale, from the results shipped with the package (`rlfd-teach reproduce
 # cartpole-fig1`): each trial's average over its 1000 learning episodes, one number per trial, and your interval
-# over the 100 trials. How much narrower would the interval be with only the first 10 trials, and how much too
+# over the 100 trials. How much wider would the interval be with only the first 10 trials, and how much too
 # narrow would the normal's $z_{0.975}$ make it there?
 
 # %%

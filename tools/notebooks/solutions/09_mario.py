@@ -235,9 +235,10 @@ assert averages["Q₀ = your Φᴰ"] > averages["RL"], "your Φᴰ should speed 
 #
 # <details><summary>Answer</summary>
 #
-# The Gaussian treats a small distance as "similar". Neighbouring indices need not be similar states (one boolean
-# flips, and the index jumps by a whole block), and states one block apart can differ in little; the index order
-# is a bookkeeping choice. In $\bar s$ each feature is a coordinate on the same $[0, 1]$ scale, so distance means
+# The Gaussian treats a small distance as "similar", but the index order is a bookkeeping choice. Neighbouring
+# indices need not be similar states (the last cell of one row of the window and the first cell of the next are
+# neighbours in the index, a whole window's width apart on the screen), and similar states can be far apart in it
+# (flip one boolean, and the index jumps by a whole block). In $\bar s$ each feature is a coordinate on the same $[0, 1]$ scale, so distance means
 # difference in the features, and σ has the same meaning in every direction.
 # </details>
 #

@@ -41,7 +41,7 @@
 # **Prerequisites:** exercise [02](02_tile_coding_and_q_lambda.ipynb) (your `q_lambda_episode`), exercise
 # [04](04_demo_potential.ipynb) (your `demo_potential`), lecture [03](../notebooks/03_reward_shaping.ipynb)
 # section 5 (Wiewiora's state-action potentials), lecture [05](../notebooks/05_rlfd_shaping_on_cartpole.ipynb)
-# sections 2 and 5 (Q-value reuse, look-ahead advice, the optimistic baseline).
+# sections 2, 5 and 6 (Q-value reuse, look-ahead advice, the optimistic baseline).
 # Terms are explained in the course's [glossary](../docs/glossary.md).
 #
 # **Study time:** about 80 minutes.
@@ -335,8 +335,10 @@ expect(all(gain[1] > 0 for gain in look_ahead_gain.values()),
        " and ".join(f"{interval(gain)} from Q₀ {start}" for start, gain in look_ahead_gain.items()))
 expect(prior_gain["pessimistic"][1] > 0, "Φᴰ to save steps over RL from the pessimistic start (interval above 0)",
        interval(prior_gain["pessimistic"]))
-expect(prior_gain["= 0"][2] < 0, "Φᴰ to cost steps against RL from Q₀ = 0 (interval below 0)",
-       interval(prior_gain["= 0"]))
+expect(prior_gain["= 0"][1] < 0, "Φᴰ to save no steps that the trials can tell over RL from Q₀ = 0 (the "
+       "interval's lower end below 0)", interval(prior_gain["= 0"]))
+expect(prior_gain["pessimistic"][1] > prior_gain["= 0"][2], "Φᴰ to save more from the pessimistic start than from "
+       "Q₀ = 0 (the two intervals apart)", f"{interval(prior_gain['pessimistic'])} and {interval(prior_gain['= 0'])}")
 expect(stuck == 1.0, "every trial shaped while acting on Q alone, from the pessimistic start, to hit the cap of "
        f"{max_steps} steps in its last episode", f"{stuck:.0%} of them")
 expect(mean_steps["RL, Q₀ pessimistic"].mean() < mean_steps["RL, Q₀ = 0 (optimistic)"].mean(),
@@ -346,18 +348,19 @@ print(f"shaped, acting on Q, from the pessimistic start: {stuck:.0%} of the tria
 
 # %% [markdown]
 # * **Act on $Q + \Phi$.** Shaping with a state-action potential drives $Q$ towards $Q^* - \Phi$; an agent that acts
-#   on $Q$ alone avoids exactly the advised actions. From either start, acting on $Q + \Phi^D$ saves steps (from
+#   on $Q$ alone is pushed away from the advised actions. From either start, acting on $Q + \Phi^D$ saves steps (from
 #   $Q_0 = 0$: {{ look_ahead_gain["= 0"][0]:.1f }}, interval {{ look_ahead_gain["= 0"][1]:.1f }} to
 #   {{ look_ahead_gain["= 0"][2]:.1f }}). From the pessimistic start the agent that acts on $Q$ alone does not learn
 #   the task at all: {{ stuck:.0% }} of its trials still hit the cap of {{ max_steps }} steps in the last episode.
 # * **What $\Phi^D$ is worth depends on the start.** From $Q_0 = 0$ every untried action looks best, so the agent
-#   explores the room systematically whatever the prior says, and $\Phi^D$ does not save steps: the difference is
-#   {{ prior_gain["= 0"][0]:.1f }} steps per episode (interval {{ prior_gain["= 0"][1]:.1f }} to
-#   {{ prior_gain["= 0"][2]:.1f }}, below 0: here the demonstration even costs a little). From the pessimistic start
-#   the agent repeats what it has tried, and $\Phi^D$ tells it where to go: it saves
+#   explores the room systematically whatever the prior says, and $\Phi^D$ saves no steps that {{ n_trials }} trials
+#   can tell from none{{ "; in this run it even costs a few" if prior_gain["= 0"][2] < 0 else "" }}: the difference is {{ prior_gain["= 0"][0]:.1f }} steps per episode (interval
+#   {{ prior_gain["= 0"][1]:.1f }} to {{ prior_gain["= 0"][2]:.1f }}). From the pessimistic start the
+#   agent repeats what it has tried, and $\Phi^D$ tells it where to go: it saves
 #   {{ prior_gain["pessimistic"][0]:.1f }} steps (interval {{ prior_gain["pessimistic"][1]:.1f }} to
-#   {{ prior_gain["pessimistic"][2]:.1f }}). Optimism is thorough, not fast: in this small deterministic room RL from
-#   the pessimistic start takes fewer steps per episode than RL from $Q_0 = 0$
+#   {{ prior_gain["pessimistic"][2]:.1f }}), clearly more than from $Q_0 = 0$ (the two intervals are apart).
+#   Optimism is thorough, not fast: in this small deterministic room RL from the pessimistic start takes fewer steps
+#   per episode than RL from $Q_0 = 0$
 #   ({{ mean_steps["RL, Q₀ pessimistic"].mean():.1f }} against {{ mean_steps["RL, Q₀ = 0 (optimistic)"].mean():.1f }}).
 #   A benefit of $\Phi^D$ is always a benefit over a particular baseline, which is why lecture
 #   [10](../notebooks/10_beyond_the_paper.ipynb) asks whether our optimistic Cart Pole baseline is stronger than the
