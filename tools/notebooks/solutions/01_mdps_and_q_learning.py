@@ -213,4 +213,16 @@ print(render_policy(room, greedy_actions(q_star, atol=1e-9)))
 #
 # The library's versions: `rlfd_teach.learners.policy.epsilon_greedy` (the sampler),
 # `rlfd_teach.learners.tabular.q_learning_update` and `rlfd_teach.domains.gridworld.value_iteration`.
+# **Concept question.** In the corridor above every action starts at $Q_0 = 0$ and the only reward is at `G`. Why is
+# the first episode a random walk, whatever ε is, and what ends that?
+#
+# <details><summary>Answer</summary>
+#
+# Every action ties at 0 and ties are broken at random, so the greedy choice is itself a uniformly random move, and
+# nothing changes a value until the walk first reaches `G`: every earlier update has $r = 0$ and bootstraps from
+# zeros. The reward at the end makes the pair that entered `G` the best of its state, and from the next episode on
+# its value flows back along the path.
+#
+# </details>
+#
 # Next: [exercises/02_tile_coding_and_q_lambda](02_tile_coding_and_q_lambda.ipynb).

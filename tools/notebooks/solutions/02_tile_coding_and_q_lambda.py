@@ -207,4 +207,17 @@ for lam in (0.0, 0.9):
 # The library's versions: `rlfd_teach.tiles.asymmetric_offsets`, `rlfd_teach.tiles.active_tiles` and
 # `rlfd_teach.learners.tabular.q_lambda_update` (sparse traces in `rlfd_teach.learners.traces`); the Cart Pole
 # learner `rlfd_teach.learners.linear.cartpole_q_lambda` is the same loop over tile features.
+# **Concept question.** Why does Watkins's Q(λ) cut the traces after an exploratory action, and why does an
+# action that ties for the maximum not cut them?
+#
+# <details><summary>Answer</summary>
+#
+# It learns the values of the greedy policy. After a non-greedy action, what follows is not what the greedy policy
+# would have done, so its rewards must not be credited to the earlier pairs. An action that ties for the maximum is
+# one the greedy policy may take (it breaks ties at random), so following it is following the greedy policy; and
+# with $Q_0 = 0$, where every action ties, cutting at ties would cut after every step and make the traces useless
+# exactly when the reward is sparse.
+#
+# </details>
+#
 # Next: [exercises/03_reward_shaping](03_reward_shaping.ipynb).

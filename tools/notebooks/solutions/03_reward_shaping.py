@@ -221,4 +221,16 @@ assert not np.any(np.argmax(q_shaped, axis=1)[live] == ACTIONS.index("right"))  
 #
 # The library's versions: `rlfd_teach.priors.shaping_reward` and
 # `rlfd_teach.domains.gridworld.value_iteration(mdp, potential=Φ)`.
+# **Concept question.** On the lake of section 1, why did the optimal actions change when the goal and the holes
+# kept their random potentials, and why not when their potential was 0?
+#
+# <details><summary>Answer</summary>
+#
+# The discounted shaping rewards of an episode add up to $\gamma^T\Phi(s_T) - \Phi(s_0)$. With $\Phi(s_T) = 0$ that
+# is $-\Phi(s_0)$ for every episode from $s_0$, so the shaping cannot make one way of acting better than another.
+# With the terminal potentials kept, the total depends on *where* (and when) the episode ends: a hole with a large
+# potential pays a bonus for falling in, and a policy that heads for it can become optimal.
+#
+# </details>
+#
 # Next: [exercises/04_demo_potential](04_demo_potential.ipynb), where $\Phi$ comes from demonstrations.

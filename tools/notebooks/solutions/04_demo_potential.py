@@ -212,4 +212,16 @@ print(f"Σ γᵗ F_t = {total:.6f}   −Φ(s₀, a₀) = {-potentials[0]:.6f}")
 # `rlfd_teach.priors.shaping_reward`. The next stages plug them into Q(λ)-learning, to initialise $Q_0 = \Phi^D$ and to
 # shape.
 #
+# **Concept question.** Which demonstrated samples decide $\Phi^D(s, a)$, and what does a larger σ change about
+# them?
+#
+# <details><summary>Answer</summary>
+#
+# Only the samples demonstrated *with action a*, and of those only the closest one to $s$ (the max). A larger σ
+# widens every Gaussian (σ is a variance: the similarity falls to $e^{-1/2}$ at distance $\sqrt\sigma$), so each
+# sample's mountain range is broader: the advice reaches states further from the demonstration, and nearby samples
+# with different actions overlap more, so it is less sharp.
+#
+# </details>
+#
 # Next: [exercises/05_rlfd_shaping](05_rlfd_shaping.ipynb), where $\Phi^D$ enters Q(λ).

@@ -202,5 +202,17 @@ print(f"acting on Q*_F + Φ:      an optimal action in {on_advice} of {live.size
 #
 # The library's versions are `rlfd_teach.priors.prior_step.acting_values_into` (the values every learner acts on),
 # `rlfd_teach.priors.prior_step.shaped_target` and `rlfd_teach.methods.rlfd_shaping(..., look_ahead=True)`.
+# **Concept question.** Why does acting on $Q + \Phi$ recover the optimal action once $Q$ has converged to $Q^*_F$,
+# and what does an agent that acts on $Q$ alone do with the advice?
+#
+# <details><summary>Answer</summary>
+#
+# $Q^*_F = Q^* - \Phi$, so $Q^*_F + \Phi = Q^*$, whose greedy action is optimal. Acting on $Q^*_F$ alone subtracts the
+# advice from the values it acts on: the more strongly an action is advised, the lower it ranks, so where $\Phi$
+# differs between actions the agent turns away from the advised one (in exercise 03's room, the agent told "go
+# right" never goes right).
+#
+# </details>
+#
 # Next: [exercises/06_c45_decision_trees](06_c45_decision_trees.ipynb), the C4.5 tree behind the paper's LfD and HAT
 # baselines.

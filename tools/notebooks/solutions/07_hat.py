@@ -99,7 +99,7 @@ check.hat_prior(hat_prior, seed=707)
 # The tree summarises a demonstration *globally*; the demonstration potential $\Phi^D$ of section 3 uses each
 # sample *locally* (its preferred action is the nearest sample's). A demonstration by a hand-coded controller with
 # 5% random moves, and the states of the same controller's new episodes (the cell records both and says how many):
-# how often does each reading choose the controller's action? And where do they disagree?
+# how often does each reading choose the controller's action, and how often do the two readings disagree?
 
 # %%
 demo = record(CARTPOLE, hand_coded_cartpole, n_steps=256, random_move_prob=PAPER_RANDOM_MOVE_PROB, seed=0)
@@ -172,8 +172,8 @@ assert np.allclose(t_confidence_interval(figure1["RL/average"], 0.95), t_interva
 #
 # * HAT's prior is $B$ for the action a C4.5 tree, fitted to the whole demonstration, suggests, and $C$ for the
 #   others; one column per action, whether or not the demonstration shows it.
-# * The tree reads a demonstration globally, $\Phi^D$ locally; they disagree where the demonstration is sparse or
-#   inconsistent.
+# * The tree reads a demonstration globally, $\Phi^D$ locally, and the two readings need not agree: on the new
+#   states above they disagree in {{ np.mean(global_choice != local_choice):.0% }} of them.
 # * A 95% interval over $n$ trials is $\bar x \pm t_{0.975, n-1}\, s / \sqrt n$ with the sample standard deviation;
 #   with few trials the normal's $z_{0.975}$ makes it too narrow.
 #

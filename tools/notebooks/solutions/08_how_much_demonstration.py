@@ -97,8 +97,8 @@ check.average_performance(average_performance)
 # %% [markdown]
 # Why the trial is the unit, in numbers: ten simulated learners, each learning at its own pace, for 300 episodes.
 # Treating every episode of every learner as an independent sample would claim a far narrower interval than the ten
-# learners can support; and an interval that narrow would call two methods different when a new set of ten trials
-# could easily reverse them.
+# learners can support, and an interval that narrow would make two methods look different on evidence that ten
+# learners do not hold.
 
 # %%
 pace = rng.uniform(0.005, 0.05, (10, 1))  # each learner's own learning rate
