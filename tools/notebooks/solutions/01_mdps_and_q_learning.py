@@ -148,8 +148,8 @@ print(render_policy(corridor, greedy_actions(q)))
 
 # %% [markdown]
 # In {{ n_episodes }} episodes: the first is a long random walk (every action ties at 0); the single reward at its end
-# then flows back one cell per episode, until the agent walks straight to `G` in {{ min(steps) }} steps plus the odd
-# exploratory one.
+# then flows back at least one cell per episode, until the agent walks straight to `G` in {{ min(steps) }} steps plus
+# the odd exploratory one.
 #
 # ## 3 · Value iteration: the ground truth
 #
