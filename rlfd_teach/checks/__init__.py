@@ -20,9 +20,10 @@ an attribute of this package.  To write a task, see :class:`Task`.
 
 from __future__ import annotations
 
+import importlib
+
 from .compare import Tolerance
 from .progress import gradebook_progress, progress
-from .registry import all_tasks, get_task
 from .report import TaskReport
 from .task import PUBLIC_SEED, Check, Mistake, PreparedTask, Symptom, Task
 
@@ -30,14 +31,26 @@ __all__ = ["Check", "Mistake", "PUBLIC_SEED", "PreparedTask", "Symptom", "Task",
            "all_tasks", "get_task", "gradebook_progress", "progress"]
 
 
-def __getattr__(name: str) -> Task:
+def _registry():
+    """The task registry, imported on first use.
+
+    Its task modules import SciPy, matplotlib and the reproductions (over 2 CPU-s); a grading kernel,
+    which imports this package (its agent uses :mod:`.wire`) but never runs a check, does not pay for them.
+    """
+    return importlib.import_module(f"{__name__}.registry")
+
+
+def __getattr__(name: str):
     if name.startswith("_"):
         raise AttributeError(name)
+    registry = _registry()
+    if name in ("all_tasks", "get_task"):
+        return getattr(registry, name)
     try:
-        return get_task(name)
+        return registry.get_task(name)
     except LookupError as error:
         raise AttributeError(str(error)) from None
 
 
 def __dir__() -> list[str]:
-    return sorted(set(__all__) | set(all_tasks()))
+    return sorted(set(__all__) | set(_registry().all_tasks()))

@@ -25,7 +25,6 @@ from pathlib import Path
 
 from ..atomic import write_text
 from .exercises import current_notebook, exercise_folders, runs_in_exercise, task_points
-from .registry import all_tasks
 from .report import NOT_IMPLEMENTED, PASSED, TaskReport
 from .task import REPORT_LISTENERS
 
@@ -63,7 +62,7 @@ def record(report: TaskReport, path: Path | None = None, notebook: Path | None =
     default the one this kernel runs), or when the file could not be written.
     """
     notebook = current_notebook() if notebook is None else Path(notebook)
-    if not runs_in_exercise(all_tasks().exercises.get(report.task, ""), notebook):
+    if not runs_in_exercise(_catalogue().exercises.get(report.task, ""), notebook):
         return False
     path = progress_path() if path is None else Path(path)
     results = load_results(path)
@@ -178,7 +177,7 @@ def progress(path: Path | None = None, exercises: Path | None = None) -> Progres
     ``exercises`` is the folder of the exercise notebooks, whose test cells hold the points; by default
     they are looked for next to the running notebook, in the working folder and in the course's clone.
     """
-    results, catalogue = load_results(path), all_tasks()
+    results, catalogue = load_results(path), _catalogue()
     by_exercise: dict[str, list[str]] = {}
     for name in catalogue:
         by_exercise.setdefault(catalogue.exercises.get(name, ""), []).append(name)
@@ -241,3 +240,13 @@ def _points(text) -> float:
         return float(text)
     except (TypeError, ValueError):
         return 0.0  # an empty cell: the submission was not graded (timeout, not a notebook, ...)
+
+
+def _catalogue():
+    """Every task (:func:`rlfd_teach.checks.registry.all_tasks`), imported when first needed.
+
+    The task modules cost seconds to import, and a grading kernel imports this package without running a check.
+    """
+    from .registry import all_tasks
+
+    return all_tasks()
