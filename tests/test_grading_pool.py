@@ -90,14 +90,16 @@ import sys
 from rlfd_teach.grading.grader import grade
 from rlfd_teach.grading.runner import Limits
 grade([sys.argv[1]], sys.argv[2], out=sys.argv[3], feedback=None, jobs=2, progress=False,
-      limits=Limits(cell_timeout=60, total_timeout=120, memory_mb=1024))
+      limits=Limits(cell_timeout=900, total_timeout=1800, memory_mb=1024))
 """
 
 
 def test_ctrl_c_stops_the_running_and_the_warm_kernels_with_their_folders_and_cgroups(tmp_path):
     from test_grading_reliability import SOLUTION
 
-    sleeper = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import time\ntime.sleep(60)")])
+    # the submissions sleep far longer than any start-up under load, so the grader is still grading when Ctrl-C comes
+    # (with 60 s, a loaded machine let it finish first, and the test saw no KeyboardInterrupt)
+    sleeper = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import time\ntime.sleep(900)")])
     for name in ("a", "b", "c", "d"):
         nbformat.write(sleeper, tmp_path / f"{name}.ipynb")
     grader = subprocess.Popen([sys.executable, "-c", STOPPED, tmp_path, SOLUTION, tmp_path / "gradebook.csv"],
