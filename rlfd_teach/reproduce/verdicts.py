@@ -79,12 +79,16 @@ def shipped_claims() -> dict:
         out[("Figure 1", shaping)] = _figure1_claims(figure1, shaping)
     figure2 = shipped.load("cartpole-fig2")
     for shaping in (SHAPING, LOOK_AHEAD):
-        lengths, per_length = _figure2(figure2, shaping)
-        out[("Figure 2", shaping)] = figure2_claims(lengths, per_length, shaping, rl=_results(figure2, "RL"))
+        out[("Figure 2", shaping)] = _figure2_claims(figure2, shaping)
     out[("ablation", None)] = _ablation_claims(shipped.load("cartpole-ablation"))
     out[("Figure 3", None)] = _figure3_claims(shipped.load("mario-fig3"))
     out[("Figure 4", None)] = _figure4_claims(shipped.load("mario-fig4"))
     return out
+
+
+def _figure2_claims(data: dict, shaping: str) -> list:
+    lengths, per_length = _figure2(data, shaping)
+    return figure2_claims(lengths, per_length, shaping, rl=_results(data, "RL"), n_demos=_n_demos(data))
 
 
 def _ablation_claims(data: dict) -> list:
@@ -116,6 +120,8 @@ def _figure4(data: dict) -> tuple[list[str], dict]:
 
 #: The powered replications this package can judge: the faithful reproduction's name -> (figure, judge by reading).
 POWERED = {"cartpole-fig1": ("Figure 1", lambda data: {shaping: _figure1_claims(data, shaping)
+                                                      for shaping in (SHAPING, LOOK_AHEAD)}),
+           "cartpole-fig2": ("Figure 2", lambda data: {shaping: _figure2_claims(data, shaping)
                                                       for shaping in (SHAPING, LOOK_AHEAD)}),
            "cartpole-ablation": ("ablation", lambda data: {None: _ablation_claims(data)}),
            "mario-fig3": ("Figure 3", lambda data: {None: _figure3_claims(data)}),
