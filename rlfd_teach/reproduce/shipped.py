@@ -72,9 +72,14 @@ def digest_name(name: str, n_demos: int) -> str:
     return name if n_demos == PAPER_DEMONSTRATIONS else f"{name}.{n_demos}demos"
 
 
+def data_folder() -> Path:
+    """The package's folder of shipped results."""
+    return Path(str(resources.files(DATA_PACKAGE)))
+
+
 def shipped_path(name: str) -> Path:
     """Where the package keeps the shipped results of reproduction ``name``."""
-    return Path(str(resources.files(DATA_PACKAGE))) / f"{name}.npz"
+    return data_folder() / f"{name}.npz"
 
 
 def ship(name: str, out: Path) -> Path:

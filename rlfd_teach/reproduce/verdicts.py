@@ -130,9 +130,7 @@ POWERED = {"cartpole-fig1": ("Figure 1", lambda data: {shaping: _figure1_claims(
 
 def powered_replications() -> list[str]:
     """The shipped powered replications' digest names (``NAME.Ndemos``), in the order of :data:`POWERED`."""
-    folder = shipped.shipped_path("x").parent
-    found = sorted((path.stem for path in folder.glob("*demos.npz")), key=lambda stem: int(stem.split(".")[1][:-5]))
-    return [stem for name in POWERED for stem in found if stem.split(".")[0] == name]
+    return [path.stem for name in POWERED for path in sorted(shipped.data_folder().glob(f"{name}.*demos.npz"))]
 
 
 def _verdict_cell(claim) -> str:
