@@ -86,8 +86,16 @@ def test_each_submission_gets_a_kernel_of_its_own_and_the_pool_leaves_nothing_be
 
 
 STOPPED = """
-import sys
+import asyncio, faulthandler, signal, sys
 from rlfd_teach.grading.grader import grade
+
+def show_tasks(*_):  # SIGUSR1: where the grader is waiting, should it not stop (the test prints it)
+    faulthandler.dump_traceback(all_threads=True)
+    loop = asyncio.events._get_running_loop()
+    for task in asyncio.all_tasks(loop) if loop else ():
+        task.print_stack(limit=8, file=sys.stderr)
+
+signal.signal(signal.SIGUSR1, show_tasks)
 from rlfd_teach.grading.runner import Limits
 grade([sys.argv[1]], sys.argv[2], out=sys.argv[3], feedback=None, jobs=2, progress=False,
       limits=Limits(cell_timeout=900, total_timeout=1800, memory_mb=1024))
@@ -110,8 +118,46 @@ def test_ctrl_c_stops_the_running_and_the_warm_kernels_with_their_folders_and_cg
             time.sleep(0.2)  # two kernels running, spares starting
         assert len(leftovers(grader.pid)) >= 3
         grader.send_signal(signal.SIGINT)
-        _, stderr = grader.communicate(timeout=240)  # each kernel's clean-up may wait for its cgroup to empty
+        try:
+            _, stderr = grader.communicate(timeout=240)
+        except subprocess.TimeoutExpired:
+            grader.send_signal(signal.SIGUSR1)
+            time.sleep(2)
+            grader.kill()
+            pytest.fail("the grader did not stop within 240 s of Ctrl-C; it was waiting here:\n"
+                        + grader.communicate()[1].decode(errors="replace")[-6000:])
     finally:
         grader.kill()
     assert b"KeyboardInterrupt" in stderr
     assert leftovers(grader.pid) == []
+
+
+def test_removing_a_kernel_s_cgroup_waits_for_it_to_empty_without_stopping_the_other_kernels():
+    """The clean-up after Ctrl-C: every kernel's cgroup is removed while the others' clean-up goes on (a blocking
+    wait of up to 5 s per cgroup once stalled a loaded grader); on cgroup v2 what is left is killed at once."""
+    if not cgroup.controllers().available:
+        pytest.skip(f"no kernel cgroups on this machine: {cgroup.controllers().describe()}")
+    group = cgroup.KernelCgroup(cgroup.controllers(), 256 << 20, 16)
+    lingering = subprocess.Popen(group.command(["sleep", "1"]))  # born inside, as a kernel is
+    time.sleep(0.2)
+    ticks = []
+
+    async def tick_until(done: asyncio.Task) -> None:
+        while not done.done():
+            ticks.append(time.monotonic())
+            await asyncio.sleep(0.01)
+
+    async def remove_beside_a_ticker() -> float:
+        started = time.monotonic()
+        removal = asyncio.ensure_future(group.remove(wait_s=5.0))
+        await asyncio.gather(removal, tick_until(removal))
+        return time.monotonic() - started
+
+    took = asyncio.run(remove_beside_a_ticker())
+    lingering.wait(timeout=5)
+    assert not any(folder.exists() for folder in group.folders.values())
+    assert len(ticks) >= 10 * took  # the loop kept turning: at least one tick per 0.1 s of waiting
+    if group.mode == "cgroup v2":
+        assert took < 0.5 and lingering.returncode == -signal.SIGKILL
+    else:  # v1 has no cgroup.kill: the wait lasts until the process is gone
+        assert 0.5 < took < 2

@@ -31,6 +31,8 @@ the memory limit, the Linux OOM killer ends it (or the kernel), and
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import functools
 import os
 import shlex
@@ -149,7 +151,7 @@ class KernelCgroup:
         try:
             self._limit(memory_bytes, processes)
         except OSError:
-            self.remove()
+            self._remove_empty()  # nothing has entered it yet
             raise
 
     def _limit(self, memory_bytes: int, processes: int) -> None:
@@ -190,20 +192,31 @@ class KernelCgroup:
             pass
         return 0
 
-    def remove(self, wait_s: float = 5.0) -> None:
-        """Remove the cgroup(s), waiting up to ``wait_s`` for the kernel's last processes to be gone."""
-        deadline = time.monotonic() + wait_s
+    def _remove_empty(self) -> bool:
+        """Try once to remove each folder (only an empty cgroup can be); whether all are gone."""
         for folder in self.folders.values():
-            while True:
-                try:
-                    folder.rmdir()
-                    break
-                except FileNotFoundError:
-                    break
-                except OSError:
-                    if time.monotonic() > deadline:
-                        break
-                    time.sleep(0.05)
+            try:
+                folder.rmdir()
+            except FileNotFoundError:
+                pass
+            except OSError:
+                return False
+        return True
+
+    async def remove(self, wait_s: float = 5.0) -> None:
+        """End what is left of the kernel, then remove the cgroup(s), waiting up to ``wait_s`` for them to empty.
+
+        On cgroup v2 every process still inside is killed at once (``cgroup.kill``);
+        the wait never blocks the event loop, so the other kernels' clean-up
+        (after Ctrl-C, say) goes on meanwhile.
+        """
+        kill = self.folders.get("unified", Path("/nonexistent")) / "cgroup.kill"
+        if kill.exists():
+            with contextlib.suppress(OSError):
+                kill.write_text("1")
+        deadline = time.monotonic() + wait_s
+        while not self._remove_empty() and time.monotonic() < deadline:
+            await asyncio.sleep(0.05)
 
 
 def remove_leftovers(alive) -> list[Path]:

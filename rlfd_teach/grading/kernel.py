@@ -446,6 +446,6 @@ async def sandboxed_kernel(notebook, limits: Limits, workdir=None, sandboxed: bo
         if calls is not None:
             os.close(calls)
         if group is not None:
-            group.remove()
+            await group.remove()
         remove_tree(channel)
         remove_tree(folder)
