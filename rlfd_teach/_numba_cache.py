@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import os
+import sys
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -34,7 +35,15 @@ def cache_root() -> Path:
 
 
 def configure() -> None:
-    """Set ``numba.config.CACHE_DIR`` before any kernel module is imported."""
-    import numba
+    """Point numba's cache at :func:`cache_root`'s folder for this source, without importing numba.
 
-    numba.config.CACHE_DIR = str(cache_root() / "numba" / source_digest())
+    numba reads ``NUMBA_CACHE_DIR`` when it is first imported, so importing
+    ``rlfd_teach`` costs no numba start-up (about half a second) until a
+    compiled kernel is needed; if numba is loaded already, its live setting is
+    changed too.
+    """
+    folder = str(cache_root() / "numba" / source_digest())
+    os.environ["NUMBA_CACHE_DIR"] = folder
+    numba = sys.modules.get("numba")
+    if numba is not None:
+        numba.config.CACHE_DIR = folder

@@ -42,7 +42,7 @@ from nbclient import NotebookClient
 from nbformat import NotebookNode
 
 from ..checks.wire import OUTCOMES_MIME
-from . import bwrap, cgroup, seccomp
+from . import bwrap, cgroup, font_list, seccomp
 from .agent import AgentClient
 from .sandbox import write_config
 
@@ -264,6 +264,11 @@ def remove_tree(path: Path) -> None:
     shutil.rmtree(root, onerror=make_writable_and_retry)
 
 
+def matplotlib_folder(home) -> str:
+    """The kernel's ``MPLCONFIGDIR``, in its home: where its copy of the grader's font list goes."""
+    return str(Path(home) / ".config" / "matplotlib")
+
+
 def kernel_environment(home: str, tmp: str) -> dict:
     """A small, explicit environment: nothing of the grader's is passed on but the search path."""
     import rlfd_teach
@@ -274,7 +279,7 @@ def kernel_environment(home: str, tmp: str) -> dict:
         "PATH": os.pathsep.join([os.path.dirname(sys.executable), "/usr/local/bin", "/usr/bin", "/bin"]),
         "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1",
         "PYTHONPATH": os.path.dirname(os.path.dirname(os.path.abspath(rlfd_teach.__file__))),
-        "MPLBACKEND": "Agg", "MPLCONFIGDIR": str(home / ".config" / "matplotlib"),
+        "MPLBACKEND": "Agg", "MPLCONFIGDIR": matplotlib_folder(home),
         "IPYTHONDIR": str(home / ".ipython"), "JUPYTER_CONFIG_DIR": str(home / ".jupyter"),
         "JUPYTER_DATA_DIR": str(home / ".local" / "share" / "jupyter"), "JUPYTER_RUNTIME_DIR": tmp,
         "RLFD_TEACH_CACHE": str(home / ".cache" / "rlfd-teach"),
@@ -307,12 +312,17 @@ def _kernel_command(folder: Path, channel: Path, limits: Limits, sandboxed: bool
     home, tmp = f"{root}/home", f"{root}/tmp"
     readable = readable_paths()
     uid = bwrap.sandbox_uid(slot) if sandboxed and os.geteuid() == 0 else None
+    fonts = font_list.font_list()
+    if fonts is not None:  # read by the kernel before it starts, like sandbox.json
+        (channel / fonts[0]).write_bytes(fonts[1])
+        fonts = (str(channel / fonts[0]), f"{matplotlib_folder(home)}/{fonts[0]}")
     config = write_config(channel / "sandbox.json", memory_mb=limits.memory_mb,
                           cpu_seconds=int(limits.total_timeout * 2 + 60), file_mb=limits.file_mb,
                           processes=limits.processes, home=home, tmp=tmp, uid=uid,
                           readable=readable + ["/usr", "/proc", "/dev"],  # /proc: of its own PID namespace only
                           writable=[bwrap.WRITABLE, os.devnull], sockets=[str(channel)], confine=sandboxed,
-                          seccomp_filter=seccomp_fd is not None if sandboxed else seccomp.unavailable_reason() is None)
+                          seccomp_filter=seccomp_fd is not None if sandboxed else seccomp.unavailable_reason() is None,
+                          font_list=fonts)
     if uid is not None:
         os.chown(channel, uid, uid)  # the kernel makes its sockets here
     kernel = [sys.executable, "-m", "rlfd_teach.grading.sandbox", str(config), "-f", "{connection_file}"]

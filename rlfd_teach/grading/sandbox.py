@@ -8,7 +8,8 @@ student code, the process
    grader is root, gives up root for the unprivileged uid and gid of its slot
    (``setgroups([])``, ``setgid``, ``setuid``: every capability goes with it);
 2. makes its home and temporary folders in the sandbox's size-limited tmpfs and
-   keeps its own copy of the connection file there;
+   keeps its own copy of the connection file there (and of the grader's
+   Matplotlib font list, :mod:`rlfd_teach.grading.font_list`);
 3. caps its resources with ``setrlimit``: address space (memory), CPU seconds (a
    backstop), the size of any file it writes, and the number of processes
    (and threads) its uid may have; and checks that bubblewrap loaded the seccomp
@@ -46,19 +47,23 @@ from . import agent, landlock, seccomp
 
 def write_config(path: Path, *, memory_mb: int, cpu_seconds: int, file_mb: int, processes: int,
                  home: str, tmp: str, uid: int | None, readable: list[str], writable: list[str],
-                 sockets: list[str], confine: bool, seccomp_filter: bool = False) -> Path:
+                 sockets: list[str], confine: bool, seccomp_filter: bool = False,
+                 font_list: tuple[str, str] | None = None) -> Path:
     """Write the sandbox's settings to ``path`` (JSON) and return it.
 
     ``uid`` is the unprivileged uid (and gid) to become when started as root;
     ``confine=False`` (no bubblewrap) applies the resource limits only;
     ``seccomp_filter`` says the kernel must run under the seccomp filter (loaded
-    by bubblewrap, or by the process itself when ``confine=False``).
+    by bubblewrap, or by the process itself when ``confine=False``);
+    ``font_list`` is ``(the grader's copy, where the kernel's goes)`` of
+    Matplotlib's font list (:mod:`rlfd_teach.grading.font_list`).
     """
     path.write_text(json.dumps({"memory_mb": memory_mb, "cpu_seconds": cpu_seconds, "file_mb": file_mb,
                                 "processes": processes, "home": home, "tmp": tmp, "uid": uid,
                                 "readable": readable, "writable": writable, "sockets": sockets,
                                 "confine": confine, "grader_pid": os.getpid(),
-                                "seccomp": seccomp.filter_count() if seccomp_filter else None}))
+                                "seccomp": seccomp.filter_count() if seccomp_filter else None,
+                                "font_list": font_list}))
     return path
 
 
@@ -108,6 +113,10 @@ def enter(config: dict, kernel_args: list[str]) -> dict:
     tmp.mkdir(parents=True, exist_ok=True)
     own_copy = tmp / "kernel.json"
     own_copy.write_text(connection)
+    if config.get("font_list"):
+        given, own = map(Path, config["font_list"])
+        own.parent.mkdir(parents=True, exist_ok=True)
+        own.write_bytes(given.read_bytes())
     kernel_args[position] = str(own_copy)
     os.chdir(home)
     limit_resources(config)
