@@ -229,20 +229,21 @@ def test_the_power_search_finds_the_textbook_sample_size():
 def test_a_powered_replication_extends_the_faithful_one_and_the_docs_say_where_they_disagree(docs):
     """The powered digests: the paper's design with more demonstrations, whose first trials are the faithful run's."""
     stems = verdicts.powered_replications()
-    assert {"cartpole-fig1.30demos", "cartpole-ablation.30demos", "mario-fig3.30demos", "mario-fig4.30demos"} <= \
-        set(stems)
+    assert {"cartpole-fig1.30demos", "cartpole-fig2.30demos", "cartpole-ablation.30demos", "mario-fig3.30demos",
+            "mario-fig4.30demos"} <= set(stems)
     for stem in stems:
         powered, faithful = load(stem), load(stem.split(".")[0])
         scale = powered["meta"]["scale"]
         assert (scale["n_demos"], scale["n_trials"]) == (30, 300)
         assert scale["seed"] == faithful["meta"]["scale"]["seed"]
-        # RL uses no demonstration: its first 100 trials are the faithful run's; trial 0 of every arm uses
-        # demonstration 0 with the same seed in both
+        # RL uses no demonstration: its first 100 trials are the faithful run's; trial 0 of every arm (at every
+        # demonstration length, for Figure 2) uses demonstration 0 with the same seed in both
         assert powered["RL/average"][:100].tolist() == faithful["RL/average"].tolist()
         arms = [key for key in faithful if key.endswith("/average") and key != "RL/average"]
         assert arms and set(arms) <= set(powered)
         for key in arms:
-            assert powered[key][0] == faithful[key][0], (stem, key)
+            assert powered[key].shape[:-1] == faithful[key].shape[:-1], (stem, key)
+            assert powered[key][..., 0].tolist() == faithful[key][..., 0].tolist(), (stem, key)
     text = " ".join(docs.split())
     figure1 = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig1"][1](
         load("cartpole-fig1.30demos"))[SHAPING]}
@@ -260,3 +261,13 @@ def test_a_powered_replication_extends_the_faithful_one_and_the_docs_say_where_t
     assert (f"+{weakest['difference']:.0f} [+{weakest['ci95'][0]:.0f}, +{weakest['ci95'][1]:.0f}] points, Holm p = "
             f"{weakest['p_holm']:.2g}") in text
     assert weakest is figure4[8].tests["shaping > LfD, final, near-optimal RL"]  # "the weakest, near-optimal RL"
+    for arm in (SHAPING, LOOK_AHEAD):  # "for either shaping arm": claim 7 judges HAT against LfD, not shaping
+        figure2 = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig2"][1](
+            load("cartpole-fig2.30demos"))[arm]}
+        faithful2 = {claim.number: claim for claim in verdicts.POWERED["cartpole-fig2"][1](load("cartpole-fig2"))[arm]}
+        assert figure2[7].held and not faithful2[7].held
+    weakest, before = (min(claims[7].tests.values(), key=lambda t: t["difference"]) for claims in (figure2, faithful2))
+    assert weakest is figure2[7].tests["HAT > LfD + SESOI (final, 1024-step demonstrations)"]  # "the weakest, 1024"
+    assert (f"{signed(weakest['difference'])} [{signed(weakest['ci95'][0])}, {signed(weakest['ci95'][1])}] steps, Holm "
+            f"p = {weakest['p_holm']:.2g}, where 10 demonstrations could not tell {signed(before['difference'])} from "
+            f"noise, p = {before['p_holm']:.2g}") in text
