@@ -312,6 +312,16 @@ for label in readings:
         f"{rival} ahead by {test['difference']:.1f} steps [{test['ci95'][0]:.1f}, {test['ci95'][1]:.1f}]"
         for rival, test in at_longest[label].items()))
 print(f"HAT's final policy beats LfD's significantly at every length below LfD's near-optimal one but {hat_not_better}")
+# claim 7 again, with three times as many demonstrations per length: the powered replication
+powered = shipped.load("cartpole-fig2.30demos")
+n_powered = powered["meta"]["scale"]["n_demos"]
+powered_rl = Results(curves=powered["RL/average"].astype(float)[:, np.newaxis], final=powered["RL/final"].astype(float))
+powered_7 = {claim.number: claim for claim in figure2_claims(
+    lengths, {label: per_length_results(powered, label) for label in learners}, "RLfD (shaping)", rl=powered_rl,
+    n_demos=n_powered)}[7]
+powered_gap = test_of(powered_7, f"HAT > LfD + SESOI (final, {max(hat_over_lfd)}-step")
+print(f"with {n_powered} demonstrations, HAT − LfD at {max(hat_over_lfd)} steps: {powered_gap['difference']:+.1f} "
+      f"[{powered_gap['ci95'][0]:+.1f}, {powered_gap['ci95'][1]:+.1f}], Holm p = {powered_gap['p_holm']:.2g}")
 # the verdicts the paragraphs below are written for (a new verdict needs new words)
 assert {n: claim.held for n, claim in paper_reading.items()} == {3: False, 4: True, 5: False, 6: False, 7: False,
                                                                   8: False}
@@ -329,6 +339,7 @@ for label in readings:
     assert not any(test["significant"] for test in at_longest[label].values())
 assert 0 < min(final_at["RLfD (HAT)"][4096], final_at["LfD"][4096]) - final_at["RLfD (shaping)"][4096] < 10
 assert hat_not_better == [max(hat_over_lfd)]  # only the longest length tested
+assert powered_7.held and powered_gap["significant"] and n_powered > figure2["meta"]["scale"]["n_demos"]
 assert final_at["RLfD (shaping)"][2] < final_at[LOOK_AHEAD][2] < 0.95 * cap
 # section 4: with one sample every reading stays far below RL over learning, the paper's never recovers; the local
 # bias (look-ahead) ahead of the global one (HAT) up to some length, level beyond
@@ -372,8 +383,12 @@ assert all(abs(average_at[LOOK_AHEAD][n] - average_at["RLfD (HAT)"][n]) <= 5 for
 #   the paper's RLfD (shaping) end below both ({{ final_at['RLfD (shaping)'][4096]:.1f }} steps against HAT's
 #   {{ final_at['RLfD (HAT)'][4096]:.1f }} and LfD's {{ final_at['LfD'][4096]:.1f }}).
 # * **Claim 7 does not hold**, narrowly: HAT's final policy is better than LfD's alone at every length where LfD is
-#   not yet near-optimal, significantly so except at {{ hat_not_better[0] }} steps, where ten demonstrations cannot
-#   show the difference.
+#   not yet near-optimal, significantly so except at {{ hat_not_better[0] }} steps, where
+#   {{ figure2['meta']['scale']['n_demos'] }} demonstrations cannot show the difference. With
+#   {{ n_powered }} demonstrations per length (the powered replication, `cartpole-fig2.30demos`) they can: at
+#   {{ hat_not_better[0] }} steps HAT's final policy is ahead by {{ powered_gap['difference']:+.1f }} steps
+#   [{{ powered_gap['ci95'][0]:+.1f }}, {{ powered_gap['ci95'][1]:+.1f }}] (Holm p =
+#   {{ powered_gap['p_holm']:.2g }}), and claim 7 holds.
 # * **Claim 8, "two demonstrated samples suffice", does not hold**: a two-step demonstration sometimes shows only one
 #   action (section 1), and the final policies of the 2-step trials average
 #   {{ final_at['RLfD (shaping)'][2]:.0f }} steps (the paper's reading) and {{ final_at[LOOK_AHEAD][2]:.0f }}
