@@ -356,6 +356,29 @@ def test_the_grade_command_writes_a_gradebook_and_a_summary(tmp_path, capsys):
         args.func(args)
 
 
+def test_cold_kernels_on_the_command_line_start_no_spare_kernel(tmp_path, monkeypatch):
+    import argparse
+
+    from rlfd_teach.grading import grader, register
+    from rlfd_teach.grading.bwrap import SandboxUnavailable
+
+    given = []
+
+    def grade(*args, **options):
+        given.append(options["warm"])
+        raise SandboxUnavailable("stop here")
+
+    monkeypatch.setattr(grader, "grade", grade)
+    parser = argparse.ArgumentParser()
+    register(parser.add_subparsers())
+    common = ["grade", str(tmp_path), "--assignment", ASSIGNMENT, "--solutions", str(ROOT / "solutions"),
+              "--out", str(tmp_path / "book.csv"), "--no-progress"]
+    for extra in ([], ["--cold-kernels"]):
+        args = parser.parse_args(common + extra)
+        assert args.func(args) == 2
+    assert given == [True, False]
+
+
 def test_class_progress_counts_each_tasks_full_marks_from_a_gradebook(tmp_path, capsys):
     from rlfd_teach.cli import main
 

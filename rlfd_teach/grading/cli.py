@@ -41,6 +41,9 @@ def register(subparsers) -> None:
                         help="run submissions WITHOUT bubblewrap (resource limits only: student code can read and "
                              "write what you can, and reach the network); only for code you trust")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--cold-kernels", action="store_true",
+                        help="start each submission's kernel only when it is needed, not while the one before runs "
+                             "(half as many kernels in memory at once; slower)")
     parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
                         help="run the submissions on a Dask cluster: 'local' (a LocalCluster of --jobs one-thread "
                              "workers) or a scheduler address such as tcp://HOST:8786; this process still writes "
@@ -141,7 +144,8 @@ def main(args: argparse.Namespace) -> int:
         summary = grade(args.submissions, assignment, out=args.out,
                         feedback=args.feedback, jobs=args.jobs, regrade=args.regrade,
                         seed=None if seed is None else int(seed), limits=limits, progress=not args.no_progress,
-                        unsafe_no_sandbox=args.unsafe_no_sandbox, scheduler=args.scheduler, shard=shard)
+                        unsafe_no_sandbox=args.unsafe_no_sandbox, scheduler=args.scheduler, shard=shard,
+                        warm=not args.cold_kernels)
     except (SandboxUnavailable, ClusterUnavailable) as error:
         print(f"rlfd-teach grade: {error}", file=sys.stderr)
         return 2
