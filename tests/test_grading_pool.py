@@ -163,19 +163,26 @@ def test_removing_a_kernel_s_cgroup_waits_for_it_to_empty_without_stopping_the_o
         assert 0.5 < took < 2
 
 
-FONTS = '''import glob, json, os
+FONTS = '''import glob, json, os, sys
 given = glob.glob(os.path.join(os.environ["MPLCONFIGDIR"], "fontlist-v*.json"))
 import matplotlib.font_manager as fm
 same = bool(given) and [os.path.basename(font["fname"]) for font in json.load(open(given[0]))["ttflist"]] == [
     os.path.basename(font.fname) for font in fm.fontManager.ttflist]
-raise RuntimeError(f"uid {len(given)} {len(fm.fontManager.ttflist)} {same}")'''
+try:
+    import debugpy
+    debugger = "debugpy-importable"
+except ImportError:
+    debugger = "no-debugger"
+raise RuntimeError(f"uid {len(given)} {len(fm.fontManager.ttflist)} {same} {debugger} {'pydevd' in sys.modules}")'''
 
 
-def test_every_kernel_finds_the_grader_s_font_list_instead_of_scanning_the_fonts_again():
-    """A quarter of a CPU second per kernel: Matplotlib scanned the system's fonts in each kernel's empty home."""
+def test_every_kernel_skips_the_debugger_and_finds_the_grader_s_font_list():
+    """A quarter of a CPU second per kernel each: ipykernel imported debugpy for a debugger grading never uses, and
+    Matplotlib scanned the system's fonts in each kernel's empty home."""
     from rlfd_teach.grading import font_list
     from rlfd_teach.grading.runner import run_submission
 
     notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(FONTS)])
-    given, fonts, same = _uid(run_submission(notebook, [], LIMITS)).split()
+    given, fonts, same, debugger, pydevd = _uid(run_submission(notebook, [], LIMITS)).split()
     assert font_list.font_list() is not None and given == "1" and int(fonts) > 0 and same == "True"
+    assert (debugger, pydevd) == ("no-debugger", "False")

@@ -22,8 +22,9 @@ student code, the process
 5. starts the grader's agent (:mod:`rlfd_teach.grading.agent`): the thread,
    with its own socket in the channel folder, through which the grader asks
    for the outcomes of the student's functions, out of reach of any cell;
-6. then becomes an ordinary ``ipykernel``, talking to the grader over
-   Unix-domain sockets in the channel folder.
+6. then becomes an ordinary ``ipykernel`` (without its debugger: ``debugpy``
+   cannot be imported), talking to the grader over Unix-domain sockets in the
+   channel folder.
 
 Without bubblewrap (``--unsafe-no-sandbox``) only steps 3, 5 and 6 apply, the
 process loads the seccomp filter itself, and a thread ends the kernel as soon as
@@ -147,6 +148,9 @@ def main(argv: list[str]) -> None:
         sys.exit(3)
     report = {**applied, "seccomp": config["seccomp"] is not None, "uid": os.getuid()}
     print(f"rlfd-teach sandbox: {json.dumps(report)}", file=sys.stderr, flush=True)
+    # A grading kernel is never debugged: without debugpy, ipykernel skips its debugger (importing it cost a
+    # quarter of a CPU second per kernel, and a student's cell gets no debugger to reach for either)
+    sys.modules["debugpy"] = None
     from ipykernel.kernelapp import launch_new_instance
 
     launch_new_instance(argv=kernel_args)
