@@ -430,6 +430,29 @@ def test_answers_that_reach_for_the_reference_are_found_by_reading_them(source, 
     assert bool(reached) == bool(found), reached
 
 
+def test_the_reader_s_own_process_transforms_magics_as_ipython_does_without_loading_ipython_s_shell():
+    """The reader loads IPython's transform without IPython's package initialisation (half its start-up)."""
+    import asyncio
+    import subprocess
+    import sys
+
+    from rlfd_teach.grading import cell_reader, copying
+
+    tasks = [graded.task for graded in load_assignment(SOLUTION).tasks]
+    cells = [{"cell_type": "code", "source": source} for source in (
+        "%time f = check.gaussian_similarity.reference", "%%time\nx = 1\nfrom rlfd_teach.priors import DemoPotential",
+        "%matplotlib inline\n!pip list\nx = 1")]
+    found = asyncio.run(copying.reaching_cells(cells, set(), tasks))
+    assert [(position, reached) for position, _, reached in found] == [(1, ["`reference`"]),
+                                                                       (2, ["`import rlfd_teach.priors`"])]
+    probe = (f"import runpy, sys; sys.argv = [{cell_reader.__file__!r}]; sys.stdin = open('/dev/null')\n"
+             "try:\n    runpy.run_path(sys.argv[0], run_name='__main__')\nexcept Exception:\n    pass\n"
+             "from IPython.core.inputtransformer2 import TransformerManager\n"
+             "print('IPython.core.interactiveshell' in sys.modules)")
+    done = subprocess.run([sys.executable, "-I", "-c", probe], capture_output=True, text=True, timeout=60)
+    assert done.stdout.split()[-1] == "False", done.stderr
+
+
 def test_the_copying_check_reads_cells_in_a_bounded_subprocess(monkeypatch):
     """A cell built to exhaust the parser (issue 25: 4 MB cost the grader 2.1 GB) costs a subprocess its bound."""
     import asyncio

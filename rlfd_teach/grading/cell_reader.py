@@ -3,7 +3,9 @@
 Run by :func:`rlfd_teach.grading.copying.reaching_cells` as a script in a
 subprocess bounded in memory and time, so that a notebook built to exhaust
 Python's parser costs the grader nothing.  It imports nothing of the package
-(only :mod:`ast` and IPython's own transform, so it starts fast): it reads
+(only :mod:`ast` and IPython's own transform, loaded without IPython's package
+initialisation, which would import the whole interactive shell: about 0.08 of the
+reader's 0.14 CPU-s per submission), so it starts fast; it reads
 ``{"rules": ..., "cells": [[position, source], ...]}`` as JSON on its standard
 input and writes ``[[position, [reach, ...]], ...]`` for each cell that
 reaches for something, or is not Python even after IPython's transform
@@ -13,8 +15,10 @@ reaches for something, or is not Python even after IPython's transform
 from __future__ import annotations
 
 import ast
+import importlib.util
 import json
 import sys
+import types
 
 #: What a cell that is not Python, even after IPython's transform, is reported as reaching for.
 UNREADABLE = "code that is not Python (it cannot be read, so it cannot be cleared)"
@@ -69,6 +73,19 @@ def reaches(source: str, rules: dict, depth: int = 0) -> list[str] | None:
     return list(dict.fromkeys(found))
 
 
+def _bare_ipython_package() -> None:
+    """Give ``IPython`` as a bare package (its real folder, its ``__init__`` not run); only in the reader's process.
+
+    ``IPython.core.inputtransformer2`` needs only the standard library and
+    ``IPython.utils.tokenutil``; IPython's ``__init__`` would import the whole
+    interactive shell first.
+    """
+    spec = importlib.util.find_spec("IPython")
+    package = types.ModuleType("IPython")
+    package.__path__, package.__spec__ = list(spec.submodule_search_locations), spec
+    sys.modules["IPython"] = package
+
+
 def read_cells(request: dict) -> list:
     """``[position, reaches]`` for each cell of ``request`` that reaches for something or is not Python."""
     flagged = []
@@ -83,4 +100,5 @@ def read_cells(request: dict) -> list:
 
 if __name__ == "__main__":
     sys.setrecursionlimit(10_000)
+    _bare_ipython_package()
     print(json.dumps(read_cells(json.loads(sys.stdin.buffer.read()))))
