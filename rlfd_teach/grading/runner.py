@@ -34,7 +34,6 @@ from dataclasses import dataclass, field
 
 from nbclient.exceptions import DeadKernelError
 from nbformat import NotebookNode
-from nbformat.v4 import new_code_cell
 
 from ..checks.wire import OUTCOMES_MIME
 from .agent import MAX_REPLY_BYTES, ChannelError
@@ -109,7 +108,7 @@ class SubmissionRun:
             if cell.get("cell_type") != "code" or skip_cell(cell):
                 continue
             source = cell.source if isinstance(cell.source, str) else "".join(cell.source)
-            self.cells.append((_describe_cell(position, source), new_code_cell(source), None))
+            self.cells.append((_describe_cell(position, source), _code_cell(source), None))
         for call in calls:
             self.cells.append((f"the grading of `{call.function}`", None, call))
 
@@ -147,7 +146,7 @@ class SubmissionRun:
 
     async def _attempt(self, result: RunResult, skipped: set[int], deadline: float) -> int | None:
         """Run the cells not in ``skipped`` in a new kernel; the index of a fatal cell, or None."""
-        notebook = NotebookNode(cells=[cell or new_code_cell("") for _, cell, _ in self.cells], metadata={})
+        notebook = NotebookNode(cells=[cell or _code_cell("") for _, cell, _ in self.cells], metadata={})
         kernels = (self.pool.kernel(notebook, self.slot) if self.pool is not None
                    else sandboxed_kernel(notebook, self.limits, self.workdir, self.sandboxed, self.slot))
         async with kernels as kernel:
@@ -308,6 +307,15 @@ def _exit_text(code) -> str:
         except ValueError:
             return f" (signal {-code})"
     return f" (exit code {code})"
+
+
+def _code_cell(source: str) -> NotebookNode:
+    """A code cell for nbclient to run: ``nbformat.v4.new_code_cell`` without its schema validation.
+
+    The validation cost the grader more CPU than the rest of preparing a
+    submission; the cell is built here, never read from a file.
+    """
+    return NotebookNode(cell_type="code", source=source, metadata=NotebookNode(), outputs=[], execution_count=None)
 
 
 def run_submission(notebook: NotebookNode, calls: list[GradingCall], limits: Limits = Limits(), **kwargs) -> RunResult:
