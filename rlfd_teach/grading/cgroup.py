@@ -210,10 +210,9 @@ class KernelCgroup:
         the wait never blocks the event loop, so the other kernels' clean-up
         (after Ctrl-C, say) goes on meanwhile.
         """
-        kill = self.folders.get("unified", Path("/nonexistent")) / "cgroup.kill"
-        if kill.exists():
-            with contextlib.suppress(OSError):
-                kill.write_text("1")
+        if self.mode == _V2:
+            with contextlib.suppress(OSError):  # cgroup.kill exists from Linux 5.14 on
+                (self.folders["unified"] / "cgroup.kill").write_text("1")
         deadline = time.monotonic() + wait_s
         while not self._remove_empty() and time.monotonic() < deadline:
             await asyncio.sleep(0.05)
