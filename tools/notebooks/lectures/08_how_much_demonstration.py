@@ -231,6 +231,11 @@ def per_length_results(data, label):
             for average, final in zip(data[f"{label}/average"], data[f"{label}/final"])]
 
 
+def rl_results_of(data):
+    # RL's shipped per-trial summaries as one Results (RL uses no demonstration: one for every length).
+    return Results(curves=data["RL/average"].astype(float)[:, np.newaxis], final=data["RL/final"].astype(float))
+
+
 learners = ("RLfD (shaping)", LOOK_AHEAD, "RLfD (HAT)", "LfD")
 paper_scale = {label: per_length_results(figure2, label) for label in learners}
 
@@ -272,8 +277,7 @@ plt.show()
 # its output stays folded until you click it)*
 
 # %% jupyter={"outputs_hidden": true}
-rl_results = Results(curves=figure2["RL/average"].astype(float)[:, np.newaxis],
-                     final=figure2["RL/final"].astype(float))
+rl_results = rl_results_of(figure2)
 readings = {"RLfD (shaping)": "RLfD (shaping) as the paper describes it",
             LOOK_AHEAD: "RLfD (shaping) with look-ahead advice"}
 verdicts = {}
@@ -315,10 +319,9 @@ print(f"HAT's final policy beats LfD's significantly at every length below LfD's
 # claim 7 again, with three times as many demonstrations per length: the powered replication
 powered = shipped.load("cartpole-fig2.30demos")
 n_powered = powered["meta"]["scale"]["n_demos"]
-powered_rl = Results(curves=powered["RL/average"].astype(float)[:, np.newaxis], final=powered["RL/final"].astype(float))
 powered_7 = {claim.number: claim for claim in figure2_claims(
-    lengths, {label: per_length_results(powered, label) for label in learners}, "RLfD (shaping)", rl=powered_rl,
-    n_demos=n_powered)}[7]
+    lengths, {label: per_length_results(powered, label) for label in learners}, "RLfD (shaping)",
+    rl=rl_results_of(powered), n_demos=n_powered)}[7]
 powered_gap = test_of(powered_7, f"HAT > LfD + SESOI (final, {max(hat_over_lfd)}-step")
 print(f"with {n_powered} demonstrations, HAT − LfD at {max(hat_over_lfd)} steps: {powered_gap['difference']:+.1f} "
       f"[{powered_gap['ci95'][0]:+.1f}, {powered_gap['ci95'][1]:+.1f}], Holm p = {powered_gap['p_holm']:.2g}")
